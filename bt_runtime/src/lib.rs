@@ -1,0 +1,1 @@
+//! A BehaviorTree.CPP v4-compatible behavior tree engine in plain Rust (no ROS).

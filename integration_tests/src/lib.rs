@@ -1,0 +1,1 @@
+//! Whole-stack tests over real DDS on loopback live in `tests/`; this library holds their shared helpers.

@@ -1,0 +1,175 @@
+//! Mecanum kinematics (no ROS): body twist <-> the four wheel speeds, and direction-preserving
+//! wheel-speed saturation.
+//!
+//! # Conventions
+//!
+//! Body frame: x forward, y left, z up (REP-103). Wheels in this order, seen from above:
+//!
+//! ```text
+//!        front (+x)
+//!   [0] FL  ///  \\\  FR [1]
+//!            |    |
+//!   [2] RL  \\\  ///  RR [3]
+//!        rear
+//! ```
+//!
+//! Each wheel's centre is at (±lx, ±ly) from the base centre. Positive wheel speed (rad/s) is the
+//! rotation that drives that wheel's contact point towards +x (forward). The rollers of FL and
+//! RR are at +45° and those of FR and RL at -45° ("X" seen from above, the usual layout).
+//!
+//! With `k = lx + ly` and wheel radius `r`:
+//!
+//! ```text
+//! inverse:  w_fl = (vx - vy - k wz) / r      forward:  vx = r/4   ( w_fl + w_fr + w_rl + w_rr)
+//!           w_fr = (vx + vy + k wz) / r                vy = r/4   (-w_fl + w_fr + w_rl - w_rr)
+//!           w_rl = (vx + vy - k wz) / r                wz = r/(4k)(-w_fl + w_fr - w_rl + w_rr)
+//!           w_rr = (vx - vy + k wz) / r
+//! ```
+//!
+//! This is the paper's Eq. 12 (inverse) with the sign that makes `forward(inverse(v)) == v`; the
+//! printed Eq. 13 is the negative of that inverse's left inverse (their product is -I).
+
+use thiserror::Error;
+
+/// A planar body twist: velocities in the base frame.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct BodyTwist {
+    /// Forward velocity (m/s).
+    pub vx_m_s: f64,
+    /// Leftward velocity (m/s).
+    pub vy_m_s: f64,
+    /// Yaw rate (rad/s), counter-clockwise positive.
+    pub wz_rad_s: f64,
+}
+
+/// The four wheel speeds (rad/s) in the order FL, FR, RL, RR.
+pub type WheelSpeeds = [f64; 4];
+
+/// A geometry that cannot describe a mecanum base.
+#[derive(Debug, Error, PartialEq)]
+pub enum GeometryError {
+    /// A length that must be positive and finite is not.
+    #[error("{field} must be finite and > 0 (got {value})")]
+    NonPositive {
+        /// The field's name.
+        field: &'static str,
+        /// The value given.
+        value: f64,
+    },
+}
+
+/// Geometry of a mecanum base.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MecanumGeometry {
+    /// Wheel radius `r` (m).
+    pub wheel_radius_m: f64,
+    /// Half wheel-base `lx`: distance from the centre to the wheel axles along x (m).
+    pub half_wheelbase_m: f64,
+    /// Half track `ly`: distance from the centre to the wheel planes along y (m).
+    pub half_track_m: f64,
+}
+
+impl MecanumGeometry {
+    /// Makes a geometry, checking every length is finite and positive.
+    pub fn new(wheel_radius_m: f64, half_wheelbase_m: f64, half_track_m: f64) -> Result<Self, GeometryError> {
+        let g = Self {
+            wheel_radius_m,
+            half_wheelbase_m,
+            half_track_m,
+        };
+        g.validate()?;
+        Ok(g)
+    }
+
+    /// Checks every length is finite and positive.
+    pub fn validate(&self) -> Result<(), GeometryError> {
+        for (field, value) in [
+            ("wheel_radius_m", self.wheel_radius_m),
+            ("half_wheelbase_m", self.half_wheelbase_m),
+            ("half_track_m", self.half_track_m),
+        ] {
+            if !(value.is_finite() && value > 0.0) {
+                return Err(GeometryError::NonPositive { field, value });
+            }
+        }
+        Ok(())
+    }
+
+    /// `lx + ly` (m), the lever arm of the yaw rate.
+    pub fn lever_m(&self) -> f64 {
+        self.half_wheelbase_m + self.half_track_m
+    }
+
+    /// Inverse kinematics: wheel speeds (rad/s) that realise a body twist.
+    pub fn inverse(&self, v: BodyTwist) -> WheelSpeeds {
+        let k = self.lever_m();
+        let r = self.wheel_radius_m;
+        [
+            (v.vx_m_s - v.vy_m_s - k * v.wz_rad_s) / r,
+            (v.vx_m_s + v.vy_m_s + k * v.wz_rad_s) / r,
+            (v.vx_m_s + v.vy_m_s - k * v.wz_rad_s) / r,
+            (v.vx_m_s - v.vy_m_s + k * v.wz_rad_s) / r,
+        ]
+    }
+
+    /// Forward kinematics: the body twist produced by four wheel speeds (rad/s). Its null space
+    /// is `[1, -1, -1, 1]`: wheels spinning that way fight each other and the base stays still.
+    pub fn forward(&self, w: &WheelSpeeds) -> BodyTwist {
+        let k = self.lever_m();
+        let r = self.wheel_radius_m;
+        BodyTwist {
+            vx_m_s: r / 4.0 * (w[0] + w[1] + w[2] + w[3]),
+            vy_m_s: r / 4.0 * (-w[0] + w[1] + w[2] - w[3]),
+            wz_rad_s: r / (4.0 * k) * (-w[0] + w[1] - w[2] + w[3]),
+        }
+    }
+
+    /// The 3x4 forward matrix `J` with `[vx, vy, wz] = J w`, row-major.
+    pub fn forward_matrix(&self) -> [[f64; 4]; 3] {
+        let k = self.lever_m();
+        let a = self.wheel_radius_m / 4.0;
+        let b = self.wheel_radius_m / (4.0 * k);
+        [[a, a, a, a], [-a, a, a, -a], [-b, b, -b, b]]
+    }
+}
+
+/// Scales all four wheel speeds by one factor so that none exceeds `max_abs_rad_s`, which keeps
+/// the direction of motion (a per-wheel clamp would bend it). Returns the speeds and the factor
+/// applied (1 when nothing was saturated). A non-finite or non-positive limit gives zero speeds.
+pub fn saturate_uniform(w: WheelSpeeds, max_abs_rad_s: f64) -> (WheelSpeeds, f64) {
+    if !(max_abs_rad_s.is_finite() && max_abs_rad_s > 0.0) {
+        return ([0.0; 4], 0.0);
+    }
+    let peak = w.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+    if peak <= max_abs_rad_s {
+        return (w, 1.0);
+    }
+    let s = max_abs_rad_s / peak;
+    (w.map(|x| x * s), s)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn round_trip_on_paper_geometry() {
+        let g = MecanumGeometry::new(0.1, 0.3, 0.2).expect("valid");
+        let v = BodyTwist {
+            vx_m_s: 0.3,
+            vy_m_s: -0.2,
+            wz_rad_s: 0.7,
+        };
+        let back = g.forward(&g.inverse(v));
+        assert!((back.vx_m_s - v.vx_m_s).abs() < 1e-12);
+        assert!((back.vy_m_s - v.vy_m_s).abs() < 1e-12);
+        assert!((back.wz_rad_s - v.wz_rad_s).abs() < 1e-12);
+    }
+
+    #[test]
+    fn saturation_keeps_direction() {
+        let (w, s) = saturate_uniform([8.0, -2.0, 4.0, 1.0], 4.0);
+        assert_eq!(s, 0.5);
+        assert_eq!(w, [4.0, -1.0, 2.0, 0.5]);
+    }
+}

@@ -1,0 +1,4 @@
+//! Subcommands of the `omninav` binary, one module each.
+
+pub mod bt;
+pub mod sim;
