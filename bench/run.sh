@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# CasADi + IPOPT vs `omninav sim` on the identical OCP: creates bench/.venv with pinned packages,
+# builds omninav in release, and prints the ratios (median solve time, closed-loop cost).
+# Usage: bench/run.sh [casadi_compare.py options, e.g. --runs sim1:20 sim1:10 corridor:35 --json out/cmp.json]
+set -euo pipefail
+here="$(cd "$(dirname "$0")" && pwd)"
+root="$(dirname "$here")"
+py="${PYTHON:-python3.11}"
+venv="$here/.venv"
+if [ ! -x "$venv/bin/python" ]; then
+    "$py" -m venv "$venv"
+fi
+# Pinned: the versions the figures in the notes were measured with.
+"$venv/bin/pip" install --quiet --disable-pip-version-check casadi==3.7.2 numpy==2.2.6 pyyaml==6.0.2
+(cd "$root" && cargo build --release -p omninav --quiet)
+exec "$venv/bin/python" "$here/casadi_compare.py" --omninav "$root/target/release/omninav" "$@"
