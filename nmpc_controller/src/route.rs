@@ -290,6 +290,24 @@ mod tests {
     }
 
     #[test]
+    fn corridor_route_clears_every_circle() {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios/paper_corridor.yaml");
+        let sc = params::scenario::Scenario::load(&path).expect("corridor scenario");
+        let circles = sc.all_circles();
+        let s = RouteSettings { robot_radius_m: sc.robot.radius, ..RouteSettings::default() };
+        let start = [sc.start[0], sc.start[1]];
+        let goal = [sc.goal[0], sc.goal[1]];
+        let r = plan_route(start, goal, &circles, &s).expect("corridor has a route");
+        assert_eq!(r.waypoints.first(), Some(&start));
+        assert_eq!(r.waypoints.last(), Some(&goal));
+        // The straight line crosses obstacles, so the route must bend around them.
+        assert!(r.waypoints.len() > 2);
+        assert!(clear_of(&r, &circles, s.robot_radius_m + s.margin_m), "{:?}", r.waypoints);
+        let polyline: f64 = r.waypoints.windows(2).map(|w| dist(w[0], w[1])).sum();
+        assert!((polyline - r.length_m).abs() < 1e-9);
+    }
+
+    #[test]
     fn start_in_the_margin_band_can_leave() {
         let circles = [[0.0, 0.0, 1.0]];
         let s = RouteSettings::default();
