@@ -1,5 +1,8 @@
-//! Mecanum base: kinematics (no ROS), and the `base_controller` and `mecanum_sim` nodes.
+//! Mecanum base: kinematics (no ROS), the base controller and simulator cores (no ROS), and the
+//! `base_controller` and `mecanum_sim` nodes (feature `node`).
 
+pub mod base_core;
 pub mod kinematics;
+pub mod sim_core;
 
 pub use kinematics::{saturate_uniform, BodyTwist, MecanumGeometry, WheelSpeeds};
