@@ -173,7 +173,7 @@ impl BaseCore {
             None => zero(CommandState::NoCommand),
             Some((twist, t)) => {
                 let age = now_s - t;
-                if !(age.abs() <= self.settings.cmd_timeout_s) {
+                if age.is_nan() || age.abs() > self.settings.cmd_timeout_s {
                     return zero(CommandState::TimedOut);
                 }
                 let (speeds, scale) = saturate_uniform(
