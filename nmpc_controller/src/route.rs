@@ -24,7 +24,12 @@ pub struct RouteSettings {
 
 impl Default for RouteSettings {
     fn default() -> Self {
-        Self { robot_radius_m: 0.2, margin_m: 0.1, samples_per_circle: 16, max_vertices: 4000 }
+        Self {
+            robot_radius_m: 0.2,
+            margin_m: 0.1,
+            samples_per_circle: 16,
+            max_vertices: 4000,
+        }
     }
 }
 
@@ -47,7 +52,11 @@ impl RouteSettings {
             if value.is_finite() && value >= 0.0 {
                 Ok(())
             } else {
-                Err(RouteSettingsError { field, value, allowed: "finite, >= 0" })
+                Err(RouteSettingsError {
+                    field,
+                    value,
+                    allowed: "finite, >= 0",
+                })
             }
         };
         nonneg("robot_radius_m", self.robot_radius_m)?;
@@ -60,7 +69,11 @@ impl RouteSettings {
             });
         }
         if self.max_vertices < 2 {
-            return Err(RouteSettingsError { field: "max_vertices", value: self.max_vertices as f64, allowed: ">= 2" });
+            return Err(RouteSettingsError {
+                field: "max_vertices",
+                value: self.max_vertices as f64,
+                allowed: ">= 2",
+            });
         }
         Ok(())
     }
@@ -107,7 +120,11 @@ struct Inflated {
 fn seg_dist2(a: [f64; 2], b: [f64; 2], p: [f64; 2]) -> f64 {
     let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
     let len2 = dx * dx + dy * dy;
-    let t = if len2 > 0.0 { (((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / len2).clamp(0.0, 1.0) } else { 0.0 };
+    let t = if len2 > 0.0 {
+        (((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / len2).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
     let (qx, qy) = (a[0] + t * dx - p[0], a[1] + t * dy - p[1]);
     qx * qx + qy * qy
 }
@@ -148,11 +165,17 @@ pub fn plan_route(
         return Err(RouteError::InvalidInput("start or goal is not finite"));
     }
     if !circles.iter().flatten().all(|v| v.is_finite()) || circles.iter().any(|c| c[2] < 0.0) {
-        return Err(RouteError::InvalidInput("an obstacle circle is not finite or has a negative radius"));
+        return Err(RouteError::InvalidInput(
+            "an obstacle circle is not finite or has a negative radius",
+        ));
     }
     let inflated: Vec<Inflated> = circles
         .iter()
-        .map(|c| Inflated { cx: c[0], cy: c[1], keep_m: c[2] + settings.robot_radius_m + settings.margin_m })
+        .map(|c| Inflated {
+            cx: c[0],
+            cy: c[1],
+            keep_m: c[2] + settings.robot_radius_m + settings.margin_m,
+        })
         .collect();
     let hard = |p: [f64; 2], c: &[f64; 3]| dist(p, [c[0], c[1]]) < c[2] + settings.robot_radius_m;
     if let Some(i) = circles.iter().position(|c| hard(start, c)) {
@@ -198,7 +221,10 @@ pub fn plan_route(
     let mut closed = vec![false; verts.len()];
     let mut open = BinaryHeap::new();
     g[0] = 0.0;
-    open.push(Open { f: dist(start, goal), v: 0 });
+    open.push(Open {
+        f: dist(start, goal),
+        v: 0,
+    });
     while let Some(Open { v, .. }) = open.pop() {
         if closed[v] {
             continue;
@@ -215,7 +241,10 @@ pub fn plan_route(
             if cand < g[w] && visible(v, w) {
                 g[w] = cand;
                 parent[w] = v;
-                open.push(Open { f: cand + dist(verts[w], goal), v: w });
+                open.push(Open {
+                    f: cand + dist(verts[w], goal),
+                    v: w,
+                });
             }
         }
     }
@@ -229,7 +258,10 @@ pub fn plan_route(
         waypoints.push(verts[v]);
     }
     waypoints.reverse();
-    Ok(Route { waypoints, length_m: g[1] })
+    Ok(Route {
+        waypoints,
+        length_m: g[1],
+    })
 }
 
 #[cfg(test)]
@@ -238,7 +270,9 @@ mod tests {
 
     fn clear_of(route: &Route, circles: &[[f64; 3]], keep: f64) -> bool {
         route.waypoints.windows(2).all(|w| {
-            circles.iter().all(|c| seg_dist2(w[0], w[1], [c[0], c[1]]).sqrt() >= c[2] + keep - 1e-6)
+            circles
+                .iter()
+                .all(|c| seg_dist2(w[0], w[1], [c[0], c[1]]).sqrt() >= c[2] + keep - 1e-6)
         })
     }
 
@@ -262,7 +296,12 @@ mod tests {
         let tangent = (d * d - keep * keep).sqrt();
         let arc = keep * (std::f64::consts::PI - 2.0 * (keep / d).acos());
         let optimum = 2.0 * tangent + arc;
-        assert!(r.length_m >= optimum - 1e-9 && r.length_m < optimum * 1.03, "{} vs {}", r.length_m, optimum);
+        assert!(
+            r.length_m >= optimum - 1e-9 && r.length_m < optimum * 1.03,
+            "{} vs {}",
+            r.length_m,
+            optimum
+        );
     }
 
     #[test]
@@ -281,8 +320,14 @@ mod tests {
     fn occupied_ends_are_named() {
         let circles = [[0.0, 0.0, 1.0]];
         let s = RouteSettings::default();
-        assert_eq!(plan_route([0.5, 0.0], [5.0, 0.0], &circles, &s), Err(RouteError::StartOccupied(0)));
-        assert_eq!(plan_route([5.0, 0.0], [1.1, 0.0], &circles, &s), Err(RouteError::GoalOccupied(0)));
+        assert_eq!(
+            plan_route([0.5, 0.0], [5.0, 0.0], &circles, &s),
+            Err(RouteError::StartOccupied(0))
+        );
+        assert_eq!(
+            plan_route([5.0, 0.0], [1.1, 0.0], &circles, &s),
+            Err(RouteError::GoalOccupied(0))
+        );
         assert!(matches!(
             plan_route([f64::NAN, 0.0], [5.0, 0.0], &circles, &s),
             Err(RouteError::InvalidInput(_))
@@ -294,7 +339,10 @@ mod tests {
         let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios/paper_corridor.yaml");
         let sc = params::scenario::Scenario::load(&path).expect("corridor scenario");
         let circles = sc.all_circles();
-        let s = RouteSettings { robot_radius_m: sc.robot.radius, ..RouteSettings::default() };
+        let s = RouteSettings {
+            robot_radius_m: sc.robot.radius,
+            ..RouteSettings::default()
+        };
         let start = [sc.start[0], sc.start[1]];
         let goal = [sc.goal[0], sc.goal[1]];
         let r = plan_route(start, goal, &circles, &s).expect("corridor has a route");
@@ -302,7 +350,11 @@ mod tests {
         assert_eq!(r.waypoints.last(), Some(&goal));
         // The straight line crosses obstacles, so the route must bend around them.
         assert!(r.waypoints.len() > 2);
-        assert!(clear_of(&r, &circles, s.robot_radius_m + s.margin_m), "{:?}", r.waypoints);
+        assert!(
+            clear_of(&r, &circles, s.robot_radius_m + s.margin_m),
+            "{:?}",
+            r.waypoints
+        );
         let polyline: f64 = r.waypoints.windows(2).map(|w| dist(w[0], w[1])).sum();
         assert!((polyline - r.length_m).abs() < 1e-9);
     }
