@@ -1,3 +1,78 @@
-//! Nonlinear MPC of an omni-directional base (multiple shooting, SQP with Clarabel QPs) and the node serving `compute_path_to_pose` and `reach_pose`.
+//! Nonlinear MPC of an omni-directional (mecanum) base: multiple shooting, SQP with Clarabel QPs
+//! (no ROS here; the node lives in `node/`, added later).
+//!
+//! # The OCP (Bernardo et al. 2023, Eqs. 16-22)
+//!
+//! State `x = [x, y, theta]` (world frame, m, m, rad), input `u` = the four wheel speeds FL, FR,
+//! RL, RR (rad/s, order and signs of [`mecanum_base::kinematics`]). Model
+//! `dx/dt = Rz(theta) J u` with `J` = [`mecanum_base::MecanumGeometry::forward_matrix`], discretised
+//! by forward Euler `x_{k+1} = x_k + dt f(x_k, u_k)` (default, as the paper's CasADi code) or RK4
+//! ([`Integrator`]). Multiple shooting over `z = [x_0, u_0, x_1, u_1, ..., u_{N-1}, x_N]`:
+//!
+//! ```text
+//! min  sum_{k=0}^{N-1} e_k'Q e_k + u_k'R u_k  +  e_N'P e_N,   e_k = x_k - g
+//! s.t. x_0 = x_measured
+//!      x_{k+1} = F(x_k, u_k)                                  k = 0..N-1
+//!      u_min <= u_k <= u_max                                  k = 0..N-1
+//!      |p_k - c_j| >= robot_radius + radius_j   (circles)     k = 1..N
+//!      |p_k - l_j| >= safety_radius             (laser points) k = 1..N
+//! ```
+//!
+//! Yaw: the goal yaw is unwrapped next to the measured yaw, `g_theta = theta_0 +
+//! wrap(goal_theta - theta_0)` with [`wrap_angle`] into `[-pi, pi]`, so the tracking error is the
+//! wrapped error at x_0 and continuous along the plan: the robot turns the short way. The plan's yaw
+//! is kept continuous (shifted by a multiple of 2 pi to match the measured yaw).
+//!
+//! # The SQP
+//!
+//! Each SQP iteration linearises at the current plan (Gauss-Newton: the cost is already
+//! quadratic): the dynamics `x_{k+1} = A_k x_k + B_k u_k + c_k`, and for each predicted state
+//! the `obstacle_slots_per_stage` (K) obstacles with the smallest gap at that state, each as its
+//! tangent half-plane `n . p_k >= d + n . c` with `n` the unit vector from the centre to the
+//! linearisation point. `|p - c|` is convex, so the half-plane lies inside the feasible set:
+//! every QP iterate is collision-free. Obstacles whose gap from the measured position exceeds
+//! `r * max|u| * N * dt + reach_margin_m` are dropped first (unreachable within the horizon).
+//! Unused slots get the row `0 <= 1`, so the QP's sparsity pattern never changes and one Clarabel
+//! solver is kept and updated in place (`update_A/b/q`, `update_P` on retuning).
+//! Full steps, no line search. [`SqpMode::Converged`] (the default, used by the offline runner
+//! `omninav sim` and the CasADi comparison) iterates until max |change| <= `sqp_tolerance`;
+//! [`SqpMode::RealTimeIteration`] does one QP per control step.
+//!
+//! Warm start: the previous plan shifted by one step (the last input repeated, the last state
+//! propagated with it); cold start: the measured state held with zero input. (Clarabel is an
+//! interior-point solver; it starts each QP from its own default point.)
+//!
+//! # Failures
+//!
+//! [`Nmpc::step`] never panics. A rejected input or a failed QP gives
+//! [`StepStatus::Fallback`] with the [`SolveError`] and a safe command: the shifted previous plan
+//! while it lasts (N steps after the last success), then zero.
+//!
+//! # Example
+//!
+//! ```
+//! use nmpc_controller::{Nmpc, NmpcSettings, Obstacles, Circle, plant_step};
+//! use mecanum_base::MecanumGeometry;
+//! let g = MecanumGeometry::new(0.1, 0.3, 0.2).unwrap();
+//! let s = NmpcSettings::default();
+//! let mut nmpc = Nmpc::new(s.clone(), g).unwrap();
+//! let obstacles = Obstacles { circles: vec![Circle { x_m: 1.0, y_m: 0.0, radius_m: 1.0 }], points: vec![] };
+//! let mut x = [0.23, -1.37, 0.0];
+//! for _ in 0..3 {
+//!     let r = nmpc.step(x, [2.52, 0.79, 0.0], &obstacles);
+//!     assert!(r.status.has_plan());
+//!     x = plant_step(&g, s.integrator, s.dt_s, &x, &r.command_rad_s);
+//! }
+//! ```
 
+mod controller;
+pub mod model;
+mod obstacles;
+mod qp;
+pub mod settings;
+
+pub use controller::{Nmpc, SolveError, StepResult, StepStatus};
+pub use model::{dynamics, plant_step, stage_cost, state_error, terminal_cost, wrap_angle};
+pub use obstacles::{Circle, Obstacles};
+pub use settings::{Integrator, NmpcSettings, SettingsError, SqpMode};
 pub mod route;

@@ -1,0 +1,477 @@
+//! The NMPC controller: one multiple-shooting OCP (Eqs. 16-22) solved by SQP over a kept-alive
+//! Clarabel QP, with warm start by shifting, typed failures and a safe fallback command.
+
+use crate::model::{discrete_step_jac, stage_cost, terminal_cost, wrap_angle};
+use crate::obstacles::{keep_outs, tangent_half_plane, KeepOut, Obstacles};
+use crate::qp::{Layout, Qp, QpOutcome, A_PATTERN};
+use crate::settings::{NmpcSettings, SettingsError, SqpMode};
+use mecanum_base::MecanumGeometry;
+use std::f64::consts::PI;
+use std::time::Instant;
+use thiserror::Error;
+
+/// Why a control step did not produce a fresh plan.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum SolveError {
+    /// A QP of the SQP was (primal) infeasible: no input sequence keeps every predicted state
+    /// clear of the (linearised) obstacles within the wheel limits, e.g. the start is in collision.
+    #[error("QP infeasible: no admissible input keeps the predicted states clear of the obstacles")]
+    Infeasible,
+    /// A QP hit Clarabel's iteration limit (`qp_max_iterations`).
+    #[error("QP iteration limit reached")]
+    IterationLimit,
+    /// The QP solver failed numerically or returned non-finite values.
+    #[error("numerical failure: {0}")]
+    Numerical(String),
+    /// The state, goal or obstacles contain NaN/inf or a negative radius; names the element.
+    #[error("invalid input: {0}")]
+    InvalidInput(String),
+    /// The goal position violates an obstacle constraint (it can never be reached).
+    #[error("goal lies inside an obstacle (clearance {clearance_m:.3} m)")]
+    GoalInObstacle {
+        /// Signed distance (m) of the goal to the nearest keep-out disc (< 0).
+        clearance_m: f64,
+    },
+}
+
+/// Outcome of one control step.
+#[derive(Debug, Clone, PartialEq)]
+pub enum StepStatus {
+    /// The SQP finished: one QP in real-time-iteration mode, or converged to `sqp_tolerance`.
+    Solved,
+    /// Converged mode hit `max_sqp_iterations`; the command comes from the last QP iterate,
+    /// which satisfies the wheel limits and the (conservative) linearised obstacle constraints.
+    NotConverged,
+    /// No fresh plan: the command is the shifted previous plan while it lasts, then zero.
+    Fallback(SolveError),
+}
+
+impl StepStatus {
+    /// True unless this is a fallback.
+    pub fn has_plan(&self) -> bool {
+        !matches!(self, StepStatus::Fallback(_))
+    }
+    /// The error of a fallback.
+    pub fn error(&self) -> Option<&SolveError> {
+        match self {
+            StepStatus::Fallback(e) => Some(e),
+            _ => None,
+        }
+    }
+}
+
+/// What [`Nmpc::step`] returns.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StepResult {
+    /// Wheel speeds to apply now, FL, FR, RL, RR (rad/s), always within [u_min, u_max].
+    pub command_rad_s: [f64; 4],
+    /// Solved, not converged, or fallback with the reason.
+    pub status: StepStatus,
+    /// QPs solved in this step (0 when the input was rejected).
+    pub sqp_iterations: usize,
+    /// Interior-point iterations summed over those QPs.
+    pub qp_iterations: u32,
+    /// OCP objective (Eq. 16, yaw error wrapped) of the returned plan; NaN on fallback.
+    pub cost: f64,
+    /// Max |change of any variable| in the last SQP iteration (inf before the first).
+    pub step_norm: f64,
+    /// Obstacles (circles + points) left after the reach filter.
+    pub obstacles_considered: usize,
+    /// Wall time of this call (s).
+    pub solve_time_s: f64,
+}
+
+/// The NMPC: keeps the QP solver, the plan (warm start) and the fallback state between steps.
+pub struct Nmpc {
+    settings: NmpcSettings,
+    geometry: MecanumGeometry,
+    jmat: [[f64; 4]; 3],
+    qp: Qp,
+    xs: Vec<[f64; 3]>,
+    us: Vec<[f64; 4]>,
+    has_plan: bool,
+    /// Inputs of the plan still valid for the fallback (decremented at every shift).
+    plan_valid: usize,
+    candidates: Vec<KeepOut>,
+    scratch: Vec<(f64, usize)>,
+}
+
+fn build_qp(settings: &NmpcSettings, geometry: &MecanumGeometry) -> Result<Qp, SettingsError> {
+    let layout = Layout::new(settings.horizon, settings.obstacle_slots_per_stage);
+    let (mut a, b) = Qp::pattern_values(&layout, settings.u_min_rad_s, settings.u_max_rad_s);
+    // Nominal B blocks (theta = 0, u = 0) so equilibration sees representative magnitudes.
+    let (_, jac) = discrete_step_jac(
+        &geometry.forward_matrix(),
+        settings.integrator,
+        settings.dt_s,
+        &[0.0; 3],
+        &[0.0; 4],
+    );
+    for k in 0..layout.n {
+        fill_dyn_entries(&mut a, k, &jac);
+    }
+    let q = vec![0.0; layout.nv];
+    let p = hessian_diag(settings, &layout);
+    Qp::build(layout, a, b, q, p, settings.qp_max_iterations, settings.qp_tolerance).map_err(|e| {
+        SettingsError::OutOfRange {
+            field: "qp (solver set-up)".into(),
+            value: e,
+            allowed: "a QP Clarabel accepts",
+        }
+    })
+}
+
+fn fill_dyn_entries(a: &mut [f64], k: usize, jac: &crate::model::StepJacobian) {
+    let e = Qp::dyn_entry(k);
+    for i in 0..3 {
+        a[e + i] = 1.0;
+    }
+    for (n, (i, j)) in A_PATTERN.iter().enumerate() {
+        a[e + 3 + n] = -jac.a[*i][*j];
+    }
+    for i in 0..3 {
+        for j in 0..4 {
+            a[e + 8 + 4 * i + j] = -jac.b[i][j];
+        }
+    }
+}
+
+fn hessian_diag(s: &NmpcSettings, l: &Layout) -> Vec<f64> {
+    let mut p = vec![0.0; l.nv];
+    for k in 0..l.n {
+        for i in 0..3 {
+            p[l.xcol(k) + i] = 2.0 * s.q[i];
+        }
+        for i in 0..4 {
+            p[l.ucol(k) + i] = 2.0 * s.r[i];
+        }
+    }
+    for i in 0..3 {
+        p[l.xcol(l.n) + i] = 2.0 * s.p[i];
+    }
+    p
+}
+
+impl Nmpc {
+    /// A controller for this geometry; validates the settings and the geometry and builds the
+    /// QP solver once.
+    pub fn new(settings: NmpcSettings, geometry: MecanumGeometry) -> Result<Self, SettingsError> {
+        settings.validate()?;
+        geometry.validate()?;
+        let qp = build_qp(&settings, &geometry)?;
+        let n = settings.horizon;
+        Ok(Self {
+            jmat: geometry.forward_matrix(),
+            settings,
+            geometry,
+            qp,
+            xs: vec![[0.0; 3]; n + 1],
+            us: vec![[0.0; 4]; n],
+            has_plan: false,
+            plan_valid: 0,
+            candidates: Vec::new(),
+            scratch: Vec::new(),
+        })
+    }
+
+    /// A controller set up as the scenario file says (settings via
+    /// [`NmpcSettings::from_scenario`], geometry from `robot`).
+    pub fn from_scenario(s: &params::scenario::Scenario) -> Result<Self, SettingsError> {
+        let g = MecanumGeometry::new(s.robot.r, s.robot.lx, s.robot.ly)?;
+        Self::new(NmpcSettings::from_scenario(s), g)
+    }
+
+    /// The settings in use.
+    pub fn settings(&self) -> &NmpcSettings {
+        &self.settings
+    }
+
+    /// The geometry in use.
+    pub fn geometry(&self) -> &MecanumGeometry {
+        &self.geometry
+    }
+
+    /// Replaces the settings at run time. Weights and limits are updated in the kept solver;
+    /// a change of horizon, integrator-independent pattern (`obstacle_slots_per_stage`) or QP
+    /// solver settings rebuilds the solver once (the plan is truncated or extended, not lost).
+    /// On error the old settings stay in force.
+    pub fn set_settings(&mut self, s: NmpcSettings) -> Result<(), SettingsError> {
+        s.validate()?;
+        let rebuild = s.horizon != self.settings.horizon
+            || s.obstacle_slots_per_stage != self.settings.obstacle_slots_per_stage
+            || s.qp_max_iterations != self.settings.qp_max_iterations
+            || s.qp_tolerance != self.settings.qp_tolerance;
+        if rebuild {
+            let qp = build_qp(&s, &self.geometry)?;
+            self.qp = qp;
+            let n = s.horizon;
+            let old_n = self.settings.horizon;
+            if n < old_n {
+                self.xs.truncate(n + 1);
+                self.us.truncate(n);
+            } else {
+                for k in old_n..n {
+                    let u = self.us[k - 1];
+                    let next = discrete_step_jac(&self.jmat, s.integrator, s.dt_s, &self.xs[k], &u).0;
+                    self.us.push(u);
+                    self.xs.push(next);
+                }
+            }
+            self.plan_valid = self.plan_valid.min(n);
+        } else {
+            self.qp.p_diag = hessian_diag(&s, &self.qp.layout);
+            self.qp.push_p().map_err(|e| SettingsError::OutOfRange {
+                field: "q/r/p".into(),
+                value: e,
+                allowed: "weights Clarabel accepts",
+            })?;
+            self.qp.set_bounds(s.u_min_rad_s, s.u_max_rad_s);
+        }
+        self.settings = s;
+        Ok(())
+    }
+
+    /// Forgets the plan (no warm start, no fallback plan) as for a new goal from scratch.
+    pub fn reset(&mut self) {
+        self.has_plan = false;
+        self.plan_valid = 0;
+    }
+
+    /// Predicted states x_0..x_N of the current plan (N + 1 of them). Yaw is continuous along the
+    /// plan (not wrapped), within pi of the measured yaw at x_0.
+    pub fn predicted_states(&self) -> &[[f64; 3]] {
+        &self.xs
+    }
+
+    /// Planned inputs u_0..u_{N-1} (rad/s).
+    pub fn predicted_inputs(&self) -> &[[f64; 4]] {
+        &self.us
+    }
+
+    fn shift_plan(&mut self) {
+        if !self.has_plan {
+            return;
+        }
+        let n = self.settings.horizon;
+        let last_u = self.us[n - 1];
+        self.us.rotate_left(1);
+        self.us[n - 1] = last_u;
+        self.xs.rotate_left(1);
+        self.xs[n] = discrete_step_jac(
+            &self.jmat,
+            self.settings.integrator,
+            self.settings.dt_s,
+            &self.xs[n - 1],
+            &last_u,
+        )
+        .0;
+        self.plan_valid = self.plan_valid.saturating_sub(1);
+    }
+
+    fn fallback(&self, err: SolveError, t0: Instant, sqp_iterations: usize, qp_iterations: u32) -> StepResult {
+        let command = if self.has_plan && self.plan_valid > 0 {
+            self.clamp(self.us[0])
+        } else {
+            [0.0; 4]
+        };
+        StepResult {
+            command_rad_s: command,
+            status: StepStatus::Fallback(err),
+            sqp_iterations,
+            qp_iterations,
+            cost: f64::NAN,
+            step_norm: f64::INFINITY,
+            obstacles_considered: self.candidates.len(),
+            solve_time_s: t0.elapsed().as_secs_f64(),
+        }
+    }
+
+    fn clamp(&self, u: [f64; 4]) -> [f64; 4] {
+        u.map(|v| v.clamp(self.settings.u_min_rad_s, self.settings.u_max_rad_s))
+    }
+
+    /// One control step: call once per `dt_s` with the measured state [x (m), y (m), theta (rad)],
+    /// the goal pose and the obstacles (world frame). Never panics; failures come back as
+    /// [`StepStatus::Fallback`] with a safe command.
+    pub fn step(&mut self, state: [f64; 3], goal: [f64; 3], obstacles: &Obstacles) -> StepResult {
+        let t0 = Instant::now();
+        self.shift_plan();
+        self.candidates.clear();
+        if let Some(i) = state.iter().position(|v| !v.is_finite()) {
+            return self.fallback(SolveError::InvalidInput(format!("state[{i}] = {}", state[i])), t0, 0, 0);
+        }
+        if let Some(i) = goal.iter().position(|v| !v.is_finite()) {
+            return self.fallback(SolveError::InvalidInput(format!("goal[{i}] = {}", goal[i])), t0, 0, 0);
+        }
+        if let Err(e) = obstacles.validate() {
+            return self.fallback(SolveError::InvalidInput(e), t0, 0, 0);
+        }
+        let s = &self.settings;
+        let n = s.horizon;
+        // Goal feasibility and the reach filter.
+        let reach = s.max_speed_m_s(&self.geometry) * n as f64 * s.dt_s + s.reach_margin_m;
+        let mut goal_clearance = f64::INFINITY;
+        for k in keep_outs(obstacles, s.robot_radius_m, s.safety_radius_m) {
+            goal_clearance = goal_clearance.min(k.gap([goal[0], goal[1]]));
+            if k.gap([state[0], state[1]]) <= reach {
+                self.candidates.push(k);
+            }
+        }
+        if goal_clearance < 0.0 {
+            return self.fallback(
+                SolveError::GoalInObstacle {
+                    clearance_m: goal_clearance,
+                },
+                t0,
+                0,
+                0,
+            );
+        }
+        // Warm start: the shifted plan, or the state held with zero input.
+        if !self.has_plan {
+            self.xs.iter_mut().for_each(|x| *x = state);
+            self.us.iter_mut().for_each(|u| *u = [0.0; 4]);
+        } else {
+            let offset = 2.0 * PI * ((state[2] - self.xs[0][2]) / (2.0 * PI)).round();
+            if offset != 0.0 {
+                self.xs.iter_mut().for_each(|x| x[2] += offset);
+            }
+        }
+        self.xs[0] = state;
+        let backup = (self.xs.clone(), self.us.clone());
+        // Goal yaw unwrapped next to the measured yaw: the yaw error is wrapped to [-pi, pi]
+        // about the current heading, so the robot turns the short way.
+        let g = [goal[0], goal[1], state[2] + wrap_angle(goal[2] - state[2])];
+        self.fill_cost(&g);
+        self.qp.b[..3].copy_from_slice(&state);
+
+        let max_it = match self.settings.mode {
+            SqpMode::RealTimeIteration => 1,
+            SqpMode::Converged => self.settings.max_sqp_iterations,
+        };
+        let mut qp_iterations = 0;
+        let mut step_norm = f64::INFINITY;
+        let mut converged = false;
+        let mut it = 0;
+        while it < max_it {
+            it += 1;
+            self.linearise();
+            match self.qp.solve() {
+                QpOutcome::Solved { iterations } => qp_iterations += iterations,
+                other => {
+                    let err = match other {
+                        QpOutcome::Infeasible => SolveError::Infeasible,
+                        QpOutcome::IterationLimit => SolveError::IterationLimit,
+                        QpOutcome::Numerical(m) => SolveError::Numerical(m),
+                        QpOutcome::Solved { .. } => SolveError::Numerical("unreachable".into()),
+                    };
+                    (self.xs, self.us) = backup;
+                    return self.fallback(err, t0, it, qp_iterations);
+                }
+            }
+            step_norm = self.read_solution();
+            if self.settings.mode == SqpMode::RealTimeIteration || step_norm <= self.settings.sqp_tolerance {
+                converged = true;
+                break;
+            }
+        }
+        self.has_plan = true;
+        self.plan_valid = n;
+        let mut cost = terminal_cost(&self.settings, &self.xs[n], &goal);
+        for k in 0..n {
+            cost += stage_cost(&self.settings, &self.xs[k], &goal, &self.us[k]);
+        }
+        StepResult {
+            command_rad_s: self.clamp(self.us[0]),
+            status: if converged {
+                StepStatus::Solved
+            } else {
+                StepStatus::NotConverged
+            },
+            sqp_iterations: it,
+            qp_iterations,
+            cost,
+            step_norm,
+            obstacles_considered: self.candidates.len(),
+            solve_time_s: t0.elapsed().as_secs_f64(),
+        }
+    }
+
+    fn fill_cost(&mut self, g: &[f64; 3]) {
+        let s = &self.settings;
+        let l = &self.qp.layout;
+        for k in 0..=l.n {
+            let w = if k < l.n { &s.q } else { &s.p };
+            for i in 0..3 {
+                self.qp.q[l.xcol(k) + i] = -2.0 * w[i] * g[i];
+            }
+        }
+    }
+
+    /// Linearises dynamics and obstacle constraints at the current plan (xs, us).
+    fn linearise(&mut self) {
+        let s = &self.settings;
+        let n = s.horizon;
+        let layout = self.qp.layout.clone();
+        for k in 0..n {
+            let (next, jac) = discrete_step_jac(&self.jmat, s.integrator, s.dt_s, &self.xs[k], &self.us[k]);
+            fill_dyn_entries(&mut self.qp.a_vals, k, &jac);
+            let r0 = layout.row_dyn(k);
+            for i in 0..3 {
+                let ax: f64 = (0..3).map(|j| jac.a[i][j] * self.xs[k][j]).sum();
+                let bu: f64 = (0..4).map(|j| jac.b[i][j] * self.us[k][j]).sum();
+                self.qp.b[r0 + i] = next[i] - ax - bu;
+            }
+        }
+        let slots = layout.slots;
+        let x0 = self.xs[0];
+        for k in 1..=n {
+            let p_bar = [self.xs[k][0], self.xs[k][1]];
+            self.scratch.clear();
+            self.scratch
+                .extend(self.candidates.iter().enumerate().map(|(i, c)| (c.gap(p_bar), i)));
+            if self.scratch.len() > slots {
+                self.scratch
+                    .select_nth_unstable_by(slots - 1, |a, b| a.0.total_cmp(&b.0));
+                self.scratch.truncate(slots);
+            }
+            for sl in 0..slots {
+                let e = Qp::obs_entry(&layout, k, sl);
+                let row = layout.row_obs(k, sl);
+                if let Some(&(_, i)) = self.scratch.get(sl) {
+                    let c = &self.candidates[i];
+                    let (nrm, rhs) = tangent_half_plane(c, p_bar, [x0[0] - c.centre[0], x0[1] - c.centre[1]]);
+                    self.qp.a_vals[e] = -nrm[0];
+                    self.qp.a_vals[e + 1] = -nrm[1];
+                    self.qp.b[row] = -rhs;
+                } else {
+                    self.qp.a_vals[e] = 0.0;
+                    self.qp.a_vals[e + 1] = 0.0;
+                    self.qp.b[row] = 1.0;
+                }
+            }
+        }
+    }
+
+    /// Copies the QP solution into the plan; returns max |change|.
+    fn read_solution(&mut self) -> f64 {
+        let l = &self.qp.layout;
+        let z = self.qp.x();
+        let mut d: f64 = 0.0;
+        for k in 0..=l.n {
+            for i in 0..3 {
+                let v = z[l.xcol(k) + i];
+                d = d.max((v - self.xs[k][i]).abs());
+                self.xs[k][i] = v;
+            }
+            if k < l.n {
+                for i in 0..4 {
+                    let v = z[l.ucol(k) + i];
+                    d = d.max((v - self.us[k][i]).abs());
+                    self.us[k][i] = v;
+                }
+            }
+        }
+        d
+    }
+}
