@@ -28,6 +28,16 @@ fn run(scenario: &Scenario, horizon: usize, mode: SqpMode) -> Outcome {
     let mut s = NmpcSettings::from_scenario(scenario);
     s.horizon = horizon;
     s.mode = mode;
+    let env = |k: &str| std::env::var(k).ok().and_then(|v| v.parse::<f64>().ok());
+    if let Some(v) = env("NMPC_SLOTS") {
+        s.obstacle_slots_per_stage = v as usize;
+    }
+    if let Some(v) = env("NMPC_QPTOL") {
+        s.qp_tolerance = v;
+    }
+    if let Some(v) = env("NMPC_SQPTOL") {
+        s.sqp_tolerance = v;
+    }
     let mut nmpc = Nmpc::new(s.clone(), g).expect("settings");
     let obstacles = Obstacles::from_scenario(scenario);
     let mut x = scenario.start;

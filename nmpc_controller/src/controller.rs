@@ -112,12 +112,20 @@ fn build_qp(settings: &NmpcSettings, geometry: &MecanumGeometry) -> Result<Qp, S
     }
     let q = vec![0.0; layout.nv];
     let p = hessian_diag(settings, &layout);
-    Qp::build(layout, a, b, q, p, settings.qp_max_iterations, settings.qp_tolerance).map_err(|e| {
-        SettingsError::OutOfRange {
-            field: "qp (solver set-up)".into(),
-            value: e,
-            allowed: "a QP Clarabel accepts",
-        }
+    Qp::build(
+        layout,
+        a,
+        b,
+        q,
+        p,
+        settings.qp_max_iterations,
+        settings.qp_tolerance,
+        settings.qp_iterative_refinement,
+    )
+    .map_err(|e| SettingsError::OutOfRange {
+        field: "qp (solver set-up)".into(),
+        value: e,
+        allowed: "a QP Clarabel accepts",
     })
 }
 
@@ -200,7 +208,8 @@ impl Nmpc {
         let rebuild = s.horizon != self.settings.horizon
             || s.obstacle_slots_per_stage != self.settings.obstacle_slots_per_stage
             || s.qp_max_iterations != self.settings.qp_max_iterations
-            || s.qp_tolerance != self.settings.qp_tolerance;
+            || s.qp_tolerance != self.settings.qp_tolerance
+            || s.qp_iterative_refinement != self.settings.qp_iterative_refinement;
         if rebuild {
             let qp = build_qp(&s, &self.geometry)?;
             self.qp = qp;

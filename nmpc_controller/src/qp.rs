@@ -98,6 +98,7 @@ impl Qp {
         p_diag: Vec<f64>,
         max_iter: u32,
         tol: f64,
+        iterative_refinement: bool,
     ) -> Result<Self, String> {
         let coords = Self::pattern(&layout);
         debug_assert_eq!(coords.len(), a_vals.len());
@@ -136,6 +137,7 @@ impl Qp {
             .tol_gap_abs(tol)
             .tol_gap_rel(tol)
             .tol_feas(tol)
+            .iterative_refinement_enable(iterative_refinement)
             .build()
             .map_err(|e| format!("clarabel settings: {e}"))?;
         let solver =

@@ -86,6 +86,9 @@ pub struct NmpcSettings {
     pub qp_max_iterations: u32,
     /// Clarabel's gap and feasibility tolerances for each QP. Allowed: finite, in [1e-12, 1e-2].
     pub qp_tolerance: f64,
+    /// Clarabel's iterative refinement of each KKT solve. Off by default: on these banded,
+    /// well-scaled QPs it roughly doubles the solve time for no measurable change of the plan.
+    pub qp_iterative_refinement: bool,
 }
 
 impl Default for NmpcSettings {
@@ -103,11 +106,12 @@ impl Default for NmpcSettings {
             integrator: Integrator::Euler,
             mode: SqpMode::Converged,
             max_sqp_iterations: 20,
-            sqp_tolerance: 1e-4,
+            sqp_tolerance: 1e-3,
             obstacle_slots_per_stage: 4,
             reach_margin_m: 0.1,
             qp_max_iterations: 100,
-            qp_tolerance: 1e-7,
+            qp_tolerance: 1e-6,
+            qp_iterative_refinement: false,
         }
     }
 }
