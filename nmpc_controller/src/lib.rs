@@ -76,3 +76,5 @@ pub use model::{dynamics, plant_step, stage_cost, state_error, terminal_cost, wr
 pub use obstacles::{Circle, Obstacles};
 pub use settings::{Integrator, NmpcSettings, SettingsError, SqpMode};
 pub mod route;
+#[cfg(feature = "node")]
+pub mod node;

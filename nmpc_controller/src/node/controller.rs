@@ -1,0 +1,127 @@
+//! The seam between the node's goal logic and the NMPC: a small trait the ReachPose executor and
+//! the feasibility planner drive, so both are unit-tested with scripted controllers and run the
+//! real [`crate::Nmpc`] in the node.
+
+use mecanum_base::MecanumGeometry;
+
+/// Why one control step produced no optimal command.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FailureKind {
+    /// The OCP has no collision-free solution from this state.
+    Infeasible,
+    /// The goal itself lies inside an obstacle: no amount of retrying helps.
+    GoalInObstacle,
+    /// Anything else (iteration limit, numerical trouble, invalid input to the solver).
+    Other,
+}
+
+/// Whether a control step was solved.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ControlOutcome {
+    /// The OCP was solved; the command is its first input.
+    Solved,
+    /// The solver failed; the command is the controller's fallback (e.g. the shifted previous
+    /// plan or zero) and the text says why.
+    Failed(FailureKind, String),
+}
+
+/// The result of one control step.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ControlStep {
+    /// Wheel speeds FL, FR, RL, RR to apply now (rad/s).
+    pub wheels_rad_s: [f64; 4],
+    /// Solved or failed.
+    pub outcome: ControlOutcome,
+    /// Wall time of the solve (s).
+    pub solve_time_s: f64,
+    /// SQP iterations of the solve.
+    pub iterations: u32,
+}
+
+/// A receding-horizon controller of the base.
+pub trait Controller {
+    /// One control step from `state` = [x (m), y (m), yaw (rad)] towards `goal` (same layout)
+    /// around the circles `[x, y, radius]` (m), world frame.
+    fn control(&mut self, state: &[f64; 3], goal: &[f64; 3], circles: &[[f64; 3]]) -> ControlStep;
+    /// The states predicted by the last step, from the current state over the horizon.
+    fn prediction(&self) -> Vec<[f64; 3]>;
+    /// Forgets the warm start (a new goal or a jump of the state).
+    fn reset(&mut self);
+    /// One step of the prediction model over the sampling time: the plant a rollout integrates.
+    fn model_step(&self, state: &[f64; 3], wheels_rad_s: &[f64; 4]) -> [f64; 3];
+    /// The sampling time (s).
+    fn dt_s(&self) -> f64;
+    /// The footprint radius (m) circles are kept from.
+    fn robot_radius_m(&self) -> f64;
+    /// The base geometry (for the twist of a wheel command).
+    fn geometry(&self) -> MecanumGeometry;
+}
+
+/// Index of the first circle `[x, y, radius]` that the footprint of radius `robot_radius_m` at
+/// `p` overlaps (strictly), if any.
+pub fn overlapping_circle(p: [f64; 2], circles: &[[f64; 3]], robot_radius_m: f64) -> Option<usize> {
+    circles
+        .iter()
+        .position(|c| (p[0] - c[0]).hypot(p[1] - c[1]) < c[2] + robot_radius_m)
+}
+
+/// Distance from `p` to the segment `a`-`b` (m).
+pub fn segment_distance(a: [f64; 2], b: [f64; 2], p: [f64; 2]) -> f64 {
+    let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
+    let len2 = dx * dx + dy * dy;
+    let t = if len2 > 0.0 {
+        (((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / len2).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    (a[0] + t * dx - p[0]).hypot(a[1] + t * dy - p[1])
+}
+
+/// The first circle that the footprint swept along the polyline `states` overlaps by more than
+/// `tolerance_m` (the solver's constraint tolerance), if any.
+pub fn polyline_collision(
+    states: &[[f64; 3]],
+    circles: &[[f64; 3]],
+    robot_radius_m: f64,
+    tolerance_m: f64,
+) -> Option<(usize, usize)> {
+    let pts: Vec<[f64; 2]> = states.iter().map(|s| [s[0], s[1]]).collect();
+    if pts.len() == 1 {
+        return circles
+            .iter()
+            .position(|c| (pts[0][0] - c[0]).hypot(pts[0][1] - c[1]) < c[2] + robot_radius_m - tolerance_m)
+            .map(|c| (0, c));
+    }
+    for (k, w) in pts.windows(2).enumerate() {
+        for (i, c) in circles.iter().enumerate() {
+            if segment_distance(w[0], w[1], [c[0], c[1]]) < c[2] + robot_radius_m - tolerance_m {
+                return Some((k, i));
+            }
+        }
+    }
+    None
+}
+
+/// Wraps an angle (rad) into `[-pi, pi)`; non-finite input is returned unchanged.
+pub fn wrap_angle(a: f64) -> f64 {
+    if !a.is_finite() {
+        return a;
+    }
+    (a + std::f64::consts::PI).rem_euclid(2.0 * std::f64::consts::PI) - std::f64::consts::PI
+}
+
+/// `state - goal` with the yaw wrapped.
+pub fn pose_error(state: &[f64; 3], goal: &[f64; 3]) -> [f64; 3] {
+    [state[0] - goal[0], state[1] - goal[1], wrap_angle(state[2] - goal[2])]
+}
+
+/// One forward-Euler step of the base's world-frame kinematics under wheel speeds `u` (rad/s).
+pub fn euler_step(geometry: &MecanumGeometry, dt_s: f64, state: &[f64; 3], u: &[f64; 4]) -> [f64; 3] {
+    let b = geometry.forward(u);
+    let (s, c) = state[2].sin_cos();
+    [
+        state[0] + dt_s * (c * b.vx_m_s - s * b.vy_m_s),
+        state[1] + dt_s * (s * b.vx_m_s + c * b.vy_m_s),
+        wrap_angle(state[2] + dt_s * b.wz_rad_s),
+    ]
+}

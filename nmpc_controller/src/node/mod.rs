@@ -1,0 +1,8 @@
+//! The `nmpc_controller` node: the goal logic of `reach_pose` and `compute_path_to_pose` as
+//! plain state machines and functions (no DDS, unit-tested), and the thin ROS 2 adapter around them.
+
+pub mod controller;
+pub mod executor;
+
+pub use controller::{ControlOutcome, ControlStep, Controller, FailureKind};
+pub use executor::{ExecutorSettings, Feedback, GoalEnd, ReachGoal, ReachPoseError, ReachPoseExecutor, Tick};
