@@ -1,4 +1,6 @@
 //! Subcommands of the `omninav` binary, one module each.
 
 pub mod bt;
+pub mod plot;
 pub mod sim;
+pub mod sim_report;
