@@ -125,3 +125,69 @@ pub fn euler_step(geometry: &MecanumGeometry, dt_s: f64, state: &[f64; 3], u: &[
         wrap_angle(state[2] + dt_s * b.wz_rad_s),
     ]
 }
+
+/// [`crate::Nmpc`] as a [`Controller`]: circles become [`crate::Obstacles`], `Solved` and
+/// `NotConverged` (which still has a feasible plan) count as solved, fallbacks as failures.
+pub struct NmpcController {
+    /// The NMPC, kept alive between steps (warm start, one QP solver).
+    pub nmpc: crate::Nmpc,
+    obstacles: crate::Obstacles,
+}
+
+impl NmpcController {
+    /// Wraps an NMPC.
+    pub fn new(nmpc: crate::Nmpc) -> Self {
+        Self {
+            nmpc,
+            obstacles: crate::Obstacles::default(),
+        }
+    }
+}
+
+impl Controller for NmpcController {
+    fn control(&mut self, state: &[f64; 3], goal: &[f64; 3], circles: &[[f64; 3]]) -> ControlStep {
+        self.obstacles.circles.clear();
+        self.obstacles.circles.extend(circles.iter().map(|c| crate::Circle {
+            x_m: c[0],
+            y_m: c[1],
+            radius_m: c[2],
+        }));
+        let r = self.nmpc.step(*state, *goal, &self.obstacles);
+        let outcome = match &r.status {
+            crate::StepStatus::Solved | crate::StepStatus::NotConverged => ControlOutcome::Solved,
+            crate::StepStatus::Fallback(e) => {
+                let kind = match e {
+                    crate::SolveError::Infeasible => FailureKind::Infeasible,
+                    crate::SolveError::GoalInObstacle { .. } => FailureKind::GoalInObstacle,
+                    _ => FailureKind::Other,
+                };
+                ControlOutcome::Failed(kind, e.to_string())
+            }
+        };
+        ControlStep {
+            wheels_rad_s: r.command_rad_s,
+            outcome,
+            solve_time_s: r.solve_time_s,
+            iterations: u32::try_from(r.sqp_iterations).unwrap_or(u32::MAX),
+        }
+    }
+    fn prediction(&self) -> Vec<[f64; 3]> {
+        self.nmpc.predicted_states().to_vec()
+    }
+    fn reset(&mut self) {
+        self.nmpc.reset();
+    }
+    fn model_step(&self, state: &[f64; 3], wheels_rad_s: &[f64; 4]) -> [f64; 3] {
+        let s = self.nmpc.settings();
+        crate::plant_step(self.nmpc.geometry(), s.integrator, s.dt_s, state, wheels_rad_s)
+    }
+    fn dt_s(&self) -> f64 {
+        self.nmpc.settings().dt_s
+    }
+    fn robot_radius_m(&self) -> f64 {
+        self.nmpc.settings().robot_radius_m
+    }
+    fn geometry(&self) -> MecanumGeometry {
+        *self.nmpc.geometry()
+    }
+}

@@ -3,6 +3,8 @@
 
 pub mod controller;
 pub mod executor;
+pub mod planner;
 
-pub use controller::{ControlOutcome, ControlStep, Controller, FailureKind};
+pub use controller::{ControlOutcome, ControlStep, Controller, FailureKind, NmpcController};
 pub use executor::{ExecutorSettings, Feedback, GoalEnd, ReachGoal, ReachPoseError, ReachPoseExecutor, Tick};
+pub use planner::{plan_path, Plan, PlanError, PlanSettings, Planner};
