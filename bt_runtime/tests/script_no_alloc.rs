@@ -1,0 +1,80 @@
+//! Checks that evaluating numeric scripts allocates nothing (the engine's tick must not allocate).
+
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
+
+use bt_runtime::script::{parse, MapEnv, ScriptValue};
+
+/// Counts allocations made by the current thread (tests run on several threads).
+struct CountingAlloc;
+
+thread_local! {
+    static ALLOCS: Cell<usize> = const { Cell::new(0) };
+}
+
+unsafe impl GlobalAlloc for CountingAlloc {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        let _ = ALLOCS.try_with(|c| c.set(c.get() + 1));
+        unsafe { System.alloc(layout) }
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        unsafe { System.dealloc(ptr, layout) }
+    }
+    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+        let _ = ALLOCS.try_with(|c| c.set(c.get() + 1));
+        unsafe { System.realloc(ptr, layout, new_size) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: CountingAlloc = CountingAlloc;
+
+fn allocations_during(f: impl FnOnce()) -> usize {
+    let before = ALLOCS.with(Cell::get);
+    f();
+    ALLOCS.with(Cell::get) - before
+}
+
+#[test]
+fn numeric_scripts_evaluate_without_allocating() {
+    let scripts = [
+        "count += 1; ratio := count / 4.0; flag := count > 2 && ratio <= 10",
+        "x = (count * 3 - 1) & 0xFF | 2 ^ 1; y := ~x; z := -y + RED",
+        "1 < count <= 100 ? count : 0",
+        "state == 'IDLE' ? 1 : 2",
+        "!flag || !(ratio != 0.5)",
+    ];
+    let programs: Vec<_> = scripts.iter().map(|s| parse(s).unwrap()).collect();
+    let mut env = MapEnv::default()
+        .with_enum("RED", 1)
+        .with_var("count", 0)
+        .with_var("x", 0)
+        .with_var("state", "RUNNING");
+    // First run creates the keys (allocation allowed), then steady state.
+    for p in &programs {
+        p.eval(&mut env).unwrap();
+    }
+    for p in &programs[..3] {
+        let n = allocations_during(|| {
+            for _ in 0..100 {
+                p.eval(&mut env).unwrap();
+            }
+        });
+        assert_eq!(n, 0, "`{}` allocated {n} times in 100 evaluations", p.source());
+    }
+    let n = allocations_during(|| {
+        assert!(programs[4].eval_condition(&mut env).is_ok());
+    });
+    assert_eq!(n, 0, "eval_condition of a numeric script allocated");
+    assert!(matches!(env.vars["count"], ScriptValue::Int(n) if n > 100));
+}
+
+#[test]
+fn the_counter_sees_allocations() {
+    let n = allocations_during(|| {
+        let p = parse("s := 'a' .. 'b'").unwrap();
+        let mut env = MapEnv::default();
+        p.eval(&mut env).unwrap();
+    });
+    assert!(n > 0, "a string program allocates, so the counter works");
+}
