@@ -1,1 +1,12 @@
 //! Costmap-lite: turns laser scans into obstacle circles (the paper section 3.1) and the `obstacle_layer` node.
+//!
+//! The core ([`ObstacleLayer`]) has no ROS in it; see [`layer`] for the pipeline and the cover
+//! guarantee (every kept scan point lies within the safety radius R of a published circle's
+//! centre unless the `max_circles` bound was hit).
+
+pub mod baseline;
+pub mod geometry;
+pub mod layer;
+
+pub use geometry::{Circle, Pose2D};
+pub use layer::{LayerError, LayerSettings, ObstacleLayer, ObstacleSet, ScanStats, ScanView};
