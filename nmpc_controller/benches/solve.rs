@@ -1,0 +1,155 @@
+//! Criterion benches of one NMPC solve (one control step, warm-started, mid-trajectory) for the
+//! horizon N in {10, 20, 35, 50} and the number of known circles in {1, 49, 200}, so the growth
+//! of the cost with N and with obstacles is visible.
+//!
+//! Set-up: the corridor scenario (`scenarios/paper_corridor.yaml`, its robot and weights, the
+//! controller's default mode, converged SQP). Circle sets: 1 = the obstacle nearest the start
+//! (`obstacles[1]`); 49 = every circle of the file (3 obstacles + 46 wall circles, the paper's
+//! set-up); 200 = the 3 obstacles + the same walls sampled as 197 circles of radius 0.2 m.
+//! "Mid-trajectory, warm": the closed loop (plant = the prediction model) is run untimed for
+//! `WARM_STEPS` steps from the start, then the next `WINDOW_STEPS` control steps are timed one by
+//! one, each warm-started from the previous step as in the real loop; then the loop is rewound.
+//! A sample is thus the mean over states 2 s to 8 s into the run, before the corridor's stall.
+//!
+//! Run: `cargo bench -p nmpc_controller --bench solve -- --warm-up-time 1 --measurement-time 3`
+
+use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
+use mecanum_base::MecanumGeometry;
+use nmpc_controller::{plant_step, Circle, Nmpc, NmpcSettings, Obstacles};
+use params::scenario::Scenario;
+use std::hint::black_box;
+use std::path::Path;
+use std::time::{Duration, Instant};
+
+const HORIZONS: [usize; 4] = [10, 20, 35, 50];
+const CIRCLES: [usize; 3] = [1, 49, 200];
+const WARM_STEPS: usize = 10;
+const WINDOW_STEPS: usize = 30;
+
+fn corridor() -> Scenario {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios/paper_corridor.yaml");
+    Scenario::load(&path).expect("the shipped corridor scenario loads")
+}
+
+/// The circle set of a bench (see the module docs).
+fn circles(s: &Scenario, count: usize) -> Obstacles {
+    let rows: Vec<[f64; 3]> = match count {
+        1 => vec![s.obstacles[1]],
+        49 => s.all_circles(),
+        _ => {
+            // The walls (a rectangle) as `count - 3` evenly spaced circles of radius 0.2 m.
+            let walls = count - s.obstacles.len();
+            let lengths: Vec<f64> = s.walls.iter().map(|w| (w[2] - w[0]).hypot(w[3] - w[1])).collect();
+            let perimeter: f64 = lengths.iter().sum();
+            let mut rows = s.obstacles.clone();
+            for i in 0..walls {
+                let mut d = perimeter * i as f64 / walls as f64;
+                for (w, len) in s.walls.iter().zip(&lengths) {
+                    if d <= *len {
+                        let a = d / len;
+                        rows.push([w[0] + a * (w[2] - w[0]), w[1] + a * (w[3] - w[1]), 0.2]);
+                        break;
+                    }
+                    d -= len;
+                }
+            }
+            rows
+        }
+    };
+    assert_eq!(rows.len(), count);
+    Obstacles {
+        circles: rows
+            .iter()
+            .map(|c| Circle {
+                x_m: c[0],
+                y_m: c[1],
+                radius_m: c[2],
+            })
+            .collect(),
+        points: Vec::new(),
+    }
+}
+
+/// The closed loop, stepped one timed control step at a time.
+struct Loop {
+    nmpc: Nmpc,
+    settings: NmpcSettings,
+    geometry: MecanumGeometry,
+    start: [f64; 3],
+    goal: [f64; 3],
+    obstacles: Obstacles,
+    state: [f64; 3],
+    k: usize,
+}
+
+impl Loop {
+    fn new(s: &Scenario, horizon: usize, obstacles: Obstacles) -> Self {
+        let geometry = MecanumGeometry::new(s.robot.r, s.robot.lx, s.robot.ly).expect("geometry");
+        let settings = NmpcSettings {
+            horizon,
+            ..NmpcSettings::from_scenario(s)
+        };
+        let nmpc = Nmpc::new(settings.clone(), geometry).expect("settings");
+        let mut l = Self {
+            nmpc,
+            settings,
+            geometry,
+            start: s.start,
+            goal: s.goal,
+            obstacles,
+            state: s.start,
+            k: 0,
+        };
+        l.rewind();
+        l
+    }
+
+    fn advance(&mut self) -> Duration {
+        let t0 = Instant::now();
+        let r = black_box(self.nmpc.step(black_box(self.state), self.goal, &self.obstacles));
+        let elapsed = t0.elapsed();
+        assert!(r.status.has_plan(), "bench step failed: {:?}", r.status);
+        self.state = plant_step(
+            &self.geometry,
+            self.settings.integrator,
+            self.settings.dt_s,
+            &self.state,
+            &r.command_rad_s,
+        );
+        self.k += 1;
+        elapsed
+    }
+
+    fn rewind(&mut self) {
+        self.nmpc.reset();
+        self.state = self.start;
+        self.k = 0;
+        for _ in 0..WARM_STEPS {
+            self.advance();
+        }
+    }
+
+    fn timed_step(&mut self) -> Duration {
+        if self.k >= WARM_STEPS + WINDOW_STEPS {
+            self.rewind();
+        }
+        self.advance()
+    }
+}
+
+fn one_solve(c: &mut Criterion) {
+    let s = corridor();
+    let mut group = c.benchmark_group("one_solve");
+    for &count in &CIRCLES {
+        for &n in &HORIZONS {
+            let mut lp = Loop::new(&s, n, circles(&s, count));
+            group.bench_with_input(BenchmarkId::new(format!("circles_{count}"), n), &n, |b, _| {
+                b.iter_custom(|iters| (0..iters).map(|_| lp.timed_step()).sum())
+            });
+        }
+    }
+    group.finish();
+}
+
+criterion_group!(benches, one_solve);
+criterion_main!(benches);
