@@ -15,7 +15,11 @@
 //!
 //! Each wheel's centre is at (±lx, ±ly) from the base centre. Positive wheel speed (rad/s) is the
 //! rotation that drives that wheel's contact point towards +x (forward). The rollers of FL and
-//! RR are at +45° and those of FR and RL at -45° ("X" seen from above, the usual layout).
+//! RR are at +45° and those of FR and RL at -45° ("X" seen from above, the usual layout); the
+//! roller touching the ground is the mirror image of the visible top one, so the axis of FL's
+//! contact roller runs along [1, -1] (FR, RL: [1, 1]; RR: [1, -1]), and each wheel constrains
+//! only the hub velocity along that axis. [`crate::general_model`] derives these closed forms
+//! from the general per-wheel model (the paper's Eqs. 1-9 with Table 1).
 //!
 //! With `k = lx + ly` and wheel radius `r`:
 //!
@@ -113,7 +117,8 @@ impl MecanumGeometry {
     }
 
     /// Forward kinematics: the body twist produced by four wheel speeds (rad/s). Its null space
-    /// is `[1, -1, -1, 1]`: wheels spinning that way fight each other and the base stays still.
+    /// is `[1, 1, -1, -1]` (front wheels forward, rear wheels backward, equally): wheels spinning
+    /// that way fight each other and the base stays still. `inverse` never produces it.
     pub fn forward(&self, w: &WheelSpeeds) -> BodyTwist {
         let k = self.lever_m();
         let r = self.wheel_radius_m;

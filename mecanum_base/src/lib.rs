@@ -2,6 +2,7 @@
 //! `base_controller` and `mecanum_sim` nodes (feature `node`).
 
 pub mod base_core;
+pub mod general_model;
 pub mod kinematics;
 pub mod sim_core;
 
