@@ -1,0 +1,71 @@
+//! Closed-loop behaviour on the paper's scenarios: sim1 reaches its goal within the limits at
+//! N = 10 and 20 (both SQP modes); the corridor, given all 49 circles, stalls at the inner corner
+//! between obstacles 1 and 3 as the paper's own solver did.
+
+mod common;
+
+use common::{closed_loop, scenario};
+use nmpc_controller::{Integrator, NmpcSettings, SqpMode};
+
+fn assert_reaches(horizon: usize, mode: SqpMode, integrator: Integrator) {
+    let s = scenario("paper_sim1.yaml");
+    let mut settings = NmpcSettings::from_scenario(&s);
+    settings.horizon = horizon;
+    settings.mode = mode;
+    settings.integrator = integrator;
+    let run = closed_loop(&s, settings);
+    assert!(
+        run.reached,
+        "N={horizon} {mode:?}: not reached, last {:?}",
+        run.states.last()
+    );
+    assert!(
+        run.min_clearance_m >= -1e-6,
+        "N={horizon} {mode:?}: clearance {}",
+        run.min_clearance_m
+    );
+    assert!(
+        run.max_abs_u <= 4.0 + 1e-6,
+        "N={horizon} {mode:?}: |u| {}",
+        run.max_abs_u
+    );
+    assert_eq!(run.fallbacks, 0, "N={horizon} {mode:?}");
+}
+
+#[test]
+fn sim1_reaches_goal_n10_converged() {
+    assert_reaches(10, SqpMode::Converged, Integrator::Euler);
+}
+
+#[test]
+fn sim1_reaches_goal_n20_converged() {
+    assert_reaches(20, SqpMode::Converged, Integrator::Euler);
+}
+
+#[test]
+fn sim1_reaches_goal_n20_real_time_iteration() {
+    assert_reaches(20, SqpMode::RealTimeIteration, Integrator::Euler);
+}
+
+#[test]
+fn sim1_reaches_goal_n20_rk4() {
+    assert_reaches(20, SqpMode::Converged, Integrator::Rk4);
+}
+
+#[test]
+fn corridor_stalls_between_obstacles_1_and_3() {
+    let s = scenario("paper_corridor.yaml");
+    let settings = NmpcSettings::from_scenario(&s);
+    assert_eq!(settings.horizon, 35);
+    let run = closed_loop(&s, settings.clone());
+    assert!(!run.reached);
+    assert!(run.stalled, "expected a stall, last {:?}", run.states.last());
+    assert!(run.min_clearance_m >= -1e-6, "clearance {}", run.min_clearance_m);
+    assert!(run.max_abs_u <= 4.0 + 1e-6);
+    // The stall point is in the pocket where obstacles 1 and 3 overlap: close to both surfaces.
+    let last = run.states.last().expect("states");
+    for (i, o) in [(1, s.obstacles[0]), (3, s.obstacles[2])] {
+        let gap = (last[0] - o[0]).hypot(last[1] - o[1]) - o[2] - settings.robot_radius_m;
+        assert!(gap < 0.25, "stall {last:?} is {gap} m from obstacle {i}");
+    }
+}
