@@ -1,0 +1,254 @@
+//! The factory (BT.CPP's `BehaviorTreeFactory`): the registry of node types with their models,
+//! user enums and the clock; loads, checks and instantiates trees.
+
+use std::collections::{BTreeMap, HashMap};
+use std::path::Path;
+use std::sync::Arc;
+
+use crate::action::{AsyncAction, FnNode, FutureAction, Stateful, StatefulAction};
+use crate::clock::{system_clock, Clock};
+use crate::error::{Diagnostic, LoadError, Severity, TickError};
+use crate::model::{tree_nodes_model_xml, NodeModel};
+use crate::ports::PortSpec;
+use crate::status::{NodeKind, NodeStatus};
+use crate::tree::{TickContext, Tree, TreeNode};
+use crate::xml::loader::Project;
+
+/// What a builder gets to construct one node instance.
+#[derive(Debug)]
+pub struct BuildInfo<'a> {
+    /// Instance name.
+    pub name: &'a str,
+    /// Registration ID.
+    pub id: &'a str,
+    /// Full path.
+    pub path: &'a str,
+    /// XML attributes as written.
+    pub attributes: &'a [(String, String)],
+}
+
+impl BuildInfo<'_> {
+    /// The raw XML value of attribute `name` (port literal or `{key}`).
+    pub fn attribute(&self, name: &str) -> Option<&str> {
+        self.attributes.iter().find(|(k, _)| k == name).map(|(_, v)| v.as_str())
+    }
+}
+
+/// Creates one node instance.
+pub type Builder = Arc<dyn Fn(&BuildInfo<'_>) -> Result<Box<dyn TreeNode>, String> + Send + Sync>;
+
+pub(crate) struct Registration {
+    pub model: NodeModel,
+    pub builder: Builder,
+    pub sync_leaf: bool,
+}
+
+/// The registry of node types.
+pub struct Factory {
+    pub(crate) regs: BTreeMap<String, Registration>,
+    pub(crate) enums: HashMap<String, i64>,
+    pub(crate) clock: Arc<dyn Clock>,
+}
+
+impl Default for Factory {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl std::fmt::Debug for Factory {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Factory").field("nodes", &self.regs.keys().collect::<Vec<_>>()).finish()
+    }
+}
+
+impl Factory {
+    /// A factory with the built-in catalogue (BT.CPP 4 and Nav2's generic nodes).
+    pub fn new() -> Self {
+        let mut f = Self::empty();
+        crate::nodes::register_builtins(&mut f);
+        f
+    }
+
+    /// A factory with no nodes at all.
+    pub fn empty() -> Self {
+        Factory { regs: BTreeMap::new(), enums: HashMap::new(), clock: system_clock() }
+    }
+
+    /// Uses `clock` for the trees created from now on (a [`crate::ManualClock`] in tests).
+    pub fn set_clock(&mut self, clock: Arc<dyn Clock>) {
+        self.clock = clock;
+    }
+
+    /// The clock.
+    pub fn clock(&self) -> &Arc<dyn Clock> {
+        &self.clock
+    }
+
+    /// Registers a node type with a full model and a builder (the general form).
+    pub fn register_model(
+        &mut self,
+        model: NodeModel,
+        builder: impl Fn(&BuildInfo<'_>) -> Result<Box<dyn TreeNode>, String> + Send + Sync + 'static,
+    ) {
+        let sync_leaf = false;
+        self.regs.insert(model.id.clone(), Registration { model, builder: Arc::new(builder), sync_leaf });
+    }
+
+    /// Registers a node type of `kind` with static ports and a builder.
+    pub fn register_node(
+        &mut self,
+        id: &str,
+        kind: NodeKind,
+        ports: &[PortSpec],
+        builder: impl Fn(&BuildInfo<'_>) -> Result<Box<dyn TreeNode>, String> + Send + Sync + 'static,
+    ) {
+        self.register_model(NodeModel::from_specs(id, kind, ports), builder);
+    }
+
+    /// Registers a synchronous action (BT.CPP's `registerSimpleAction`): the closure is cloned for
+    /// every instance and must not return RUNNING.
+    pub fn register_sync_action<F>(&mut self, id: &str, ports: &[PortSpec], f: F)
+    where
+        F: FnMut(&mut TickContext<'_>) -> Result<NodeStatus, TickError> + Clone + Send + Sync + 'static,
+    {
+        self.register_leaf(id, NodeKind::Action, ports, f);
+    }
+
+    /// Registers a condition (BT.CPP's `registerSimpleCondition`).
+    pub fn register_condition<F>(&mut self, id: &str, ports: &[PortSpec], f: F)
+    where
+        F: FnMut(&mut TickContext<'_>) -> Result<NodeStatus, TickError> + Clone + Send + Sync + 'static,
+    {
+        self.register_leaf(id, NodeKind::Condition, ports, f);
+    }
+
+    fn register_leaf<F>(&mut self, id: &str, kind: NodeKind, ports: &[PortSpec], f: F)
+    where
+        F: FnMut(&mut TickContext<'_>) -> Result<NodeStatus, TickError> + Clone + Send + Sync + 'static,
+    {
+        let model = NodeModel::from_specs(id, kind, ports);
+        let builder: Builder = Arc::new(move |_: &BuildInfo<'_>| Ok(Box::new(FnNode(f.clone())) as Box<dyn TreeNode>));
+        self.regs.insert(id.to_string(), Registration { model, builder, sync_leaf: true });
+    }
+
+    /// Registers a stateful action (on_start / on_running / on_halted); `make` builds one instance.
+    pub fn register_stateful_action<A, M>(&mut self, id: &str, ports: &[PortSpec], make: M)
+    where
+        A: StatefulAction + 'static,
+        M: Fn() -> A + Send + Sync + 'static,
+    {
+        self.register_node(id, NodeKind::Action, ports, move |_| Ok(Box::new(Stateful(make()))));
+    }
+
+    /// Registers an action whose work is a future, polled once per tick.
+    pub fn register_async_action<A, M>(&mut self, id: &str, ports: &[PortSpec], make: M)
+    where
+        A: AsyncAction + 'static,
+        M: Fn() -> A + Send + Sync + 'static,
+    {
+        self.register_node(id, NodeKind::Action, ports, move |_| Ok(Box::new(Stateful(FutureAction::new(make())))));
+    }
+
+    /// Registers a scripting enum value (BT.CPP's `registerScriptingEnum`): `RED` in scripts and in
+    /// `Switch` cases reads as `value`.
+    pub fn register_enum(&mut self, name: &str, value: i64) {
+        self.enums.insert(name.to_string(), value);
+    }
+
+    /// Registers several enum values.
+    pub fn register_enums(&mut self, values: &[(&str, i64)]) {
+        for (n, v) in values {
+            self.register_enum(n, *v);
+        }
+    }
+
+    /// Removes a registration.
+    pub fn unregister(&mut self, id: &str) -> bool {
+        self.regs.remove(id).is_some()
+    }
+
+    /// The model of `id`.
+    pub fn model(&self, id: &str) -> Option<&NodeModel> {
+        self.regs.get(id).map(|r| &r.model)
+    }
+
+    /// All models, sorted by ID.
+    pub fn models(&self) -> impl Iterator<Item = &NodeModel> {
+        self.regs.values().map(|r| &r.model)
+    }
+
+    /// The registry's `<TreeNodesModel>` XML (for Groot2); built-ins included when asked.
+    pub fn tree_nodes_model_xml(&self, include_builtins: bool) -> String {
+        tree_nodes_model_xml(self.models().filter(|m| include_builtins || !m.builtin))
+    }
+
+    pub(crate) fn model_map(&self) -> BTreeMap<String, NodeModel> {
+        self.regs.iter().map(|(k, r)| (k.clone(), r.model.clone())).collect()
+    }
+
+    /// Loads a file (and its includes) and checks everything in it; `Err` holds every error.
+    pub fn load_file(&self, path: impl AsRef<Path>) -> Result<Project, LoadError> {
+        let project = Project::load_file(path.as_ref());
+        self.finish_load(project)
+    }
+
+    /// Loads XML text (`display` names it in diagnostics; includes resolve against the working dir).
+    pub fn load_str(&self, xml: &str, display: &str) -> Result<Project, LoadError> {
+        let project = Project::load_str(xml, display);
+        self.finish_load(project)
+    }
+
+    fn finish_load(&self, mut project: Project) -> Result<Project, LoadError> {
+        let models = self.model_map();
+        let diags = crate::xml::check::check_all(&project, &models, None);
+        project.diagnostics.extend(diags);
+        if project.has_errors() {
+            return Err(LoadError { errors: project.errors() });
+        }
+        Ok(project)
+    }
+
+    /// Checks files against the registry plus `extra_models` (a Groot2-style `<TreeNodesModel>`
+    /// file: nodes known only by their model). Returns all diagnostics (errors and warnings).
+    pub fn check_files(&self, files: &[&Path], extra_models: Option<&Path>) -> Vec<Diagnostic> {
+        let mut models = self.model_map();
+        let mut out = Vec::new();
+        if let Some(model_path) = extra_models {
+            let mp = Project::load_file(model_path);
+            out.extend(mp.diagnostics.iter().cloned());
+            for m in &mp.declared_models {
+                models.entry(m.id.clone()).or_insert_with(|| m.clone());
+            }
+        }
+        for f in files {
+            let project = Project::load_file(f);
+            let mut diags = project.diagnostics.clone();
+            diags.extend(crate::xml::check::check_all(&project, &models, None));
+            out.extend(diags);
+        }
+        out
+    }
+
+    /// Instantiates tree `tree_id` (default: `main_tree_to_execute`, or the only tree).
+    pub fn create_tree(&self, project: &Project, tree_id: Option<&str>) -> Result<Tree, LoadError> {
+        crate::xml::build::instantiate(self, project, tree_id)
+    }
+
+    /// [`Factory::load_file`] then [`Factory::create_tree`].
+    pub fn create_tree_from_file(&self, path: impl AsRef<Path>, tree_id: Option<&str>) -> Result<Tree, LoadError> {
+        let p = self.load_file(path)?;
+        self.create_tree(&p, tree_id)
+    }
+
+    /// [`Factory::load_str`] then [`Factory::create_tree`].
+    pub fn create_tree_from_text(&self, xml: &str, tree_id: Option<&str>) -> Result<Tree, LoadError> {
+        let p = self.load_str(xml, "<string>")?;
+        self.create_tree(&p, tree_id)
+    }
+}
+
+/// Only errors of a diagnostic list.
+pub fn errors_only(diags: &[Diagnostic]) -> Vec<Diagnostic> {
+    diags.iter().filter(|d| d.severity == Severity::Error).cloned().collect()
+}

@@ -1,0 +1,96 @@
+//! `LoopInt`, `LoopDouble`, `LoopString`, `LoopBool`: pop values from the queue `queue` (a
+//! blackboard [`SharedQueue`] or a literal `1;2;3`) into `value` and tick the child once per value;
+//! FAILURE stops the loop; an empty queue returns `if_empty` (default SUCCESS).
+
+use crate::ports::{inout_port, input_port, output_port, PortSpec};
+use crate::value::{PortValue, SharedQueue, Value};
+use crate::{Factory, NodeKind, NodeStatus, TickContext, TickError, TreeNode};
+
+macro_rules! loop_ports {
+    ($t:ty) => {
+        &[
+            inout_port::<SharedQueue<$t>>("queue").required(),
+            input_port::<NodeStatus>("if_empty")
+                .default_value("SUCCESS")
+                .describe("Status to return if queue is empty: SUCCESS, FAILURE, SKIPPED"),
+            output_port::<$t>("value"),
+        ]
+    };
+}
+
+/// Ports of `LoopInt`.
+pub const PORTS_INT: &[PortSpec] = loop_ports!(i32);
+/// Ports of `LoopDouble`.
+pub const PORTS_DOUBLE: &[PortSpec] = loop_ports!(f64);
+/// Ports of `LoopString`.
+pub const PORTS_STRING: &[PortSpec] = loop_ports!(String);
+/// Ports of `LoopBool`.
+pub const PORTS_BOOL: &[PortSpec] = loop_ports!(bool);
+
+/// Loop state for item type `T`.
+#[derive(Debug)]
+pub struct LoopQueue<T> {
+    child_running: bool,
+    current: Option<SharedQueue<T>>,
+}
+
+impl<T> Default for LoopQueue<T> {
+    fn default() -> Self {
+        LoopQueue { child_running: false, current: None }
+    }
+}
+
+impl<T: PortValue> TreeNode for LoopQueue<T>
+where
+    SharedQueue<T>: PortValue,
+{
+    fn tick(&mut self, ctx: &mut TickContext<'_>) -> Result<NodeStatus, TickError> {
+        let mut popped = false;
+        if ctx.status() == NodeStatus::Idle {
+            self.child_running = false;
+            // A literal queue is copied afresh for each run; a blackboard queue is shared.
+            self.current = match ctx.input_value("queue") {
+                Some(Value::Str(s)) => Some(SharedQueue::<T>::from_port_str(s).map_err(|m| ctx.error(m))?),
+                Some(v @ Value::Any(_)) => SharedQueue::<T>::from_value(v).map(|q| match ctx.port_entry("queue") {
+                    Some(_) => q,
+                    None => SharedQueue::new(q.0.lock().map(|g| g.iter().cloned().collect::<Vec<_>>()).unwrap_or_default()),
+                }),
+                _ => None,
+            };
+        }
+        if !self.child_running {
+            if let Some(v) = self.current.as_ref().and_then(SharedQueue::pop_front) {
+                popped = true;
+                ctx.set_output("value", v)?;
+            }
+        }
+        if !popped && !self.child_running {
+            return ctx.get_input::<NodeStatus>("if_empty");
+        }
+        if ctx.status() == NodeStatus::Idle {
+            ctx.set_running();
+        }
+        let s = ctx.tick_child(0)?;
+        self.child_running = s == NodeStatus::Running;
+        if s.is_completed() {
+            ctx.halt_child(0);
+        }
+        if s == NodeStatus::Failure {
+            return Ok(NodeStatus::Failure);
+        }
+        Ok(NodeStatus::Running)
+    }
+
+    fn halt(&mut self, _ctx: &mut TickContext<'_>) {
+        self.child_running = false;
+        self.current = None;
+    }
+}
+
+/// Registers the four loops.
+pub fn register(f: &mut Factory) {
+    f.register_node("LoopInt", NodeKind::Decorator, PORTS_INT, |_| Ok(Box::new(LoopQueue::<i32>::default())));
+    f.register_node("LoopDouble", NodeKind::Decorator, PORTS_DOUBLE, |_| Ok(Box::new(LoopQueue::<f64>::default())));
+    f.register_node("LoopString", NodeKind::Decorator, PORTS_STRING, |_| Ok(Box::new(LoopQueue::<String>::default())));
+    f.register_node("LoopBool", NodeKind::Decorator, PORTS_BOOL, |_| Ok(Box::new(LoopQueue::<bool>::default())));
+}

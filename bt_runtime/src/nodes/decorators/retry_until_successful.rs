@@ -1,0 +1,56 @@
+//! `RetryUntilSuccessful`: re-ticks a failing child up to `num_attempts` times within one tick
+//! (-1: forever); the child's SUCCESS is SUCCESS.
+
+use crate::ports::{input_port, PortSpec};
+use crate::{Factory, NodeKind, NodeStatus, TickContext, TickError, TreeNode};
+
+/// Ports of `RetryUntilSuccessful`.
+pub const PORTS: &[PortSpec] = &[input_port::<i32>("num_attempts")
+    .required()
+    .describe("Execute again a failing child up to N times. Use -1 to create an infinite loop.")];
+
+/// `RetryUntilSuccessful` state.
+#[derive(Debug, Default)]
+pub struct RetryUntilSuccessful {
+    tries: i32,
+}
+
+impl TreeNode for RetryUntilSuccessful {
+    fn tick(&mut self, ctx: &mut TickContext<'_>) -> Result<NodeStatus, TickError> {
+        let mut max: i32 = ctx.get_input("num_attempts")?;
+        let mut do_loop = self.tries < max || max == -1;
+        ctx.set_running();
+        while do_loop {
+            match ctx.tick_child(0)? {
+                NodeStatus::Success => {
+                    self.tries = 0;
+                    ctx.halt_child(0);
+                    return Ok(NodeStatus::Success);
+                }
+                NodeStatus::Failure => {
+                    self.tries += 1;
+                    max = ctx.get_input("num_attempts")?;
+                    do_loop = self.tries < max || max == -1;
+                    ctx.halt_child(0);
+                }
+                NodeStatus::Running => return Ok(NodeStatus::Running),
+                NodeStatus::Skipped => {
+                    ctx.halt_child(0);
+                    return Ok(NodeStatus::Skipped);
+                }
+                NodeStatus::Idle => return Err(ctx.error("the child returned IDLE")),
+            }
+        }
+        self.tries = 0;
+        Ok(NodeStatus::Failure)
+    }
+
+    fn halt(&mut self, _ctx: &mut TickContext<'_>) {
+        self.tries = 0;
+    }
+}
+
+/// Registers `RetryUntilSuccessful`.
+pub fn register(f: &mut Factory) {
+    f.register_node("RetryUntilSuccessful", NodeKind::Decorator, PORTS, |_| Ok(Box::new(RetryUntilSuccessful::default())));
+}

@@ -1,0 +1,535 @@
+//! The instantiated tree: an arena of nodes, the tick/halt engine with BT.CPP 4's rules
+//! (pre/post conditions, decorator child reset, halting), and the [`TickContext`] nodes use.
+
+use std::sync::Arc;
+use std::time::Duration;
+
+use crate::blackboard::{BlackboardStore, EntryId, ScopeEnv, ScopeId};
+use crate::clock::Clock;
+use crate::error::TickError;
+use crate::observer::{NodeInfo, TreeObserver};
+use crate::ports::PortDirection;
+use crate::script::{Program, ScriptValue};
+use crate::status::{NodeKind, NodeStatus};
+use crate::value::{PortValue, Value};
+
+/// The behaviour of one node. Leaves implement `tick`; control nodes and decorators also tick
+/// their children through the [`TickContext`].
+///
+/// `halt` resets the node's own state; the engine then halts its RUNNING children, resets every
+/// child to IDLE, sets the node IDLE and runs its `_onHalted` script (see the crate docs).
+pub trait TreeNode: Send {
+    /// One tick. Must not return IDLE.
+    fn tick(&mut self, ctx: &mut TickContext<'_>) -> Result<NodeStatus, TickError>;
+    /// Called when the node is halted while RUNNING (or reset by its parent after completing).
+    fn halt(&mut self, _ctx: &mut TickContext<'_>) {}
+}
+
+/// Where a port's value comes from.
+#[derive(Debug, Clone)]
+pub enum PortSource {
+    /// A literal from the XML (or the port default), parsed with the port's type.
+    Literal(Value),
+    /// A blackboard entry (`{key}`).
+    Entry(EntryId),
+}
+
+/// A port of an instantiated node.
+#[derive(Debug, Clone)]
+pub struct PortBinding {
+    /// Port name.
+    pub name: String,
+    /// Direction.
+    pub direction: PortDirection,
+    /// Literal or entry.
+    pub source: PortSource,
+}
+
+/// Index of a pre-condition script in [`Slot::pre`]: BT.CPP's evaluation order.
+pub(crate) const PRE_NAMES: [&str; 4] = ["_failureIf", "_successIf", "_skipIf", "_while"];
+/// Index of a post-condition script in [`Slot::post`].
+pub(crate) const POST_NAMES: [&str; 4] = ["_onHalted", "_onFailure", "_onSuccess", "_post"];
+
+/// One node of the arena.
+pub(crate) struct Slot {
+    pub uid: u16,
+    pub name: String,
+    pub id: String,
+    pub path: String,
+    pub kind: NodeKind,
+    pub parent: Option<usize>,
+    pub children: Vec<usize>,
+    pub status: NodeStatus,
+    pub scope: ScopeId,
+    pub ports: Vec<PortBinding>,
+    pub pre: [Option<Program>; 4],
+    pub post: [Option<Program>; 4],
+    pub behavior: Option<Box<dyn TreeNode>>,
+    pub sync_leaf: bool,
+    pub subtree_id: Option<String>,
+    pub attributes: Vec<(String, String)>,
+}
+
+pub(crate) struct Core {
+    pub slots: Vec<Slot>,
+    pub store: BlackboardStore,
+    pub clock: Arc<dyn Clock>,
+    pub enums: Arc<std::collections::HashMap<String, i64>>,
+    pub observers: Vec<Option<Box<dyn TreeObserver>>>,
+}
+
+/// Handle returned by [`Tree::add_observer`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct ObserverId(usize);
+
+/// An instantiated behavior tree. Not tied to any runtime: call [`Tree::tick_once`] from a loop,
+/// a timer or a tokio task.
+pub struct Tree {
+    pub(crate) core: Core,
+    pub(crate) main_tree_id: String,
+}
+
+impl std::fmt::Debug for Tree {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Tree").field("main_tree_id", &self.main_tree_id).field("nodes", &self.core.slots.len()).finish()
+    }
+}
+
+impl Core {
+    fn notify(&mut self, i: usize, prev: NodeStatus, new: NodeStatus) {
+        if self.observers.is_empty() {
+            return;
+        }
+        let ts = self.clock.now();
+        let s = &self.slots[i];
+        for o in self.observers.iter_mut().flatten() {
+            o.on_transition(ts, s.uid, &s.path, prev, new);
+        }
+    }
+
+    pub(crate) fn set_status(&mut self, i: usize, new: NodeStatus) {
+        let prev = self.slots[i].status;
+        if prev != new {
+            self.slots[i].status = new;
+            self.notify(i, prev, new);
+        }
+    }
+
+    fn run_script(&mut self, i: usize, program: &Program) -> Result<ScriptValue, TickError> {
+        let now = self.clock.now();
+        let mut env = ScopeEnv { store: &mut self.store, scope: self.slots[i].scope, enums: &self.enums, now };
+        program.eval(&mut env).map_err(|e| TickError::Script { node: self.slots[i].path.clone(), message: e.to_string() })
+    }
+
+    fn run_condition(&mut self, i: usize, program: &Program) -> Result<bool, TickError> {
+        let now = self.clock.now();
+        let mut env = ScopeEnv { store: &mut self.store, scope: self.slots[i].scope, enums: &self.enums, now };
+        program
+            .eval_condition(&mut env)
+            .map_err(|e| TickError::Script { node: self.slots[i].path.clone(), message: e.to_string() })
+    }
+
+    /// Runs pre/post script `k` of node `i` (taken out and put back to satisfy the borrow checker
+    /// without cloning).
+    fn with_script<R>(
+        &mut self,
+        i: usize,
+        post: bool,
+        k: usize,
+        f: impl FnOnce(&mut Core, &Program) -> R,
+    ) -> Option<R> {
+        let taken = if post { self.slots[i].post[k].take() } else { self.slots[i].pre[k].take() }?;
+        let r = f(self, &taken);
+        if post {
+            self.slots[i].post[k] = Some(taken);
+        } else {
+            self.slots[i].pre[k] = Some(taken);
+        }
+        Some(r)
+    }
+
+    fn check_preconditions(&mut self, i: usize) -> Result<Option<NodeStatus>, TickError> {
+        for k in 0..4 {
+            if self.slots[i].pre[k].is_none() {
+                continue;
+            }
+            let status = self.slots[i].status;
+            if status == NodeStatus::Idle || status == NodeStatus::Skipped {
+                let cond = self.with_script(i, false, k, |c, p| c.run_condition(i, p)).unwrap_or(Ok(false))?;
+                if cond {
+                    match k {
+                        0 => return Ok(Some(NodeStatus::Failure)),
+                        1 => return Ok(Some(NodeStatus::Success)),
+                        2 => return Ok(Some(NodeStatus::Skipped)),
+                        _ => {}
+                    }
+                } else if k == 3 {
+                    return Ok(Some(NodeStatus::Skipped));
+                }
+            } else if status == NodeStatus::Running && k == 3 {
+                let cond = self.with_script(i, false, k, |c, p| c.run_condition(i, p)).unwrap_or(Ok(true))?;
+                if !cond {
+                    self.halt_node(i);
+                    return Ok(Some(NodeStatus::Skipped));
+                }
+            }
+        }
+        Ok(None)
+    }
+
+    fn check_postconditions(&mut self, i: usize, status: NodeStatus) -> Result<(), TickError> {
+        let k = match status {
+            NodeStatus::Success => Some(2),
+            NodeStatus::Failure => Some(1),
+            _ => None,
+        };
+        if let Some(k) = k {
+            self.with_script(i, true, k, |c, p| c.run_script(i, p)).transpose()?;
+        }
+        self.with_script(i, true, 3, |c, p| c.run_script(i, p)).transpose()?;
+        Ok(())
+    }
+
+    /// BT.CPP's `TreeNode::executeTick` (+ `DecoratorNode::executeTick`).
+    pub(crate) fn execute_tick(&mut self, i: usize) -> Result<NodeStatus, TickError> {
+        let new = match self.check_preconditions(i)? {
+            Some(s) => s,
+            None => {
+                let Some(mut behavior) = self.slots[i].behavior.take() else {
+                    return Err(TickError::Logic {
+                        node: self.slots[i].path.clone(),
+                        message: "ticked while already being ticked".into(),
+                    });
+                };
+                let r = behavior.tick(&mut TickContext { core: self, node: i });
+                self.slots[i].behavior = Some(behavior);
+                let s = r?;
+                if s == NodeStatus::Idle {
+                    return Err(TickError::Logic {
+                        node: self.slots[i].path.clone(),
+                        message: "tick() returned IDLE".into(),
+                    });
+                }
+                if s == NodeStatus::Running && self.slots[i].sync_leaf {
+                    return Err(TickError::Logic {
+                        node: self.slots[i].path.clone(),
+                        message: "a synchronous action or condition must never return RUNNING".into(),
+                    });
+                }
+                s
+            }
+        };
+        if new.is_completed() {
+            self.check_postconditions(i, new)?;
+        }
+        if new != NodeStatus::Skipped {
+            self.set_status(i, new);
+        }
+        if matches!(self.slots[i].kind, NodeKind::Decorator | NodeKind::SubTree) {
+            if let Some(&c) = self.slots[i].children.first() {
+                if self.slots[c].status.is_completed() {
+                    self.set_status(c, NodeStatus::Idle);
+                }
+            }
+        }
+        Ok(new)
+    }
+
+    /// BT.CPP's `haltNode`: the node's own `halt`, then its children, IDLE, then `_onHalted`.
+    pub(crate) fn halt_node(&mut self, i: usize) {
+        if let Some(mut behavior) = self.slots[i].behavior.take() {
+            behavior.halt(&mut TickContext { core: self, node: i });
+            self.slots[i].behavior = Some(behavior);
+        }
+        for k in 0..self.slots[i].children.len() {
+            let c = self.slots[i].children[k];
+            self.reset_child(c);
+        }
+        self.set_status(i, NodeStatus::Idle);
+        // BT.CPP lets a throwing _onHalted escape halt(); here its error is dropped.
+        let _ = self.with_script(i, true, 0, |c, p| c.run_script(i, p));
+    }
+
+    /// BT.CPP's `haltChild`: halt if RUNNING, then reset to IDLE.
+    pub(crate) fn reset_child(&mut self, c: usize) {
+        if self.slots[c].status == NodeStatus::Running {
+            self.halt_node(c);
+        }
+        self.set_status(c, NodeStatus::Idle);
+    }
+}
+
+/// What a node sees while it is ticked or halted: its children, ports, blackboard and the clock.
+pub struct TickContext<'a> {
+    pub(crate) core: &'a mut Core,
+    pub(crate) node: usize,
+}
+
+impl TickContext<'_> {
+    fn slot(&self) -> &Slot {
+        &self.core.slots[self.node]
+    }
+
+    /// The node's current status (its status before this tick, until it changes it).
+    pub fn status(&self) -> NodeStatus {
+        self.slot().status
+    }
+    /// BT.CPP's `setStatus(RUNNING)` at the start of a control node's tick (observers see it).
+    pub fn set_running(&mut self) {
+        self.core.set_status(self.node, NodeStatus::Running);
+    }
+    /// Instance name.
+    pub fn name(&self) -> &str {
+        &self.slot().name
+    }
+    /// Full path (`Main/Sub/MyAction::7`).
+    pub fn path(&self) -> &str {
+        &self.slot().path
+    }
+    /// Registration ID.
+    pub fn registration_id(&self) -> &str {
+        &self.slot().id
+    }
+    /// Number of children.
+    pub fn child_count(&self) -> usize {
+        self.slot().children.len()
+    }
+    /// Ticks child `k` (BT.CPP's `executeTick`).
+    pub fn tick_child(&mut self, k: usize) -> Result<NodeStatus, TickError> {
+        let c = self.slot().children[k];
+        self.core.execute_tick(c)
+    }
+    /// Status of child `k`.
+    pub fn child_status(&self, k: usize) -> NodeStatus {
+        self.core.slots[self.slot().children[k]].status
+    }
+    /// Halts child `k` if RUNNING, then resets it to IDLE (BT.CPP's `haltChild`).
+    pub fn halt_child(&mut self, k: usize) {
+        let c = self.slot().children[k];
+        self.core.reset_child(c);
+    }
+    /// [`TickContext::halt_child`] for every child (BT.CPP's `resetChildren`/`haltChildren`).
+    pub fn halt_children(&mut self) {
+        self.halt_children_from(0);
+    }
+    /// [`TickContext::halt_child`] for children `first..`.
+    pub fn halt_children_from(&mut self, first: usize) {
+        for k in first..self.child_count() {
+            self.halt_child(k);
+        }
+    }
+    /// Sets child `k` to IDLE without halting it (Nav2's `child->setStatus(IDLE)`).
+    pub fn reset_child_status(&mut self, k: usize) {
+        let c = self.slot().children[k];
+        self.core.set_status(c, NodeStatus::Idle);
+    }
+    /// Clock time.
+    pub fn now(&self) -> Duration {
+        self.core.clock.now()
+    }
+    /// The node's blackboard scope.
+    pub fn scope(&self) -> ScopeId {
+        self.slot().scope
+    }
+    /// All blackboards of the tree.
+    pub fn blackboard(&self) -> &BlackboardStore {
+        &self.core.store
+    }
+    /// All blackboards of the tree, mutable.
+    pub fn blackboard_mut(&mut self) -> &mut BlackboardStore {
+        &mut self.core.store
+    }
+    /// Registered script enums.
+    pub fn enums(&self) -> &std::collections::HashMap<String, i64> {
+        &self.core.enums
+    }
+
+    fn binding(&self, port: &str) -> Option<&PortBinding> {
+        self.slot().ports.iter().find(|p| p.name == port)
+    }
+
+    /// The stored value behind an input port (literal or entry), without conversion.
+    pub fn input_value(&self, port: &str) -> Option<&Value> {
+        match &self.binding(port)?.source {
+            PortSource::Literal(v) => Some(v),
+            PortSource::Entry(id) => Some(&self.core.store.entry(*id).value),
+        }
+    }
+
+    /// The entry bound to a port (`{key}`), if any.
+    pub fn port_entry(&self, port: &str) -> Option<EntryId> {
+        match &self.binding(port)?.source {
+            PortSource::Entry(id) => Some(*id),
+            PortSource::Literal(_) => None,
+        }
+    }
+
+    /// Reads input `port` as `T`: `Ok(None)` when the port is not set or its entry is empty.
+    pub fn try_input<T: PortValue>(&self, port: &str) -> Result<Option<T>, TickError> {
+        let Some(v) = self.input_value(port) else { return Ok(None) };
+        if v.is_empty() {
+            return Ok(None);
+        }
+        match T::from_value(v) {
+            Some(t) => Ok(Some(t)),
+            None => Err(TickError::Port {
+                node: self.path().to_string(),
+                port: port.to_string(),
+                message: format!("cannot read {v:?} as {}", T::TYPE_NAME),
+            }),
+        }
+    }
+
+    /// Reads input `port` as `T`; a missing value is an error (BT.CPP's `getInput` failing).
+    pub fn get_input<T: PortValue>(&self, port: &str) -> Result<T, TickError> {
+        self.try_input(port)?
+            .ok_or_else(|| TickError::MissingInput { node: self.path().to_string(), port: port.to_string() })
+    }
+
+    /// Writes output `port` (which must be bound to `{key}`; a literal output port is an error).
+    pub fn set_output<T: PortValue>(&mut self, port: &str, value: T) -> Result<(), TickError> {
+        match self.port_entry(port) {
+            Some(id) => {
+                let now = self.now();
+                self.core.store.write(id, value, now);
+                Ok(())
+            }
+            None => Err(TickError::Port {
+                node: self.path().to_string(),
+                port: port.to_string(),
+                message: "output port is not bound to a blackboard entry `{key}`".into(),
+            }),
+        }
+    }
+
+    /// Runs a script in this node's scope.
+    pub fn eval_script(&mut self, program: &Program) -> Result<ScriptValue, TickError> {
+        self.core.run_script(self.node, program)
+    }
+
+    /// Runs a script as a condition.
+    pub fn eval_condition(&mut self, program: &Program) -> Result<bool, TickError> {
+        self.core.run_condition(self.node, program)
+    }
+
+    /// A [`TickError::Node`] for this node.
+    pub fn error(&self, message: impl Into<String>) -> TickError {
+        TickError::Node { node: self.path().to_string(), message: message.into() }
+    }
+}
+
+impl Tree {
+    /// Ticks the root once; a completed root is reset to IDLE afterwards, as BT.CPP's `tickOnce`.
+    pub fn tick_once(&mut self) -> Result<NodeStatus, TickError> {
+        if self.core.slots.is_empty() {
+            return Err(TickError::Logic { node: String::new(), message: "empty tree".into() });
+        }
+        let status = self.core.execute_tick(0);
+        match status {
+            Ok(s) if s.is_completed() => {
+                self.core.set_status(0, NodeStatus::Idle);
+                Ok(s)
+            }
+            other => other,
+        }
+    }
+
+    /// Ticks until the root is not RUNNING or `max_ticks` ticks were made; returns the root status
+    /// after each tick.
+    pub fn tick_while_running(&mut self, max_ticks: usize) -> Result<Vec<NodeStatus>, TickError> {
+        let mut out = Vec::new();
+        for _ in 0..max_ticks {
+            let s = self.tick_once()?;
+            out.push(s);
+            if s != NodeStatus::Running {
+                break;
+            }
+        }
+        Ok(out)
+    }
+
+    /// Halts the whole tree (every RUNNING node is halted, all become IDLE).
+    pub fn halt(&mut self) {
+        if !self.core.slots.is_empty() {
+            self.core.reset_child(0);
+        }
+    }
+
+    /// Status of the root.
+    pub fn root_status(&self) -> NodeStatus {
+        self.core.slots.first().map_or(NodeStatus::Idle, |s| s.status)
+    }
+
+    /// ID of the `<BehaviorTree>` at the root.
+    pub fn main_tree_id(&self) -> &str {
+        &self.main_tree_id
+    }
+
+    /// Number of nodes (SubTree nodes included).
+    pub fn node_count(&self) -> usize {
+        self.core.slots.len()
+    }
+
+    /// Adds an observer called on every status transition.
+    pub fn add_observer(&mut self, observer: Box<dyn TreeObserver>) -> ObserverId {
+        self.core.observers.push(Some(observer));
+        ObserverId(self.core.observers.len() - 1)
+    }
+
+    /// Removes an observer and gives it back (to flush or read it).
+    pub fn remove_observer(&mut self, id: ObserverId) -> Option<Box<dyn TreeObserver>> {
+        let o = self.core.observers.get_mut(id.0)?.take();
+        if self.core.observers.iter().all(Option::is_none) {
+            self.core.observers.clear();
+        }
+        o
+    }
+
+    /// The nodes in depth-first order (the root first), with uids and structure.
+    pub fn nodes(&self) -> impl Iterator<Item = NodeInfo<'_>> + '_ {
+        (0..self.core.slots.len()).map(move |i| self.node_info(i))
+    }
+
+    fn node_info(&self, i: usize) -> NodeInfo<'_> {
+        let s = &self.core.slots[i];
+        NodeInfo {
+            uid: s.uid,
+            parent_uid: s.parent.map(|p| self.core.slots[p].uid),
+            children_uids: s.children.iter().map(|&c| self.core.slots[c].uid).collect(),
+            name: &s.name,
+            registration_id: &s.id,
+            path: &s.path,
+            kind: s.kind,
+            status: s.status,
+            subtree_id: s.subtree_id.as_deref(),
+            attributes: &s.attributes,
+        }
+    }
+
+    /// The first node with instance name `name`.
+    pub fn find(&self, name: &str) -> Option<NodeInfo<'_>> {
+        self.core.slots.iter().position(|s| s.name == name).map(|i| self.node_info(i))
+    }
+
+    /// Blackboards of the tree (scope 0 is the root tree's).
+    pub fn blackboard(&self) -> &BlackboardStore {
+        &self.core.store
+    }
+    /// Blackboards of the tree, mutable.
+    pub fn blackboard_mut(&mut self) -> &mut BlackboardStore {
+        &mut self.core.store
+    }
+    /// Reads `key` of the root blackboard.
+    pub fn get<T: PortValue>(&self, key: &str) -> Option<T> {
+        self.core.store.get(0, key)
+    }
+    /// Writes `key` of the root blackboard.
+    pub fn set<T: PortValue>(&mut self, key: &str, value: T) {
+        let now = self.core.clock.now();
+        self.core.store.set(0, key, value, now);
+    }
+    /// The tree's clock.
+    pub fn clock(&self) -> &Arc<dyn Clock> {
+        &self.core.clock
+    }
+}

@@ -1,0 +1,417 @@
+//! Blackboard values and the [`PortValue`] trait through which typed ports read, write and parse
+//! literals (BT.CPP's `convertFromString<T>`); users implement it for their own types.
+
+use std::any::Any;
+use std::collections::VecDeque;
+use std::fmt;
+use std::sync::{Arc, Mutex};
+
+use crate::status::NodeStatus;
+
+/// A value stored in a blackboard entry or a parsed port literal.
+///
+/// Numbers, booleans and strings have their own variants (so scripts and the CLI can read them);
+/// any other type lives in [`Value::Any`].
+#[derive(Debug, Default)]
+pub enum Value {
+    /// The entry exists but holds nothing yet (an output port never written).
+    #[default]
+    Empty,
+    Bool(bool),
+    Int(i64),
+    Double(f64),
+    Str(String),
+    /// A user type (pose, duration, queue...).
+    Any(Box<dyn AnyValue>),
+}
+
+impl Clone for Value {
+    fn clone(&self) -> Self {
+        match self {
+            Value::Empty => Value::Empty,
+            Value::Bool(b) => Value::Bool(*b),
+            Value::Int(i) => Value::Int(*i),
+            Value::Double(d) => Value::Double(*d),
+            Value::Str(s) => Value::Str(s.clone()),
+            Value::Any(a) => Value::Any(a.clone_box()),
+        }
+    }
+}
+
+impl Value {
+    /// True for [`Value::Empty`].
+    pub fn is_empty(&self) -> bool {
+        matches!(self, Value::Empty)
+    }
+
+    /// The value as text, the way `omninav bt run` prints blackboards: integers without a decimal
+    /// point, doubles in their shortest round-trip form, `true`/`false`, strings verbatim.
+    /// `None` for [`Value::Empty`].
+    pub fn to_text(&self) -> Option<String> {
+        Some(match self {
+            Value::Empty => return None,
+            Value::Bool(b) => b.to_string(),
+            Value::Int(i) => i.to_string(),
+            Value::Double(d) => format_double(*d),
+            Value::Str(s) => s.clone(),
+            Value::Any(a) => a.to_text(),
+        })
+    }
+
+    /// Copies `other` into `self`, reusing `self`'s allocation when both are strings.
+    pub fn assign_from(&mut self, other: &Value) {
+        match (&mut *self, other) {
+            (Value::Str(dst), Value::Str(src)) => dst.clone_from(src),
+            _ => *self = other.clone(),
+        }
+    }
+}
+
+/// Shortest round-trip form of a double (`0.1`, `2.5e-7`, `3`).
+pub fn format_double(d: f64) -> String {
+    format!("{d}")
+}
+
+/// A user type stored in [`Value::Any`]. Implemented for every [`PortValue`].
+pub trait AnyValue: Send + fmt::Debug {
+    /// For downcasting.
+    fn as_any(&self) -> &dyn Any;
+    /// For in-place assignment without reallocating.
+    fn as_any_mut(&mut self) -> &mut dyn Any;
+    /// A boxed copy.
+    fn clone_box(&self) -> Box<dyn AnyValue>;
+    /// Text form (for printing blackboards and for scripts).
+    fn to_text(&self) -> String;
+    /// The port type name (`geometry_msgs::msg::PoseStamped`).
+    fn type_name(&self) -> &'static str;
+}
+
+impl<T: PortValue> AnyValue for T {
+    fn as_any(&self) -> &dyn Any {
+        self
+    }
+    fn as_any_mut(&mut self) -> &mut dyn Any {
+        self
+    }
+    fn clone_box(&self) -> Box<dyn AnyValue> {
+        Box::new(self.clone())
+    }
+    fn to_text(&self) -> String {
+        self.to_port_string()
+    }
+    fn type_name(&self) -> &'static str {
+        T::TYPE_NAME
+    }
+}
+
+/// A type that ports can carry: parsed from XML literals, stored in blackboards, read back.
+///
+/// For a user type, implement `TYPE_NAME` and `from_port_str`; the rest has defaults that store the
+/// value as [`Value::Any`]:
+///
+/// ```
+/// use bt_runtime::PortValue;
+/// #[derive(Debug, Clone, PartialEq)]
+/// struct Pose2D { x_m: f64, y_m: f64, yaw_rad: f64 }
+/// impl PortValue for Pose2D {
+///     const TYPE_NAME: &'static str = "Pose2D";
+///     fn from_port_str(s: &str) -> Result<Self, String> {
+///         let v: Vec<f64> = s.split(';').map(|p| p.trim().parse::<f64>().map_err(|e| e.to_string()))
+///             .collect::<Result<_, _>>()?;
+///         match v[..] { [x_m, y_m, yaw_rad] => Ok(Pose2D { x_m, y_m, yaw_rad }),
+///                       _ => Err(format!("expected x;y;yaw, got {} numbers", v.len())) }
+///     }
+/// }
+/// assert!(Pose2D::from_port_str("1;2;0.5").is_ok());
+/// ```
+pub trait PortValue: Sized + Clone + Send + fmt::Debug + 'static {
+    /// The type name used in `<TreeNodesModel>` and for type checks of blackboard entries
+    /// (BT.CPP's demangled names: `int`, `double`, `std::string`, `bool`, `unsigned int`).
+    const TYPE_NAME: &'static str;
+
+    /// Parses an XML literal (or a string stored in the blackboard).
+    fn from_port_str(s: &str) -> Result<Self, String>;
+
+    /// Wraps the value for storage.
+    fn into_value(self) -> Value {
+        Value::Any(Box::new(self))
+    }
+
+    /// Reads a stored value: the same type, or a string that parses (BT.CPP converts strings).
+    fn from_value(v: &Value) -> Option<Self> {
+        match v {
+            Value::Any(a) => a.as_any().downcast_ref::<Self>().cloned(),
+            Value::Str(s) => Self::from_port_str(s).ok(),
+            _ => None,
+        }
+    }
+
+    /// Stores the value into `slot`, in place when it already holds this type (no allocation).
+    fn assign_into(self, slot: &mut Value) {
+        if let Value::Any(a) = slot {
+            if let Some(dst) = a.as_any_mut().downcast_mut::<Self>() {
+                *dst = self;
+                return;
+            }
+        }
+        *slot = self.into_value();
+    }
+
+    /// Text form, for printing (defaults to `Debug`).
+    fn to_port_string(&self) -> String {
+        format!("{self:?}")
+    }
+}
+
+/// Parses a literal into a stored [`Value`] with `T`'s parser (used by port specs).
+pub fn parse_as<T: PortValue>(s: &str) -> Result<Value, String> {
+    T::from_port_str(s).map(PortValue::into_value)
+}
+
+fn parse_bool(s: &str) -> Result<bool, String> {
+    match s.trim() {
+        "true" | "True" | "TRUE" | "1" => Ok(true),
+        "false" | "False" | "FALSE" | "0" => Ok(false),
+        other => Err(format!("`{other}` is not a boolean (true/false/1/0)")),
+    }
+}
+
+impl PortValue for bool {
+    const TYPE_NAME: &'static str = "bool";
+    fn from_port_str(s: &str) -> Result<Self, String> {
+        parse_bool(s)
+    }
+    fn into_value(self) -> Value {
+        Value::Bool(self)
+    }
+    fn from_value(v: &Value) -> Option<Self> {
+        match v {
+            Value::Bool(b) => Some(*b),
+            Value::Int(i) if *i == 0 || *i == 1 => Some(*i == 1),
+            Value::Str(s) => parse_bool(s).ok(),
+            _ => None,
+        }
+    }
+    fn assign_into(self, slot: &mut Value) {
+        *slot = Value::Bool(self);
+    }
+    fn to_port_string(&self) -> String {
+        self.to_string()
+    }
+}
+
+fn int_from_value(v: &Value) -> Option<i64> {
+    match v {
+        Value::Int(i) => Some(*i),
+        Value::Bool(b) => Some(i64::from(*b)),
+        Value::Double(d) if d.fract() == 0.0 && d.is_finite() && d.abs() < 9.0e15 => Some(*d as i64),
+        Value::Str(s) => s.trim().parse::<i64>().ok(),
+        _ => None,
+    }
+}
+
+macro_rules! int_port_value {
+    ($t:ty, $name:expr) => {
+        impl PortValue for $t {
+            const TYPE_NAME: &'static str = $name;
+            fn from_port_str(s: &str) -> Result<Self, String> {
+                s.trim().parse::<$t>().map_err(|e| format!("`{s}` is not a valid {}: {e}", $name))
+            }
+            fn into_value(self) -> Value {
+                Value::Int(self as i64)
+            }
+            fn from_value(v: &Value) -> Option<Self> {
+                int_from_value(v).and_then(|i| <$t>::try_from(i).ok())
+            }
+            fn assign_into(self, slot: &mut Value) {
+                *slot = Value::Int(self as i64);
+            }
+            fn to_port_string(&self) -> String {
+                self.to_string()
+            }
+        }
+    };
+}
+int_port_value!(i32, "int");
+int_port_value!(u32, "unsigned int");
+int_port_value!(i64, "int64_t");
+int_port_value!(u64, "uint64_t");
+int_port_value!(u16, "unsigned short");
+int_port_value!(i16, "short");
+int_port_value!(u8, "unsigned char");
+int_port_value!(usize, "size_t");
+
+fn double_from_value(v: &Value) -> Option<f64> {
+    match v {
+        Value::Double(d) => Some(*d),
+        Value::Int(i) => Some(*i as f64),
+        Value::Str(s) => s.trim().parse::<f64>().ok(),
+        _ => None,
+    }
+}
+
+impl PortValue for f64 {
+    const TYPE_NAME: &'static str = "double";
+    fn from_port_str(s: &str) -> Result<Self, String> {
+        s.trim().parse::<f64>().map_err(|e| format!("`{s}` is not a valid double: {e}"))
+    }
+    fn into_value(self) -> Value {
+        Value::Double(self)
+    }
+    fn from_value(v: &Value) -> Option<Self> {
+        double_from_value(v)
+    }
+    fn assign_into(self, slot: &mut Value) {
+        *slot = Value::Double(self);
+    }
+    fn to_port_string(&self) -> String {
+        format_double(*self)
+    }
+}
+
+impl PortValue for f32 {
+    const TYPE_NAME: &'static str = "float";
+    fn from_port_str(s: &str) -> Result<Self, String> {
+        s.trim().parse::<f32>().map_err(|e| format!("`{s}` is not a valid float: {e}"))
+    }
+    fn into_value(self) -> Value {
+        Value::Double(f64::from(self))
+    }
+    fn from_value(v: &Value) -> Option<Self> {
+        double_from_value(v).map(|d| d as f32)
+    }
+    fn assign_into(self, slot: &mut Value) {
+        *slot = Value::Double(f64::from(self));
+    }
+    fn to_port_string(&self) -> String {
+        format_double(f64::from(*self))
+    }
+}
+
+impl PortValue for String {
+    const TYPE_NAME: &'static str = "std::string";
+    fn from_port_str(s: &str) -> Result<Self, String> {
+        Ok(s.to_string())
+    }
+    fn into_value(self) -> Value {
+        Value::Str(self)
+    }
+    fn from_value(v: &Value) -> Option<Self> {
+        match v {
+            Value::Empty => None,
+            other => other.to_text(),
+        }
+    }
+    fn assign_into(self, slot: &mut Value) {
+        *slot = Value::Str(self);
+    }
+    fn to_port_string(&self) -> String {
+        self.clone()
+    }
+}
+
+impl PortValue for NodeStatus {
+    const TYPE_NAME: &'static str = "BT::NodeStatus";
+    fn from_port_str(s: &str) -> Result<Self, String> {
+        NodeStatus::parse(s).ok_or_else(|| format!("`{s}` is not a NodeStatus (SUCCESS, FAILURE, RUNNING, SKIPPED, IDLE)"))
+    }
+    fn into_value(self) -> Value {
+        Value::Str(self.as_str().to_string())
+    }
+    fn from_value(v: &Value) -> Option<Self> {
+        match v {
+            Value::Str(s) => NodeStatus::parse(s),
+            Value::Any(a) => a.as_any().downcast_ref::<Self>().copied(),
+            _ => None,
+        }
+    }
+    fn to_port_string(&self) -> String {
+        self.as_str().to_string()
+    }
+}
+
+/// A queue shared through the blackboard, as BT.CPP's `SharedQueue<T>` (a `shared_ptr<deque<T>>`):
+/// `LoopInt` and friends pop from it. Literal form: items separated by `;`.
+#[derive(Debug, Default)]
+pub struct SharedQueue<T>(pub Arc<Mutex<VecDeque<T>>>);
+
+impl<T> Clone for SharedQueue<T> {
+    fn clone(&self) -> Self {
+        SharedQueue(Arc::clone(&self.0))
+    }
+}
+
+impl<T> SharedQueue<T> {
+    /// A new queue holding `items`.
+    pub fn new(items: impl IntoIterator<Item = T>) -> Self {
+        SharedQueue(Arc::new(Mutex::new(items.into_iter().collect())))
+    }
+    /// Pops the front item.
+    pub fn pop_front(&self) -> Option<T> {
+        self.0.lock().map(|mut q| q.pop_front()).unwrap_or(None)
+    }
+    /// Number of items.
+    pub fn len(&self) -> usize {
+        self.0.lock().map(|q| q.len()).unwrap_or(0)
+    }
+    /// True when empty.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+}
+
+macro_rules! queue_port_value {
+    ($t:ty, $name:expr) => {
+        impl PortValue for SharedQueue<$t> {
+            const TYPE_NAME: &'static str = $name;
+            fn from_port_str(s: &str) -> Result<Self, String> {
+                let mut items = VecDeque::new();
+                if !s.trim().is_empty() {
+                    for part in s.split(';') {
+                        items.push_back(<$t as PortValue>::from_port_str(part)?);
+                    }
+                }
+                Ok(SharedQueue(Arc::new(Mutex::new(items))))
+            }
+            fn to_port_string(&self) -> String {
+                let q = match self.0.lock() {
+                    Ok(q) => q,
+                    Err(_) => return String::new(),
+                };
+                q.iter().map(|v| v.to_port_string()).collect::<Vec<_>>().join(";")
+            }
+        }
+    };
+}
+queue_port_value!(i32, "std::shared_ptr<std::deque<int, std::allocator<int> > >");
+queue_port_value!(f64, "std::shared_ptr<std::deque<double, std::allocator<double> > >");
+queue_port_value!(bool, "std::shared_ptr<std::deque<bool, std::allocator<bool> > >");
+queue_port_value!(String, "std::shared_ptr<std::deque<std::string, std::allocator<std::string> > >");
+
+/// The value of an untyped port (BT.CPP's `AnyTypeAllowed`/`BT::Any`): whatever is stored, read as a
+/// [`Value`]; literals stay strings.
+#[derive(Debug, Clone, Default)]
+pub struct AnyPort(pub Value);
+
+impl PortValue for AnyPort {
+    const TYPE_NAME: &'static str = "";
+    fn from_port_str(s: &str) -> Result<Self, String> {
+        Ok(AnyPort(Value::Str(s.to_string())))
+    }
+    fn into_value(self) -> Value {
+        self.0
+    }
+    fn from_value(v: &Value) -> Option<Self> {
+        if v.is_empty() {
+            None
+        } else {
+            Some(AnyPort(v.clone()))
+        }
+    }
+    fn assign_into(self, slot: &mut Value) {
+        *slot = self.0;
+    }
+    fn to_port_string(&self) -> String {
+        self.0.to_text().unwrap_or_default()
+    }
+}

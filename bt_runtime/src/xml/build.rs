@@ -1,0 +1,383 @@
+//! Instantiation of a checked [`Project`] into a [`Tree`], and the blackboard type check (the same
+//! walk without builders): each `{key}` port creates or reuses an entry in its scope, following
+//! SubTree remapping, and two strongly typed ports sharing an entry must agree on its type.
+
+use std::collections::{BTreeMap, HashMap};
+use std::sync::Arc;
+
+use crate::blackboard::{BlackboardStore, EntryId, ScopeId};
+use crate::error::{Diagnostic, LoadError};
+use crate::factory::{BuildInfo, Factory};
+use crate::model::NodeModel;
+use crate::ports::{blackboard_key, is_strongly_typed};
+use crate::status::{NodeKind, NodeStatus};
+use crate::tree::{Core, PortBinding, PortSource, Slot, Tree, POST_NAMES, PRE_NAMES};
+use crate::value::Value;
+use crate::xml::check::{element_id, is_port_name};
+use crate::xml::dom::Element;
+use crate::xml::loader::Project;
+
+/// The trees to type-check: `tree_id`, else `main_tree_to_execute`, else the only tree, else every
+/// tree that no other tree uses as a SubTree.
+pub(crate) fn roots_to_check(project: &Project, tree_id: Option<&str>) -> Vec<String> {
+    if let Some(t) = tree_id.map(str::to_string).or_else(|| project.main_tree.clone()) {
+        return vec![t];
+    }
+    if project.trees.len() == 1 {
+        return vec![project.trees[0].id.clone()];
+    }
+    let mut used = std::collections::HashSet::new();
+    fn refs(el: &Element, used: &mut std::collections::HashSet<String>) {
+        if el.name == "SubTree" {
+            if let Some(id) = el.attr("ID") {
+                used.insert(id.to_string());
+            }
+        }
+        for c in &el.children {
+            refs(c, used);
+        }
+    }
+    for t in &project.trees {
+        refs(&t.element, &mut used);
+    }
+    let roots: Vec<String> = project.trees.iter().filter(|t| !used.contains(&t.id)).map(|t| t.id.clone()).collect();
+    if roots.is_empty() {
+        project.trees.iter().map(|t| t.id.clone()).collect()
+    } else {
+        roots
+    }
+}
+
+struct Origin {
+    file: usize,
+    offset: usize,
+    node: String,
+}
+
+struct Walker<'a> {
+    project: &'a Project,
+    models: &'a BTreeMap<String, NodeModel>,
+    factory: Option<&'a Factory>,
+    store: BlackboardStore,
+    slots: Vec<Slot>,
+    origins: HashMap<EntryId, Origin>,
+    diags: Vec<Diagnostic>,
+    ancestors: Vec<String>,
+}
+
+/// Literal SubTree remapping values keep a number type, as BT.CPP 4.7+ does.
+fn infer_literal(s: &str) -> Value {
+    if !s.contains(['.', 'e', 'E']) {
+        if let Ok(i) = s.trim().parse::<i64>() {
+            return Value::Int(i);
+        }
+    }
+    if let Ok(d) = s.trim().parse::<f64>() {
+        if !s.trim().is_empty() && s.trim().chars().all(|c| c.is_ascii_digit() || "+-.eE".contains(c)) {
+            return Value::Double(d);
+        }
+    }
+    Value::Str(s.to_string())
+}
+
+impl Walker<'_> {
+    fn bind_entry(&mut self, scope: ScopeId, key: &str, port: &crate::model::PortModel, node_id: &str, file: usize, offset: usize) -> EntryId {
+        let id = self.store.get_or_create(scope, key, &port.type_name, port.parse);
+        let entry_type = self.store.entry(id).type_name.clone();
+        if let Some(origin) = self.origins.get(&id) {
+            let mismatch = is_strongly_typed(&entry_type)
+                && is_strongly_typed(&port.type_name)
+                && entry_type != port.type_name
+                && entry_type != "std::string";
+            if mismatch {
+                let at = self.project.location(origin.file, origin.offset);
+                let msg = format!(
+                    "blackboard entry `{key}` has type `{entry_type}` (port of `{}` at {at}) but port `{}` of `{node_id}` expects `{}`",
+                    origin.node, port.name, port.type_name
+                );
+                self.diags.push(self.project.error(file, offset, msg));
+            } else if !is_strongly_typed(&entry_type) && is_strongly_typed(&port.type_name) {
+                let e = self.store.entry_mut(id);
+                e.type_name = port.type_name.clone();
+                e.parse = port.parse;
+                self.origins.insert(id, Origin { file, offset, node: node_id.to_string() });
+            }
+        } else if is_strongly_typed(&port.type_name) || entry_type.is_empty() {
+            if !is_strongly_typed(&entry_type) && is_strongly_typed(&port.type_name) {
+                let e = self.store.entry_mut(id);
+                e.type_name = port.type_name.clone();
+                e.parse = port.parse;
+            }
+            if is_strongly_typed(&port.type_name) {
+                self.origins.insert(id, Origin { file, offset, node: node_id.to_string() });
+            }
+        }
+        id
+    }
+
+    fn push_slot(&mut self, slot: Slot) -> usize {
+        self.slots.push(slot);
+        self.slots.len() - 1
+    }
+
+    fn attributes(el: &Element) -> Vec<(String, String)> {
+        el.attrs.iter().filter(|a| a.name != "ID").map(|a| (a.name.clone(), a.value.clone())).collect()
+    }
+
+    fn scripts(el: &Element) -> ([Option<crate::script::Program>; 4], [Option<crate::script::Program>; 4]) {
+        let mut pre: [Option<crate::script::Program>; 4] = Default::default();
+        let mut post: [Option<crate::script::Program>; 4] = Default::default();
+        for a in &el.attrs {
+            if let Some(k) = PRE_NAMES.iter().position(|n| *n == a.name) {
+                pre[k] = crate::script::parse(&a.value).ok();
+            }
+            if let Some(k) = POST_NAMES.iter().position(|n| *n == a.name) {
+                post[k] = crate::script::parse(&a.value).ok();
+            }
+        }
+        (pre, post)
+    }
+
+    fn walk(&mut self, el: &Element, scope: ScopeId, prefix: &str, parent: Option<usize>) -> Option<usize> {
+        let id = element_id(el)?.to_string();
+        let name = el.attr("name").map_or_else(|| id.clone(), str::to_string);
+        let index = self.slots.len();
+        let uid = u16::try_from(index + 1).unwrap_or(u16::MAX);
+        let mut path = format!("{prefix}{name}");
+        if name == id || (el.name == "SubTree" && el.attr("name").is_none()) {
+            path.push_str(&format!("::{uid}"));
+        }
+        let (pre, post) = Self::scripts(el);
+        if el.name == "SubTree" {
+            return self.subtree(el, &id, name, path, scope, parent, pre, post);
+        }
+        let model = self.models.get(&id)?;
+        let mut ports = Vec::new();
+        for p in &model.ports {
+            let (raw, file_offset) = match el.attr_full(&p.name) {
+                Some(a) => (Some(a.value.clone()), a.offset),
+                None => (p.default.clone(), el.offset),
+            };
+            let Some(mut raw) = raw else { continue };
+            if raw.trim() == "{=}" {
+                raw = format!("{{{}}}", p.name);
+            }
+            let source = if let Some(key) = blackboard_key(&raw) {
+                PortSource::Entry(self.bind_entry(scope, key, p, &id, el.file, file_offset))
+            } else {
+                match p.parse {
+                    Some(parse) if !p.script => match parse(&raw) {
+                        Ok(v) => PortSource::Literal(v),
+                        Err(_) => PortSource::Literal(Value::Str(raw.clone())),
+                    },
+                    _ => PortSource::Literal(Value::Str(raw.clone())),
+                }
+            };
+            ports.push(PortBinding { name: p.name.clone(), direction: p.direction, source });
+        }
+        let attributes = Self::attributes(el);
+        let mut behavior = None;
+        let mut sync_leaf = false;
+        if let Some(f) = self.factory {
+            if let Some(reg) = f.regs.get(&id) {
+                sync_leaf = reg.sync_leaf;
+                let info = BuildInfo { name: &name, id: &id, path: &path, attributes: &attributes };
+                match (reg.builder)(&info) {
+                    Ok(b) => behavior = Some(b),
+                    Err(msg) => {
+                        let d = self.project.error(el.file, el.offset, format!("cannot create `{id}`: {msg}"));
+                        self.diags.push(d);
+                    }
+                }
+            }
+        }
+        let slot = Slot {
+            uid,
+            name,
+            id: id.clone(),
+            path: path.clone(),
+            kind: model.kind,
+            parent,
+            children: Vec::new(),
+            status: NodeStatus::Idle,
+            scope,
+            ports,
+            pre,
+            post,
+            behavior,
+            sync_leaf,
+            subtree_id: None,
+            attributes,
+        };
+        let me = self.push_slot(slot);
+        let child_prefix = prefix.to_string();
+        for c in &el.children {
+            if let Some(ci) = self.walk(c, scope, &child_prefix, Some(me)) {
+                self.slots[me].children.push(ci);
+            }
+        }
+        Some(me)
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn subtree(
+        &mut self,
+        el: &Element,
+        id: &str,
+        name: String,
+        path: String,
+        scope: ScopeId,
+        parent: Option<usize>,
+        pre: [Option<crate::script::Program>; 4],
+        post: [Option<crate::script::Program>; 4],
+    ) -> Option<usize> {
+        let tree = self.project.tree(id)?;
+        if self.ancestors.iter().any(|a| a == id) {
+            return None;
+        }
+        let new_scope = self.store.add_scope(scope, path.clone());
+        let mut remaps: Vec<(String, String, usize)> = Vec::new();
+        let mut autoremap = false;
+        for a in &el.attrs {
+            if a.name == "_autoremap" {
+                autoremap = matches!(a.value.trim(), "true" | "1" | "True" | "TRUE");
+                continue;
+            }
+            if !is_port_name(&a.name) {
+                continue;
+            }
+            let v = if a.value.trim() == "{=}" { format!("{{{}}}", a.name) } else { a.value.clone() };
+            remaps.push((a.name.clone(), v, a.offset));
+        }
+        if let Some(model) = self.project.subtree_model(id) {
+            for p in &model.ports {
+                if !remaps.iter().any(|(n, _, _)| *n == p.name) && !autoremap {
+                    if let Some(d) = &p.default {
+                        remaps.push((p.name.clone(), d.clone(), el.offset));
+                    }
+                }
+            }
+        }
+        self.store.scope_mut(new_scope).autoremap = autoremap;
+        let now = self.factory.map_or(std::time::Duration::ZERO, |f| f.clock.now());
+        for (port, value, _) in &remaps {
+            if let Some(key) = blackboard_key(value) {
+                self.store.scope_mut(new_scope).remap.insert(port.clone(), key.to_string());
+            }
+        }
+        for (port, value, _) in &remaps {
+            if blackboard_key(value).is_none() {
+                let eid = self.store.create_local(new_scope, port);
+                self.store.write_value(eid, &infer_literal(value), now);
+            }
+        }
+        let attributes = Self::attributes(el);
+        let behavior: Option<Box<dyn crate::tree::TreeNode>> =
+            self.factory.map(|_| Box::new(crate::nodes::decorators::subtree::SubTreeNode) as Box<dyn crate::tree::TreeNode>);
+        let slot = Slot {
+            uid: u16::try_from(self.slots.len() + 1).unwrap_or(u16::MAX),
+            name,
+            id: "SubTree".to_string(),
+            path: path.clone(),
+            kind: NodeKind::SubTree,
+            parent,
+            children: Vec::new(),
+            status: NodeStatus::Idle,
+            scope,
+            ports: Vec::new(),
+            pre,
+            post,
+            behavior,
+            sync_leaf: false,
+            subtree_id: Some(id.to_string()),
+            attributes,
+        };
+        let me = self.push_slot(slot);
+        self.ancestors.push(id.to_string());
+        let child_prefix = format!("{path}/");
+        if let Some(root) = tree.element.children.first() {
+            if let Some(ci) = self.walk(root, new_scope, &child_prefix, Some(me)) {
+                self.slots[me].children.push(ci);
+            }
+        }
+        self.ancestors.pop();
+        Some(me)
+    }
+}
+
+fn run_walk<'a>(
+    project: &'a Project,
+    models: &'a BTreeMap<String, NodeModel>,
+    factory: Option<&'a Factory>,
+    tree_id: &str,
+) -> Walker<'a> {
+    let mut w = Walker {
+        project,
+        models,
+        factory,
+        store: BlackboardStore::new(),
+        slots: Vec::new(),
+        origins: HashMap::new(),
+        diags: Vec::new(),
+        ancestors: vec![tree_id.to_string()],
+    };
+    if let Some(t) = project.tree(tree_id) {
+        if let Some(root) = t.element.children.first() {
+            w.walk(root, 0, "", None);
+        }
+    }
+    w
+}
+
+/// The blackboard type check of tree `tree_id`.
+pub(crate) fn type_check(project: &Project, models: &BTreeMap<String, NodeModel>, tree_id: &str) -> Vec<Diagnostic> {
+    run_walk(project, models, None, tree_id).diags
+}
+
+/// Builds tree `tree_id` (or the main tree) of a checked project.
+pub(crate) fn instantiate(factory: &Factory, project: &Project, tree_id: Option<&str>) -> Result<Tree, LoadError> {
+    let id = match tree_id.map(str::to_string).or_else(|| project.main_tree.clone()) {
+        Some(id) => id,
+        None if project.trees.len() == 1 => project.trees[0].id.clone(),
+        None => {
+            let names: Vec<&str> = project.trees.iter().map(|t| t.id.as_str()).collect();
+            return Err(LoadError {
+                errors: vec![project.error(
+                    0,
+                    0,
+                    format!("several trees ({}) and no main_tree_to_execute: choose one", names.join(", ")),
+                )],
+            });
+        }
+    };
+    if project.tree(&id).is_none() {
+        let names: Vec<&str> = project.trees.iter().map(|t| t.id.as_str()).collect();
+        let hint = crate::xml::check::closest(&id, names.iter().copied()).map(|c| format!("; did you mean `{c}`?"));
+        return Err(LoadError {
+            errors: vec![project.error(0, 0, format!("no BehaviorTree `{id}`{}", hint.unwrap_or_default()))],
+        });
+    }
+    let models = factory.model_map();
+    let mut errors = crate::xml::check::check_all(project, &models, Some(&id));
+    errors.retain(|d| d.severity == crate::error::Severity::Error);
+    if !errors.is_empty() {
+        return Err(LoadError { errors });
+    }
+    let w = run_walk(project, &models, Some(factory), &id);
+    if !w.diags.is_empty() {
+        return Err(LoadError { errors: w.diags });
+    }
+    if w.slots.len() > usize::from(u16::MAX) - 1 {
+        return Err(LoadError { errors: vec![project.error(0, 0, "tree has more than 65534 nodes")] });
+    }
+    Ok(Tree {
+        core: Core {
+            slots: w.slots,
+            store: w.store,
+            clock: Arc::clone(&factory.clock),
+            enums: Arc::new(factory.enums.clone()),
+            observers: Vec::new(),
+        },
+        main_tree_id: id,
+    })
+}

@@ -1,0 +1,312 @@
+//! Reading tree files into a [`Project`]: `<root>`, `<include path>` (relative to the including
+//! file), `<BehaviorTree ID>`s, `main_tree_to_execute`, `<TreeNodesModel>`, and the BT.CPP v3
+//! aliases (loaded with a warning).
+
+use std::collections::HashSet;
+use std::path::{Path, PathBuf};
+
+use crate::error::{Diagnostic, Severity};
+use crate::model::NodeModel;
+use crate::status::NodeKind;
+use crate::xml::dom::{self, Element, SourceFile};
+
+/// One `<BehaviorTree>`.
+#[derive(Debug, Clone)]
+pub struct TreeDef {
+    /// Its ID.
+    pub id: String,
+    /// The `<BehaviorTree>` element.
+    pub element: Element,
+}
+
+/// Everything read from a set of files, before instantiation.
+#[derive(Debug, Clone, Default)]
+pub struct Project {
+    /// Source files (index = `Element::file`).
+    pub files: Vec<SourceFile>,
+    /// The trees, in file order.
+    pub trees: Vec<TreeDef>,
+    /// `main_tree_to_execute` of the first file.
+    pub main_tree: Option<String>,
+    /// Models declared in `<TreeNodesModel>` sections (nodes and SubTrees).
+    pub declared_models: Vec<NodeModel>,
+    /// Errors and warnings so far.
+    pub diagnostics: Vec<Diagnostic>,
+}
+
+/// v3 element names and their v4 equivalents (BT.CPP's migration guide / Nav2 Humble trees).
+const V3_ALIASES: &[(&str, &str)] = &[
+    ("SequenceStar", "SequenceWithMemory"),
+    ("FallbackStar", "Fallback"),
+    ("RetryUntilSuccesful", "RetryUntilSuccessful"),
+    ("SubTreePlus", "SubTree"),
+    ("ReactiveFallbackStar", "ReactiveFallback"),
+];
+
+impl Project {
+    /// Loads `path` and its includes. Problems are in [`Project::diagnostics`].
+    pub fn load_file(path: &Path) -> Project {
+        let mut p = Project::default();
+        let mut seen = HashSet::new();
+        p.add_file(path, &mut seen, true, None);
+        p
+    }
+
+    /// Loads XML text.
+    pub fn load_str(text: &str, display: &str) -> Project {
+        let mut p = Project::default();
+        let mut seen = HashSet::new();
+        let base = std::env::current_dir().ok();
+        p.add_text(text.to_string(), display.to_string(), None, base, &mut seen, true);
+        p
+    }
+
+    /// Any error among the diagnostics.
+    pub fn has_errors(&self) -> bool {
+        self.diagnostics.iter().any(|d| d.severity == Severity::Error)
+    }
+
+    /// The errors.
+    pub fn errors(&self) -> Vec<Diagnostic> {
+        self.diagnostics.iter().filter(|d| d.severity == Severity::Error).cloned().collect()
+    }
+
+    /// The warnings.
+    pub fn warnings(&self) -> Vec<Diagnostic> {
+        self.diagnostics.iter().filter(|d| d.severity == Severity::Warning).cloned().collect()
+    }
+
+    /// The tree `id`.
+    pub fn tree(&self, id: &str) -> Option<&TreeDef> {
+        self.trees.iter().find(|t| t.id == id)
+    }
+
+    /// The model declared for SubTree `id` in a `<TreeNodesModel>`.
+    pub fn subtree_model(&self, id: &str) -> Option<&NodeModel> {
+        self.declared_models.iter().find(|m| m.kind == NodeKind::SubTree && m.id == id)
+    }
+
+    /// A located diagnostic.
+    pub fn diag(&self, file: usize, offset: usize, severity: Severity, message: impl Into<String>) -> Diagnostic {
+        let (display, (line, column)) = match self.files.get(file) {
+            Some(f) => (f.display.clone(), f.line_col(offset)),
+            None => ("<unknown>".to_string(), (1, 1)),
+        };
+        Diagnostic { file: display, line, column, message: message.into(), severity }
+    }
+
+    /// A located error.
+    pub fn error(&self, file: usize, offset: usize, message: impl Into<String>) -> Diagnostic {
+        self.diag(file, offset, Severity::Error, message)
+    }
+
+    /// `file:line:column` of a position.
+    pub fn location(&self, file: usize, offset: usize) -> String {
+        let d = self.diag(file, offset, Severity::Error, "");
+        format!("{}:{}:{}", d.file, d.line, d.column)
+    }
+
+    fn add_file(&mut self, path: &Path, seen: &mut HashSet<PathBuf>, first: bool, from: Option<(usize, usize)>) {
+        let display = path.display().to_string();
+        let canonical = path.canonicalize().unwrap_or_else(|_| path.to_path_buf());
+        match std::fs::read_to_string(path) {
+            Ok(text) => {
+                let base = canonical.parent().map(Path::to_path_buf);
+                if !seen.insert(canonical.clone()) {
+                    if let Some((f, o)) = from {
+                        let d = self.error(f, o, format!("`{display}` is included more than once (include cycle?)"));
+                        self.diagnostics.push(d);
+                    }
+                    return;
+                }
+                self.add_text(text, display, Some(canonical), base, seen, first);
+            }
+            Err(e) => {
+                let d = match from {
+                    Some((f, o)) => self.error(f, o, format!("cannot read included file `{display}`: {e}")),
+                    None => Diagnostic {
+                        file: display,
+                        line: 1,
+                        column: 1,
+                        message: format!("cannot read file: {e}"),
+                        severity: Severity::Error,
+                    },
+                };
+                self.diagnostics.push(d);
+            }
+        }
+    }
+
+    fn add_text(
+        &mut self,
+        text: String,
+        display: String,
+        path: Option<PathBuf>,
+        base: Option<PathBuf>,
+        seen: &mut HashSet<PathBuf>,
+        first: bool,
+    ) {
+        let file = self.files.len();
+        self.files.push(SourceFile::new(display, path, text));
+        let parsed = dom::parse(&self.files[file].text, file);
+        let mut root = match parsed {
+            Ok(r) => r,
+            Err(e) => {
+                let d = self.error(file, e.offset, e.message);
+                self.diagnostics.push(d);
+                return;
+            }
+        };
+        if root.name != "root" {
+            let d = self.error(file, root.offset, format!("the root element must be <root>, found <{}>", root.name));
+            self.diagnostics.push(d);
+            return;
+        }
+        match root.attr("BTCPP_format") {
+            Some("4") => {}
+            other => {
+                let what = match other {
+                    None => "no BTCPP_format attribute".to_string(),
+                    Some(v) => format!("BTCPP_format=\"{v}\""),
+                };
+                let d = self.diag(
+                    file,
+                    root.offset,
+                    Severity::Warning,
+                    format!("{what}: loading as a BehaviorTree.CPP v3 file (v3 names are mapped to v4); add BTCPP_format=\"4\""),
+                );
+                self.diagnostics.push(d);
+                for child in &mut root.children {
+                    if child.name == "BehaviorTree" {
+                        let mut warns = Vec::new();
+                        migrate_v3(child, &mut warns);
+                        for (off, msg) in warns {
+                            let d = self.diag(file, off, Severity::Warning, msg);
+                            self.diagnostics.push(d);
+                        }
+                    }
+                }
+            }
+        }
+        if first {
+            self.main_tree = root.attr("main_tree_to_execute").map(str::to_string);
+        }
+        let children = std::mem::take(&mut root.children);
+        let tree_count = children.iter().filter(|c| c.name == "BehaviorTree").count();
+        for child in children {
+            match child.name.as_str() {
+                "include" => {
+                    let Some(p) = child.attr("path") else {
+                        let d = self.error(file, child.offset, "<include> needs a `path` attribute");
+                        self.diagnostics.push(d);
+                        continue;
+                    };
+                    if child.attr("ros_pkg").is_some() {
+                        let d = self.error(file, child.offset, "<include ros_pkg=...> needs ROS package lookup, which bt_runtime does not do; use a relative path");
+                        self.diagnostics.push(d);
+                        continue;
+                    }
+                    let rel = PathBuf::from(p);
+                    let full = if rel.is_absolute() {
+                        rel
+                    } else {
+                        base.clone().unwrap_or_default().join(rel)
+                    };
+                    self.add_file(&full, seen, false, Some((file, child.offset)));
+                }
+                "BehaviorTree" => {
+                    let id = match child.attr("ID") {
+                        Some(id) => id.to_string(),
+                        None if tree_count == 1 => "MainTree".to_string(),
+                        None => {
+                            let d = self.error(file, child.offset, "<BehaviorTree> needs an ID when a file has several trees");
+                            self.diagnostics.push(d);
+                            continue;
+                        }
+                    };
+                    if let Some(prev) = self.tree(&id) {
+                        let at = self.location(prev.element.file, prev.element.offset);
+                        let d = self.error(file, child.offset, format!("BehaviorTree `{id}` is defined twice (first at {at})"));
+                        self.diagnostics.push(d);
+                        continue;
+                    }
+                    self.trees.push(TreeDef { id, element: child });
+                }
+                "TreeNodesModel" => {
+                    for m in &child.children {
+                        match NodeModel::from_element(m) {
+                            Ok(model) => self.declared_models.push(model),
+                            Err(msg) => {
+                                let d = self.error(file, m.offset, msg);
+                                self.diagnostics.push(d);
+                            }
+                        }
+                    }
+                }
+                other => {
+                    let d = self.error(file, child.offset, format!("unexpected <{other}> in <root> (expected <BehaviorTree>, <include> or <TreeNodesModel>)"));
+                    self.diagnostics.push(d);
+                }
+            }
+        }
+    }
+}
+
+/// Rewrites v3 names into v4 ones, collecting a warning per rewrite.
+fn migrate_v3(el: &mut Element, warns: &mut Vec<(usize, String)>) {
+    let explicit = matches!(el.name.as_str(), "Action" | "Condition" | "Control" | "Decorator" | "SubTree" | "SubTreePlus");
+    for (old, new) in V3_ALIASES {
+        if el.name == *old {
+            warns.push((el.offset, format!("`{old}` is a BehaviorTree.CPP v3 name; loaded as `{new}`")));
+            el.name = new.to_string();
+            if *old == "SubTreePlus" {
+                // v3 SubTreePlus already remapped with `{}`; only `__autoremap` changes.
+                for a in &mut el.attrs {
+                    if a.name == "__autoremap" {
+                        a.name = "_autoremap".into();
+                    }
+                }
+                for c in &mut el.children {
+                    migrate_v3(c, warns);
+                }
+                return;
+            }
+        }
+    }
+    if explicit {
+        if let Some(a) = el.attrs.iter_mut().find(|a| a.name == "ID") {
+            for (old, new) in V3_ALIASES {
+                if a.value == *old {
+                    warns.push((a.offset, format!("`{old}` is a BehaviorTree.CPP v3 name; loaded as `{new}`")));
+                    a.value = new.to_string();
+                }
+            }
+        }
+    }
+    if el.name == "SubTree" {
+        // v3 <SubTree>: `__shared_blackboard="true"` shares everything; other attributes remap
+        // `internal="external"` without braces.
+        for a in &mut el.attrs {
+            if a.name == "__shared_blackboard" {
+                a.name = "_autoremap".into();
+            } else if a.name != "ID" && a.name != "name" && !a.name.starts_with('_') && !a.value.starts_with('{') {
+                a.value = format!("{{{}}}", a.value);
+            }
+        }
+    }
+    let is_parallel = el.name == "Parallel" || (el.name == "Control" && el.attr("ID") == Some("Parallel"));
+    if is_parallel {
+        for a in &mut el.attrs {
+            let new = match a.name.as_str() {
+                "success_threshold" => "success_count",
+                "failure_threshold" => "failure_count",
+                _ => continue,
+            };
+            warns.push((a.offset, format!("v3 port `{}` of Parallel loaded as `{new}`", a.name)));
+            a.name = new.into();
+        }
+    }
+    for c in &mut el.children {
+        migrate_v3(c, warns);
+    }
+}
