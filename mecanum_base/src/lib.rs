@@ -1,9 +1,11 @@
 //! Mecanum base: kinematics (no ROS), the base controller and simulator cores (no ROS), and the
-//! `base_controller` and `mecanum_sim` nodes (feature `node`).
+//! `base_controller` and `mecanum_sim` nodes (feature `node`, on by default).
 
 pub mod base_core;
 pub mod general_model;
 pub mod kinematics;
+#[cfg(feature = "node")]
+pub mod node;
 pub mod sim_core;
 
 pub use kinematics::{saturate_uniform, BodyTwist, MecanumGeometry, WheelSpeeds};

@@ -305,6 +305,7 @@ pub struct World {
 
 impl World {
     /// The scenario's obstacles (`scenario_0`, `scenario_1`, ...) and walls.
+    #[cfg(feature = "scenario")]
     pub fn from_scenario(s: &params::Scenario) -> Self {
         Self {
             circles: s
@@ -453,6 +454,7 @@ impl SimCore {
 
     /// A simulator on a scenario: its geometry, wheel limit, start pose, obstacles and walls; the
     /// lasers come from `lasers`.
+    #[cfg(feature = "scenario")]
     pub fn from_scenario(s: &params::Scenario, lasers: Vec<LaserSettings>) -> Result<Self, SimError> {
         let geometry = MecanumGeometry::new(s.robot.r, s.robot.lx, s.robot.ly).map_err(|e| SimError::Invalid {
             field: "robot".into(),
@@ -746,6 +748,7 @@ mod tests {
         assert!(e.to_string().contains("lasers[1].range_max_m"), "{e}");
     }
 
+    #[cfg(feature = "scenario")]
     #[test]
     fn scenario_loads_into_the_simulator() {
         let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios/paper_corridor.yaml");

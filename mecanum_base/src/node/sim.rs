@@ -1,0 +1,600 @@
+//! The `mecanum_sim` node: a kinematic simulator of the base ([`SimCore`]) on the wire. It
+//! follows `wheel_commands` (JointState velocities), publishes `odom`, `/tf` odom->base_link,
+//! `/tf_static` base_link->laser frames, `scan_front`/`scan_rear` and, in sim-time mode, `/clock`
+//! (optionally faster than real time). Obstacles are added/moved at run time through the
+//! `obstacles` parameter or the `~/set_obstacles` topic.
+
+use super::{check_joint_names, NodeError, Throttle};
+use crate::kinematics::MecanumGeometry;
+use crate::sim_core::{LaserSettings, Pose2D, SimCore, SimScan, SimSettings, World};
+use futures::StreamExt;
+use interfaces::builtin_interfaces::Time;
+use interfaces::geometry_msgs::{Pose, PoseWithCovariance, TransformStamped, Twist, TwistWithCovariance};
+use interfaces::nav_msgs::Odometry;
+use interfaces::omninav_msgs::ObstacleArray;
+use interfaces::rosgraph_msgs::Clock;
+use interfaces::sensor_msgs::{JointState, LaserScan};
+use interfaces::std_msgs::Header;
+use interfaces::tf2_msgs::TFMessage;
+use params::{qos, NodeParams, NodeRuntime, ParamError, ParamSpec, Params};
+use std::path::Path;
+use std::time::{Duration, Instant};
+
+/// Parameters of `mecanum_sim`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MecanumSimParams {
+    /// `scenario`: scenario file (start, robot, obstacles, walls); empty = empty world (read-only).
+    pub scenario: String,
+    /// `start_pose`: [x m, y m, yaw rad]; empty = the scenario's start or the origin (read-only).
+    pub start_pose: Vec<f64>,
+    /// `wheel_radius_m`, used without a scenario (read-only), default 0.1.
+    pub wheel_radius_m: f64,
+    /// `half_wheelbase_m`, used without a scenario (read-only), default 0.3.
+    pub half_wheelbase_m: f64,
+    /// `half_track_m`, used without a scenario (read-only), default 0.2.
+    pub half_track_m: f64,
+    /// `max_wheel_speed_rad_s`: physical wheel limit without a scenario (read-only), default 4.
+    pub max_wheel_speed_rad_s: f64,
+    /// `rate_hz`: integration and odom/tf rate (Hz, of sim time), [1, 1000], default 50.
+    pub rate_hz: f64,
+    /// `scan_rate_hz`: laser rate (Hz, of sim time), [0.1, 200], default 20.
+    pub scan_rate_hz: f64,
+    /// `beams`: beams per laser (read-only), [2, 100000], default 1080.
+    pub beams: usize,
+    /// `fov_rad`: field of view of each laser (rad, read-only), default 270 deg.
+    pub fov_rad: f64,
+    /// `range_min_m` (read-only), default 0.05.
+    pub range_min_m: f64,
+    /// `range_max_m` (read-only), default 10.
+    pub range_max_m: f64,
+    /// `noise_std_m`: gaussian range noise (m, read-only), default 0.
+    pub noise_std_m: f64,
+    /// `seed`: noise seed (read-only), default 1 (the rear laser uses seed + 1).
+    pub seed: i64,
+    /// `front_laser_frame` (read-only), default `laser_front`.
+    pub front_laser_frame: String,
+    /// `front_laser_pose`: base_link -> front laser [x m, y m, yaw rad] (read-only).
+    pub front_laser_pose: Vec<f64>,
+    /// `rear_laser_frame` (read-only), default `laser_rear`.
+    pub rear_laser_frame: String,
+    /// `rear_laser_pose`: base_link -> rear laser [x m, y m, yaw rad] (read-only).
+    pub rear_laser_pose: Vec<f64>,
+    /// `odom_frame` (read-only), default `odom`.
+    pub odom_frame: String,
+    /// `base_frame` (read-only), default `base_link`.
+    pub base_frame: String,
+    /// `joint_names`: wheel joints FL, FR, RL, RR as in wheel_commands.
+    pub joint_names: Vec<String>,
+    /// `wheel_cmd_timeout_s`: wheels stop when no command came for this long (s of sim time), default 0.5.
+    pub wheel_cmd_timeout_s: f64,
+    /// `publish_clock`: run in sim time and publish `/clock` (read-only), default false.
+    pub publish_clock: bool,
+    /// `real_time_factor`: sim seconds per wall second when publish_clock, [0.01, 100], default 1.
+    pub real_time_factor: f64,
+    /// `obstacles`: run-time circles, flat [x, y, r, x, y, r, ...] (m); settable at run time.
+    pub obstacles: Vec<f64>,
+}
+
+impl Default for MecanumSimParams {
+    fn default() -> Self {
+        let f = LaserSettings::front();
+        let r = LaserSettings::rear();
+        Self {
+            scenario: String::new(),
+            start_pose: Vec::new(),
+            wheel_radius_m: 0.1,
+            half_wheelbase_m: 0.3,
+            half_track_m: 0.2,
+            max_wheel_speed_rad_s: 4.0,
+            rate_hz: 50.0,
+            scan_rate_hz: 20.0,
+            beams: f.beams,
+            fov_rad: f.fov_rad,
+            range_min_m: f.range_min_m,
+            range_max_m: f.range_max_m,
+            noise_std_m: 0.0,
+            seed: 1,
+            front_laser_frame: f.frame_id,
+            front_laser_pose: vec![f.mount.x_m, f.mount.y_m, f.mount.yaw_rad],
+            rear_laser_frame: r.frame_id,
+            rear_laser_pose: vec![r.mount.x_m, r.mount.y_m, r.mount.yaw_rad],
+            odom_frame: "odom".into(),
+            base_frame: "base_link".into(),
+            joint_names: super::default_joint_names(),
+            wheel_cmd_timeout_s: 0.5,
+            publish_clock: false,
+            real_time_factor: 1.0,
+            obstacles: Vec::new(),
+        }
+    }
+}
+
+impl NodeParams for MecanumSimParams {
+    fn specs() -> Vec<ParamSpec<Self>> {
+        vec![
+            Self::param("scenario", "scenario file; empty = empty world", |p| &p.scenario, |p| {
+                &mut p.scenario
+            })
+            .read_only(),
+            Self::param(
+                "start_pose",
+                "start [x m, y m, yaw rad]; empty = scenario start or origin",
+                |p| &p.start_pose,
+                |p| &mut p.start_pose,
+            )
+            .range(-1e6, 1e6)
+            .read_only(),
+            Self::param("wheel_radius_m", "wheel radius without a scenario (m)", |p| &p.wheel_radius_m, |p| {
+                &mut p.wheel_radius_m
+            })
+            .range(0.001, 10.0)
+            .read_only(),
+            Self::param(
+                "half_wheelbase_m",
+                "half wheel-base lx without a scenario (m)",
+                |p| &p.half_wheelbase_m,
+                |p| &mut p.half_wheelbase_m,
+            )
+            .range(0.001, 10.0)
+            .read_only(),
+            Self::param("half_track_m", "half track ly without a scenario (m)", |p| &p.half_track_m, |p| {
+                &mut p.half_track_m
+            })
+            .range(0.001, 10.0)
+            .read_only(),
+            Self::param(
+                "max_wheel_speed_rad_s",
+                "physical wheel-speed limit without a scenario (rad/s)",
+                |p| &p.max_wheel_speed_rad_s,
+                |p| &mut p.max_wheel_speed_rad_s,
+            )
+            .range(0.001, 1000.0)
+            .read_only(),
+            Self::param("rate_hz", "integration and odom/tf rate (Hz of sim time)", |p| &p.rate_hz, |p| {
+                &mut p.rate_hz
+            })
+            .range(1.0, 1000.0),
+            Self::param("scan_rate_hz", "laser scan rate (Hz of sim time)", |p| &p.scan_rate_hz, |p| {
+                &mut p.scan_rate_hz
+            })
+            .range(0.1, 200.0),
+            Self::param("beams", "beams per laser", |p| &p.beams, |p| &mut p.beams)
+                .range(2.0, 100_000.0)
+                .read_only(),
+            Self::param("fov_rad", "field of view of each laser (rad)", |p| &p.fov_rad, |p| &mut p.fov_rad)
+                .range(0.01, std::f64::consts::TAU)
+                .read_only(),
+            Self::param("range_min_m", "laser minimum range (m)", |p| &p.range_min_m, |p| {
+                &mut p.range_min_m
+            })
+            .range(0.0, 1000.0)
+            .read_only(),
+            Self::param("range_max_m", "laser maximum range (m)", |p| &p.range_max_m, |p| {
+                &mut p.range_max_m
+            })
+            .range(0.01, 1000.0)
+            .read_only(),
+            Self::param("noise_std_m", "gaussian range noise, std dev (m)", |p| &p.noise_std_m, |p| {
+                &mut p.noise_std_m
+            })
+            .range(0.0, 10.0)
+            .read_only(),
+            Self::param("seed", "noise seed (rear laser: seed + 1)", |p| &p.seed, |p| &mut p.seed).read_only(),
+            Self::param("front_laser_frame", "front laser frame id", |p| &p.front_laser_frame, |p| {
+                &mut p.front_laser_frame
+            })
+            .read_only(),
+            Self::param(
+                "front_laser_pose",
+                "base_link -> front laser [x m, y m, yaw rad]",
+                |p| &p.front_laser_pose,
+                |p| &mut p.front_laser_pose,
+            )
+            .range(-100.0, 100.0)
+            .read_only(),
+            Self::param("rear_laser_frame", "rear laser frame id", |p| &p.rear_laser_frame, |p| {
+                &mut p.rear_laser_frame
+            })
+            .read_only(),
+            Self::param(
+                "rear_laser_pose",
+                "base_link -> rear laser [x m, y m, yaw rad]",
+                |p| &p.rear_laser_pose,
+                |p| &mut p.rear_laser_pose,
+            )
+            .range(-100.0, 100.0)
+            .read_only(),
+            Self::param("odom_frame", "world (odometry) frame id", |p| &p.odom_frame, |p| &mut p.odom_frame)
+                .read_only(),
+            Self::param("base_frame", "robot base frame id", |p| &p.base_frame, |p| &mut p.base_frame).read_only(),
+            Self::param(
+                "joint_names",
+                "wheel joint names FL, FR, RL, RR in wheel_commands",
+                |p| &p.joint_names,
+                |p| &mut p.joint_names,
+            ),
+            Self::param(
+                "wheel_cmd_timeout_s",
+                "stop the wheels when no wheel command came for this long (s of sim time)",
+                |p| &p.wheel_cmd_timeout_s,
+                |p| &mut p.wheel_cmd_timeout_s,
+            )
+            .range(0.01, 60.0),
+            Self::param(
+                "publish_clock",
+                "run in simulated time and publish /clock",
+                |p| &p.publish_clock,
+                |p| &mut p.publish_clock,
+            )
+            .read_only(),
+            Self::param(
+                "real_time_factor",
+                "sim seconds per wall second when publish_clock",
+                |p| &p.real_time_factor,
+                |p| &mut p.real_time_factor,
+            )
+            .range(0.01, 100.0),
+            Self::param(
+                "obstacles",
+                "run-time circles, flat [x m, y m, r m, ...]; settable while running",
+                |p| &p.obstacles,
+                |p| &mut p.obstacles,
+            )
+            .range(-1e6, 1e6),
+        ]
+    }
+
+    fn validate(&self) -> Result<(), ParamError> {
+        check_joint_names("joint_names", &self.joint_names)?;
+        if !(self.start_pose.is_empty() || self.start_pose.len() == 3) {
+            return Err(ParamError::invalid("start_pose", "must be empty or [x, y, yaw]"));
+        }
+        for (key, v) in [("front_laser_pose", &self.front_laser_pose), ("rear_laser_pose", &self.rear_laser_pose)] {
+            if v.len() != 3 {
+                return Err(ParamError::invalid(key, format!("must be [x, y, yaw] (got {} values)", v.len())));
+            }
+        }
+        if self.range_min_m >= self.range_max_m {
+            return Err(ParamError::invalid(
+                "range_min_m",
+                format!("must be < range_max_m = {}", self.range_max_m),
+            ));
+        }
+        if self.front_laser_frame.is_empty()
+            || self.rear_laser_frame.is_empty()
+            || self.front_laser_frame == self.rear_laser_frame
+        {
+            return Err(ParamError::invalid(
+                "front_laser_frame",
+                "laser frames must be non-empty and different",
+            ));
+        }
+        if self.obstacles.len() % 3 != 0 {
+            return Err(ParamError::invalid(
+                "obstacles",
+                format!("must be triples [x, y, r] (got {} values)", self.obstacles.len()),
+            ));
+        }
+        if let Some(i) = self.obstacles.chunks(3).position(|c| c[2] < 0.0) {
+            return Err(ParamError::invalid("obstacles", format!("radius of circle {i} must be >= 0")));
+        }
+        Ok(())
+    }
+}
+
+impl MecanumSimParams {
+    /// The two lasers.
+    pub fn lasers(&self) -> Vec<LaserSettings> {
+        let mk = |frame: &str, pose: &[f64], seed: u64| LaserSettings {
+            frame_id: frame.to_string(),
+            mount: Pose2D::new(pose[0], pose[1], pose[2]),
+            beams: self.beams,
+            fov_rad: self.fov_rad,
+            range_min_m: self.range_min_m,
+            range_max_m: self.range_max_m,
+            noise_std_m: self.noise_std_m,
+            seed,
+        };
+        let seed = self.seed as u64;
+        vec![
+            mk(&self.front_laser_frame, &self.front_laser_pose, seed),
+            mk(&self.rear_laser_frame, &self.rear_laser_pose, seed.wrapping_add(1)),
+        ]
+    }
+
+    /// The simulator these parameters describe (loads the scenario file when given).
+    pub fn build_core(&self) -> Result<SimCore, NodeError> {
+        let settings_err = |e: crate::sim_core::SimError| NodeError::Settings(e.to_string());
+        let mut core = if self.scenario.is_empty() {
+            let settings = SimSettings {
+                geometry: MecanumGeometry {
+                    wheel_radius_m: self.wheel_radius_m,
+                    half_wheelbase_m: self.half_wheelbase_m,
+                    half_track_m: self.half_track_m,
+                },
+                max_wheel_speed_rad_s: self.max_wheel_speed_rad_s,
+                lasers: self.lasers(),
+            };
+            SimCore::new(settings, Pose2D::default(), World::default()).map_err(settings_err)?
+        } else {
+            let sc = params::Scenario::load(Path::new(&self.scenario))?;
+            SimCore::from_scenario(&sc, self.lasers()).map_err(settings_err)?
+        };
+        if let [x, y, yaw] = self.start_pose[..] {
+            core.set_pose(Pose2D::new(x, y, yaw)).map_err(settings_err)?;
+        }
+        sync_param_obstacles(&mut core, &self.obstacles, 0);
+        Ok(core)
+    }
+}
+
+/// Makes the run-time obstacles `param_0..` equal to `flat`; returns how many there are now.
+fn sync_param_obstacles(core: &mut SimCore, flat: &[f64], had: usize) -> usize {
+    let n = flat.len() / 3;
+    for (i, c) in flat.chunks_exact(3).enumerate() {
+        if let Err(e) = core.world.set_circle(&format!("param_{i}"), c[0], c[1], c[2]) {
+            tracing::warn!("obstacles[{i}]: {e}");
+        }
+    }
+    for i in n..had {
+        core.world.remove_circle(&format!("param_{i}"));
+    }
+    n
+}
+
+fn to_laser_scan(s: SimScan, stamp: Time, scan_time_s: f64) -> LaserScan {
+    LaserScan {
+        header: Header::new(stamp, s.frame_id),
+        angle_min: s.angle_min_rad as f32,
+        angle_max: s.angle_max_rad as f32,
+        angle_increment: s.angle_increment_rad as f32,
+        time_increment: 0.0,
+        scan_time: scan_time_s as f32,
+        range_min: s.range_min_m as f32,
+        range_max: s.range_max_m as f32,
+        ranges: s.ranges_m,
+        intensities: Vec::new(),
+    }
+}
+
+/// Maps a JointState onto FL FR RL RR using `joint_names` (or the order, when it has no names).
+fn wheel_speeds(msg: &JointState, joint_names: &[String]) -> Result<[f64; 4], String> {
+    if msg.name.is_empty() {
+        return <[f64; 4]>::try_from(&msg.velocity[..])
+            .map_err(|_| format!("no joint names and {} velocities (need 4)", msg.velocity.len()));
+    }
+    if msg.name.len() != msg.velocity.len() {
+        return Err(format!("{} names but {} velocities", msg.name.len(), msg.velocity.len()));
+    }
+    let mut out = [0.0; 4];
+    for (k, j) in joint_names.iter().enumerate() {
+        let i = msg.name.iter().position(|n| n == j).ok_or_else(|| format!("joint `{j}` missing"))?;
+        out[k] = msg.velocity[i];
+    }
+    Ok(out)
+}
+
+/// Runs `mecanum_sim` on `rt` until `rt.shutdown()` fires.
+///
+/// Topics: subscribes `wheel_commands` (JointState, reliable 10) and `~/set_obstacles`
+/// (omninav_msgs/ObstacleArray: each entry adds or moves the circle `topic_<id>`; radius <= 0
+/// removes it); publishes `odom` (nav_msgs/Odometry, pose in `odom_frame`, twist in
+/// `base_frame`; reliable 10), `/tf` (odom->base_link), `/tf_static` (base_link->laser frames,
+/// transient local), `scan_front`/`scan_rear` (LaserScan, best effort 5) and, when
+/// `publish_clock`, `/clock` (rosgraph_msgs/Clock) with sim time starting at 0.
+pub async fn run_mecanum_sim(mut rt: NodeRuntime, params: Params<MecanumSimParams>) -> Result<(), NodeError> {
+    let mut p = params.get();
+    let mut core = p.build_core()?;
+    let mut n_param_obstacles = p.obstacles.len() / 3;
+    let odom_pub = rt.publisher::<Odometry>("odom", qos::reliable(10))?;
+    let tf_pub = rt.publisher::<TFMessage>("/tf", qos::tf())?;
+    let tf_static_pub = rt.publisher::<TFMessage>("/tf_static", qos::tf_static())?;
+    let scan_pubs = [
+        rt.publisher::<LaserScan>("scan_front", qos::sensor_data())?,
+        rt.publisher::<LaserScan>("scan_rear", qos::sensor_data())?,
+    ];
+    let clock_pub = if p.publish_clock {
+        Some(rt.publisher::<Clock>("/clock", qos::clock_publisher())?)
+    } else {
+        None
+    };
+    let wheel_sub = rt.subscription::<JointState>("wheel_commands", qos::reliable(10))?;
+    let obstacle_sub = rt.subscription::<ObstacleArray>("~/set_obstacles", qos::reliable(10))?;
+    let shutdown = rt.shutdown();
+    let mut throttle = Throttle::default();
+
+    let stamp = |core: &SimCore, sim_time: bool| {
+        if sim_time {
+            Time::from_secs_f64(core.time_s())
+        } else {
+            Time::now_system()
+        }
+    };
+    // static transforms, once (transient local: late joiners get them)
+    let t0 = stamp(&core, p.publish_clock);
+    let statics = core
+        .settings()
+        .lasers
+        .iter()
+        .map(|l| {
+            TransformStamped::planar(t0, &p.base_frame, &l.frame_id, l.mount.x_m, l.mount.y_m, l.mount.yaw_rad)
+        })
+        .collect();
+    if let Err(e) = tf_static_pub.async_publish(TFMessage { transforms: statics }).await {
+        tracing::warn!("/tf_static: {e}");
+    }
+
+    let mut wheel_stream = std::pin::pin!(wheel_sub.async_stream());
+    let mut obstacle_stream = std::pin::pin!(obstacle_sub.async_stream());
+    let wall_period = |p: &MecanumSimParams| {
+        let dt = 1.0 / p.rate_hz;
+        Duration::from_secs_f64(if p.publish_clock { dt / p.real_time_factor } else { dt })
+    };
+    let mut ticker = tokio::time::interval(wall_period(&p));
+    ticker.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Delay);
+    let mut last_wheel_cmd_s: Option<f64> = None;
+    let mut next_scan_s = 0.0;
+    let mut last_wall = Instant::now();
+    let mut version = params.version();
+    tracing::info!(
+        "mecanum_sim: {} circles, {} walls, start {:?}, {}",
+        core.world.circles.len(),
+        core.world.walls.len(),
+        core.pose(),
+        if p.publish_clock {
+            format!("sim time x{}", p.real_time_factor)
+        } else {
+            "wall time".to_string()
+        }
+    );
+
+    loop {
+        tokio::select! {
+            _ = shutdown.wait() => break,
+            msg = wheel_stream.next() => {
+                match msg {
+                    None => break,
+                    Some(Err(e)) => if throttle.ready("wheel read", 5.0) { tracing::warn!("wheel_commands: {e}") },
+                    Some(Ok((m, _))) => match wheel_speeds(&m, &p.joint_names) {
+                        Err(e) => if throttle.ready("wheel names", 5.0) { tracing::warn!("wheel_commands dropped: {e}") },
+                        Ok(w) => match core.set_wheel_command(w) {
+                            Ok(_) => last_wheel_cmd_s = Some(core.time_s()),
+                            Err(e) => tracing::warn!("wheel_commands dropped: {e}"),
+                        },
+                    },
+                }
+                continue;
+            }
+            msg = obstacle_stream.next() => {
+                match msg {
+                    None => break,
+                    Some(Err(e)) => tracing::warn!("set_obstacles: {e}"),
+                    Some(Ok((m, _))) => for o in &m.obstacles {
+                        let id = format!("topic_{}", o.id);
+                        if o.radius > 0.0 || o.radius.is_nan() {
+                            match core.world.set_circle(&id, o.x, o.y, o.radius) {
+                                Ok(()) => tracing::info!("obstacle {id} at ({}, {}) r {}", o.x, o.y, o.radius),
+                                Err(e) => tracing::warn!("set_obstacles: {e}"),
+                            }
+                        } else if core.world.remove_circle(&id) {
+                            tracing::info!("obstacle {id} removed");
+                        }
+                    },
+                }
+                continue;
+            }
+            _ = ticker.tick() => {}
+        }
+
+        if params.version() != version {
+            version = params.version();
+            let np = params.get();
+            if np.obstacles != p.obstacles {
+                n_param_obstacles = sync_param_obstacles(&mut core, &np.obstacles, n_param_obstacles);
+            }
+            if wall_period(&np) != wall_period(&p) {
+                ticker = tokio::time::interval(wall_period(&np));
+                ticker.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Delay);
+            }
+            p = np;
+        }
+
+        // integrate
+        let now_wall = Instant::now();
+        let dt = if p.publish_clock {
+            1.0 / p.rate_hz
+        } else {
+            now_wall.duration_since(last_wall).as_secs_f64().min(0.5)
+        };
+        last_wall = now_wall;
+        if last_wheel_cmd_s.is_some_and(|t| core.time_s() - t > p.wheel_cmd_timeout_s) {
+            let _ = core.set_wheel_command([0.0; 4]);
+            last_wheel_cmd_s = None;
+            tracing::info!("no wheel command for {} s: wheels stopped", p.wheel_cmd_timeout_s);
+        }
+        if let Err(e) = core.step(dt) {
+            tracing::warn!("step: {e}");
+        }
+        let t = stamp(&core, p.publish_clock);
+        if let Some(c) = &clock_pub {
+            let _ = c.async_publish(Clock { clock: t }).await;
+        }
+        let pose = core.pose();
+        let v = core.body_twist();
+        let odom = Odometry {
+            header: Header::new(t, p.odom_frame.clone()),
+            child_frame_id: p.base_frame.clone(),
+            pose: PoseWithCovariance {
+                pose: Pose::from_xy_yaw(pose.x_m, pose.y_m, pose.yaw_rad),
+                ..Default::default()
+            },
+            twist: TwistWithCovariance {
+                twist: Twist::planar(v.vx_m_s, v.vy_m_s, v.wz_rad_s),
+                ..Default::default()
+            },
+        };
+        if let Err(e) = odom_pub.async_publish(odom).await {
+            if throttle.ready("odom", 5.0) {
+                tracing::warn!("odom: {e}");
+            }
+        }
+        let tf = TransformStamped::planar(t, &p.odom_frame, &p.base_frame, pose.x_m, pose.y_m, pose.yaw_rad);
+        let _ = tf_pub.async_publish(TFMessage { transforms: vec![tf] }).await;
+
+        if core.time_s() + 1e-9 >= next_scan_s {
+            next_scan_s = core.time_s() + 1.0 / p.scan_rate_hz;
+            for (i, publisher) in scan_pubs.iter().enumerate() {
+                match core.scan(i) {
+                    Ok(s) => {
+                        if let Err(e) = publisher.async_publish(to_laser_scan(s, t, 1.0 / p.scan_rate_hz)).await {
+                            if throttle.ready("scan", 5.0) {
+                                tracing::warn!("scan: {e}");
+                            }
+                        }
+                    }
+                    Err(e) => tracing::warn!("scan {i}: {e}"),
+                }
+            }
+        }
+    }
+    tracing::info!("mecanum_sim: shut down");
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn joint_names_map_by_name_or_order() {
+        let names = super::super::default_joint_names();
+        let m = JointState {
+            name: vec![names[3].clone(), names[0].clone(), names[2].clone(), names[1].clone()],
+            velocity: vec![4.0, 1.0, 3.0, 2.0],
+            ..Default::default()
+        };
+        assert_eq!(wheel_speeds(&m, &names), Ok([1.0, 2.0, 3.0, 4.0]));
+        let unnamed = JointState {
+            velocity: vec![1.0, 2.0, 3.0, 4.0],
+            ..Default::default()
+        };
+        assert_eq!(wheel_speeds(&unnamed, &names), Ok([1.0, 2.0, 3.0, 4.0]));
+        let short = JointState {
+            name: vec![names[0].clone()],
+            velocity: vec![1.0],
+            ..Default::default()
+        };
+        assert!(wheel_speeds(&short, &names).is_err());
+    }
+
+    #[test]
+    fn bad_parameters_name_the_key() {
+        let p = params::Params::<MecanumSimParams>::with_overrides(&[(
+            "obstacles".into(),
+            params::ParameterValue::DoubleArray(vec![1.0, 2.0]),
+            "-p".into(),
+        )])
+        .expect_err("bad");
+        assert!(p.to_string().contains("obstacles"), "{p}");
+    }
+}
