@@ -1,0 +1,99 @@
+//! The loader reports every error of a file, located, and never panics on malformed XML.
+
+use bt_runtime::{Factory, NodeStatus, Severity};
+
+fn errors_of(xml: &str) -> Vec<String> {
+    let f = Factory::new();
+    match f.load_str(xml, "t.xml") {
+        Ok(p) => p.errors().iter().map(|d| d.to_string()).collect(),
+        Err(e) => e.errors.iter().map(|d| d.to_string()).collect(),
+    }
+}
+
+const BAD: &str = r#"<root BTCPP_format="4">
+  <BehaviorTree ID="Main">
+    <Sequence>
+      <Sequense/>
+      <Repeat num_cycle="3">
+        <AlwaysSuccess/>
+      </Repeat>
+      <Repeat num_cycles="abc"><AlwaysSuccess/></Repeat>
+      <Inverter/>
+      <Script code="x := 1 +"/>
+      <SubTree ID="Nope"/>
+      <AlwaysSuccess _skipIf="x =="/>
+      <Timeout><AlwaysSuccess/></Timeout>
+    </Sequence>
+  </BehaviorTree>
+  <BehaviorTree ID="A"><SubTree ID="B"/></BehaviorTree>
+  <BehaviorTree ID="B"><Sequence><SubTree ID="A"/></Sequence></BehaviorTree>
+</root>"#;
+
+#[test]
+fn every_error_is_reported_with_its_position() {
+    let errs = errors_of(BAD);
+    for e in &errs {
+        println!("{e}");
+    }
+    let expect = [
+        "t.xml:4:7: unknown node `Sequense`; did you mean `Sequence`?",
+        "t.xml:5:15: `Repeat` has no port `num_cycle`; did you mean `num_cycles`?",
+        "t.xml:5:7: `Repeat` is missing its required port `num_cycles`",
+        "t.xml:8:27: bad value `abc` for port `num_cycles` of `Repeat` (type int)",
+        "t.xml:9:7: `Inverter` (Decorator) takes exactly 1 child, found 0",
+        "t.xml:10:29: bad script in port `code` of `Script`",
+        "t.xml:11:7: SubTree `Nope` does not exist",
+        "t.xml:12:35: bad script in `_skipIf`",
+        "t.xml:13:7: `Timeout` is missing its required port `msec`",
+        "SubTree `A` includes itself",
+    ];
+    for want in expect {
+        assert!(errs.iter().any(|e| e.contains(want)), "missing `{want}` in {errs:#?}");
+    }
+}
+
+#[test]
+fn malformed_xml_is_a_located_error() {
+    let errs = errors_of("<root BTCPP_format=\"4\">\n  <BehaviorTree ID=\"M\">\n    <Sequence>\n  </BehaviorTree>\n</root>");
+    assert_eq!(errs.len(), 1, "{errs:?}");
+    assert!(errs[0].starts_with("t.xml:"), "{errs:?}");
+    for bad in ["", "<", "<root", "<root><BehaviorTree>", "<root BTCPP_format=\"4\"><BehaviorTree ID=\"x\"><A/></BehaviorTree></root>"] {
+        let _ = errors_of(bad);
+    }
+}
+
+#[test]
+fn v3_files_load_with_warnings() {
+    let f = Factory::new();
+    let xml = r#"<root main_tree_to_execute="Main">
+  <BehaviorTree ID="Main">
+    <SequenceStar><AlwaysSuccess/><RetryUntilSuccesful num_attempts="2"><AlwaysSuccess/></RetryUntilSuccesful></SequenceStar>
+  </BehaviorTree>
+</root>"#;
+    let p = f.load_str(xml, "v3.xml").expect("v3 tree loads");
+    let warns = p.warnings();
+    assert!(warns.iter().any(|w| w.message.contains("v3")), "{warns:?}");
+    assert!(warns.iter().any(|w| w.message.contains("SequenceStar")), "{warns:?}");
+    assert!(warns.iter().all(|w| w.severity == Severity::Warning));
+    let mut t = f.create_tree(&p, None).unwrap();
+    assert_eq!(t.tick_once().unwrap(), NodeStatus::Success);
+}
+
+#[test]
+fn blackboard_types_are_checked_across_subtrees() {
+    let xml = r#"<root BTCPP_format="4" main_tree_to_execute="Main">
+  <BehaviorTree ID="Main">
+    <Sequence>
+      <Repeat num_cycles="{n}"><AlwaysSuccess/></Repeat>
+      <SubTree ID="Sub" hz="{n}"/>
+    </Sequence>
+  </BehaviorTree>
+  <BehaviorTree ID="Sub">
+    <RateController hz="{hz}"><AlwaysSuccess/></RateController>
+  </BehaviorTree>
+</root>"#;
+    let errs = errors_of(xml);
+    assert_eq!(errs.len(), 1, "{errs:?}");
+    assert!(errs[0].contains("t.xml:9:21: blackboard entry `hz` has type `int`"), "{errs:?}");
+    assert!(errs[0].contains("expects `double`"), "{errs:?}");
+}
