@@ -259,7 +259,7 @@ def main():
         row["speedup_median"] = speed
         row["cost_ratio_ours_over_ipopt"] = cost
         print(f"{row['run']:<16} median solve time IPOPT / ours = {speed:6.1f}x   "
-              f"closed-loop cost ours / IPOPT = {cost:.4f}")
+              f"closed-loop cost ours / IPOPT = {cost:.5f}")
     if args.json:
         with open(args.json, "w") as f:
             json.dump(rows, f, indent=2)

@@ -11,11 +11,17 @@
 //! one, each warm-started from the previous step as in the real loop; then the loop is rewound.
 //! A sample is thus the mean over states 2 s to 8 s into the run, before the corridor's stall.
 //!
+//! Group `one_solve` uses the controller's default mode (converged SQP, as `omninav sim`); group
+//! `one_qp_rti` the real-time-iteration mode (exactly one QP per step), which isolates the cost of
+//! one QP from the number of SQP iterations. Before each bench a line on stderr gives the mean
+//! SQP iterations, interior-point iterations and circles kept (after the reach filter) per step of
+//! the window.
+//!
 //! Run: `cargo bench -p nmpc_controller --bench solve -- --warm-up-time 1 --measurement-time 3`
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use mecanum_base::MecanumGeometry;
-use nmpc_controller::{plant_step, Circle, Nmpc, NmpcSettings, Obstacles};
+use nmpc_controller::{plant_step, Circle, Nmpc, NmpcSettings, Obstacles, SqpMode, StepResult};
 use params::scenario::Scenario;
 use std::hint::black_box;
 use std::path::Path;
@@ -83,10 +89,11 @@ struct Loop {
 }
 
 impl Loop {
-    fn new(s: &Scenario, horizon: usize, obstacles: Obstacles) -> Self {
+    fn new(s: &Scenario, horizon: usize, mode: SqpMode, obstacles: Obstacles) -> Self {
         let geometry = MecanumGeometry::new(s.robot.r, s.robot.lx, s.robot.ly).expect("geometry");
         let settings = NmpcSettings {
             horizon,
+            mode,
             ..NmpcSettings::from_scenario(s)
         };
         let nmpc = Nmpc::new(settings.clone(), geometry).expect("settings");
@@ -104,7 +111,7 @@ impl Loop {
         l
     }
 
-    fn advance(&mut self) -> Duration {
+    fn advance(&mut self) -> (Duration, StepResult) {
         let t0 = Instant::now();
         let r = black_box(self.nmpc.step(black_box(self.state), self.goal, &self.obstacles));
         let elapsed = t0.elapsed();
@@ -117,7 +124,7 @@ impl Loop {
             &r.command_rad_s,
         );
         self.k += 1;
-        elapsed
+        (elapsed, r)
     }
 
     fn rewind(&mut self) {
@@ -129,27 +136,59 @@ impl Loop {
         }
     }
 
-    fn timed_step(&mut self) -> Duration {
+    fn next_result(&mut self) -> StepResult {
         if self.k >= WARM_STEPS + WINDOW_STEPS {
             self.rewind();
         }
-        self.advance()
+        self.advance().1
+    }
+
+    fn timed(&mut self) -> Duration {
+        if self.k >= WARM_STEPS + WINDOW_STEPS {
+            self.rewind();
+        }
+        self.advance().0
+    }
+
+    /// Mean SQP iterations, interior-point iterations and circles kept over one window.
+    fn profile(&mut self) -> (f64, f64, f64) {
+        self.rewind();
+        let rs: Vec<StepResult> = (0..WINDOW_STEPS).map(|_| self.next_result()).collect();
+        self.rewind();
+        let mean = |f: &dyn Fn(&StepResult) -> f64| rs.iter().map(f).sum::<f64>() / rs.len() as f64;
+        (
+            mean(&|r| r.sqp_iterations as f64),
+            mean(&|r| f64::from(r.qp_iterations)),
+            mean(&|r| r.obstacles_considered as f64),
+        )
     }
 }
 
-fn one_solve(c: &mut Criterion) {
+fn grid(c: &mut Criterion, group_name: &str, mode: SqpMode) {
     let s = corridor();
-    let mut group = c.benchmark_group("one_solve");
+    let mut group = c.benchmark_group(group_name);
     for &count in &CIRCLES {
         for &n in &HORIZONS {
-            let mut lp = Loop::new(&s, n, circles(&s, count));
+            let mut lp = Loop::new(&s, n, mode, circles(&s, count));
+            let (sqp, ipm, kept) = lp.profile();
+            eprintln!(
+                "{group_name}/circles_{count}/{n}: per step {sqp:.2} SQP iterations, {ipm:.1} IPM iterations, {kept:.1} circles kept"
+            );
             group.bench_with_input(BenchmarkId::new(format!("circles_{count}"), n), &n, |b, _| {
-                b.iter_custom(|iters| (0..iters).map(|_| lp.timed_step()).sum())
+                b.iter_custom(|iters| (0..iters).map(|_| lp.timed()).sum())
             });
         }
     }
     group.finish();
 }
 
-criterion_group!(benches, one_solve);
+fn one_solve(c: &mut Criterion) {
+    grid(c, "one_solve", SqpMode::Converged);
+}
+
+fn one_qp_rti(c: &mut Criterion) {
+    grid(c, "one_qp_rti", SqpMode::RealTimeIteration);
+}
+
+criterion_group!(benches, one_solve, one_qp_rti);
 criterion_main!(benches);
