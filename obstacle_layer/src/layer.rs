@@ -202,6 +202,12 @@ pub struct ScanStats {
 pub struct ObstacleSet {
     /// Known circles first (`known` of them), then scan circles nearest first.
     pub circles: Vec<Circle>,
+    /// Per circle: a stable id (known: its index; scan: unique while the detection lives,
+    /// from [`FIRST_SCAN_ID`] up).
+    pub ids: Vec<u32>,
+    /// Per circle: when a scan last produced it (known: when the list was set), on the clock of
+    /// the stamps given.
+    pub last_seen_s: Vec<f64>,
     /// How many leading entries are known obstacles.
     pub known: usize,
     /// True when `max_circles` dropped some scan circles.
@@ -224,7 +230,11 @@ struct Detection {
     circle: Circle,
     stamp_s: f64,
     laser: usize,
+    id: u32,
 }
+
+/// Ids of scan circles start here (known obstacles use their index below it).
+pub const FIRST_SCAN_ID: u32 = 1_000_000;
 
 /// The obstacle layer: laser mounts, known obstacles, the memory of detections.
 #[derive(Debug, Clone)]
@@ -232,8 +242,10 @@ pub struct ObstacleLayer {
     settings: LayerSettings,
     lasers: Vec<Laser>,
     known: Vec<Circle>,
+    known_set_s: f64,
     memory: Vec<Detection>,
     scratch: Vec<(f64, f64)>,
+    next_id: u32,
 }
 
 impl ObstacleLayer {
@@ -244,8 +256,10 @@ impl ObstacleLayer {
             settings,
             lasers: Vec::new(),
             known: Vec::new(),
+            known_set_s: 0.0,
             memory: Vec::new(),
             scratch: Vec::with_capacity(2048),
+            next_id: FIRST_SCAN_ID,
         })
     }
 
@@ -297,6 +311,13 @@ impl ObstacleLayer {
             }
         }
         self.known = known.iter().map(|c| Circle::new(c[0], c[1], c[2])).collect();
+        Ok(())
+    }
+
+    /// As [`ObstacleLayer::set_known`], recording `now_s` as their `last_seen_s`.
+    pub fn set_known_at(&mut self, known: &[[f64; 3]], now_s: f64) -> Result<(), LayerError> {
+        self.set_known(known)?;
+        self.known_set_s = now_s;
         Ok(())
     }
 
@@ -413,7 +434,8 @@ impl ObstacleLayer {
         let mut start = 0;
         let pts = &self.scratch;
         let mut bb = [0.0f64; 4];
-        let close = |from: usize, to: usize, bb: [f64; 4], memory: &mut Vec<Detection>, stats: &mut ScanStats| {
+        let next_id = &mut self.next_id;
+        let mut close = |from: usize, to: usize, bb: [f64; 4], memory: &mut Vec<Detection>, stats: &mut ScanStats| {
             if to - from < s.min_points_per_circle {
                 stats.too_small += 1;
                 return;
@@ -428,7 +450,9 @@ impl ObstacleLayer {
                 circle: c,
                 stamp_s: scan.stamp_s,
                 laser: li,
+                id: *next_id,
             });
+            *next_id = if *next_id == u32::MAX { FIRST_SCAN_ID } else { *next_id + 1 };
         };
         for (i, &(x, y)) in pts.iter().enumerate() {
             if i == start {
@@ -463,10 +487,10 @@ impl ObstacleLayer {
         let decay = self.settings.decay_s;
         self.memory.retain(|d| (now_s - d.stamp_s).abs() <= decay);
         let reach = self.settings.d_max_m + self.settings.safety_radius_m;
-        let mut live: Vec<(f64, Circle)> = self
+        let mut live: Vec<(f64, Detection)> = self
             .memory
             .iter()
-            .map(|d| (d.circle.distance_to(robot.x_m, robot.y_m), d.circle))
+            .map(|d| (d.circle.distance_to(robot.x_m, robot.y_m), *d))
             .filter(|(dist, _)| *dist <= reach)
             .collect();
         let n_live = live.len();
@@ -476,11 +500,22 @@ impl ObstacleLayer {
             live.truncate(self.settings.max_circles);
         }
         live.sort_by(|a, b| a.0.total_cmp(&b.0));
-        let mut circles = Vec::with_capacity(self.known.len() + live.len());
+        let n = self.known.len() + live.len();
+        let mut circles = Vec::with_capacity(n);
+        let mut ids = Vec::with_capacity(n);
+        let mut last_seen_s = Vec::with_capacity(n);
         circles.extend_from_slice(&self.known);
-        circles.extend(live.into_iter().map(|(_, c)| c));
+        ids.extend(0..self.known.len() as u32);
+        last_seen_s.extend(std::iter::repeat_n(self.known_set_s, self.known.len()));
+        for (_, d) in live {
+            circles.push(d.circle);
+            ids.push(d.id);
+            last_seen_s.push(d.stamp_s);
+        }
         ObstacleSet {
             circles,
+            ids,
+            last_seen_s,
             known: self.known.len(),
             truncated,
             live: n_live,

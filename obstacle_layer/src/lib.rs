@@ -7,6 +7,8 @@
 pub mod baseline;
 pub mod geometry;
 pub mod layer;
+#[cfg(feature = "node")]
+pub mod node;
 
 pub use geometry::{Circle, Pose2D};
-pub use layer::{LayerError, LayerSettings, ObstacleLayer, ObstacleSet, ScanStats, ScanView};
+pub use layer::{LayerError, LayerSettings, ObstacleLayer, ObstacleSet, ScanStats, ScanView, FIRST_SCAN_ID};
