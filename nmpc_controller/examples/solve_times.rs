@@ -21,6 +21,7 @@ struct Outcome {
     fallbacks: usize,
     not_converged: usize,
     sqp_its: usize,
+    final_state: [f64; 3],
 }
 
 fn run(scenario: &Scenario, horizon: usize, mode: SqpMode) -> Outcome {
@@ -56,6 +57,7 @@ fn run(scenario: &Scenario, horizon: usize, mode: SqpMode) -> Outcome {
         fallbacks: 0,
         not_converged: 0,
         sqp_its: 0,
+        final_state: [0.0; 3],
     };
     let stall_window = (5.0 / s.dt_s).round() as usize;
     let mut best_hist: Vec<f64> = Vec::new();
@@ -100,6 +102,7 @@ fn run(scenario: &Scenario, horizon: usize, mode: SqpMode) -> Outcome {
         o.min_clearance = o.min_clearance.min(clearance(&x));
         o.steps += 1;
     }
+    o.final_state = x;
     let e = state_error(&x, &goal);
     o.final_pos_err = e[0].hypot(e[1]);
     o.final_yaw_err = e[2];
@@ -124,6 +127,8 @@ fn main() {
     let sim1 = Scenario::load(&dir.join("paper_sim1.yaml")).expect("sim1");
     let corridor = Scenario::load(&dir.join("paper_corridor.yaml")).expect("corridor");
     println!("mode {mode:?}");
+    println!("(final states printed after the table)");
+    let mut finals = Vec::new();
     println!("scenario        N  reached stalled steps  pos_err  yaw_err  min_clear  max|u|   cost      sqp/step fb nc  median_ms p95_ms max_ms");
     for (name, sc, n) in [
         ("sim1", &sim1, 10),
@@ -149,5 +154,9 @@ fn main() {
             pct(&o.solve_ms, 0.95),
             pct(&o.solve_ms, 1.0),
         );
+        finals.push(format!("{name} N={n}: final state {:.3?}", o.final_state));
+    }
+    for f in finals {
+        println!("{f}");
     }
 }

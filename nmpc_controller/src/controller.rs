@@ -484,3 +484,12 @@ impl Nmpc {
         d
     }
 }
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn nmpc_is_send() {
+        fn assert_send<T: Send>() {}
+        assert_send::<super::Nmpc>();
+    }
+}

@@ -30,13 +30,18 @@
 //! the `obstacle_slots_per_stage` (K) obstacles with the smallest gap at that state, each as its
 //! tangent half-plane `n . p_k >= d + n . c` with `n` the unit vector from the centre to the
 //! linearisation point. `|p - c|` is convex, so the half-plane lies inside the feasible set:
-//! every QP iterate is collision-free. Obstacles whose gap from the measured position exceeds
+//! every QP iterate keeps clear of every obstacle it constrains (the K nearest per state; with
+//! K >= 4, the default, no violation of any circle shows in the paper scenarios). Obstacles whose
+//! gap from the measured position exceeds
 //! `r * max|u| * N * dt + reach_margin_m` are dropped first (unreachable within the horizon).
 //! Unused slots get the row `0 <= 1`, so the QP's sparsity pattern never changes and one Clarabel
 //! solver is kept and updated in place (`update_A/b/q`, `update_P` on retuning).
 //! Full steps, no line search. [`SqpMode::Converged`] (the default, used by the offline runner
 //! `omninav sim` and the CasADi comparison) iterates until max |change| <= `sqp_tolerance`;
 //! [`SqpMode::RealTimeIteration`] does one QP per control step.
+//!
+//! Settings can be changed live ([`Nmpc::set_settings`]): weights and limits are written into the
+//! kept solver; a new horizon, slot count or QP setting rebuilds it once. [`Nmpc`] is `Send`.
 //!
 //! Warm start: the previous plan shifted by one step (the last input repeated, the last state
 //! propagated with it); cold start: the measured state held with zero input. (Clarabel is an

@@ -312,3 +312,28 @@ fn scenario_constructor_matches_file() {
     assert_eq!(nmpc.settings().q, [200.0, 200.0, 1000.0]);
     assert_eq!(nmpc.geometry(), &geometry(&s));
 }
+
+#[test]
+fn horizon_one_and_iteration_limit_are_handled() {
+    let g = paper_geometry();
+    let obstacles = Obstacles::from_circles(&[[1.0, 0.0, 1.0]]);
+    let s = NmpcSettings {
+        horizon: 1,
+        ..NmpcSettings::default()
+    };
+    let mut nmpc = Nmpc::new(s, g).expect("valid");
+    let r = nmpc.step([0.23, -1.37, 0.0], [2.52, 0.79, 0.0], &obstacles);
+    assert!(r.status.has_plan(), "{:?}", r.status);
+    assert_eq!(nmpc.predicted_states().len(), 2);
+    // Converged mode with a single allowed iteration from a cold start cannot meet the tolerance.
+    let s = NmpcSettings {
+        max_sqp_iterations: 1,
+        ..NmpcSettings::default()
+    };
+    let mut nmpc = Nmpc::new(s, g).expect("valid");
+    let r = nmpc.step([0.23, -1.37, 0.0], [2.52, 0.79, 0.0], &obstacles);
+    assert_eq!(r.status, StepStatus::NotConverged);
+    assert_eq!(r.sqp_iterations, 1);
+    assert!(r.step_norm > 1e-3);
+    assert!(r.command_rad_s.iter().all(|u| u.abs() <= 4.0));
+}
