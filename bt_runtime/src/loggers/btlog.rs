@@ -57,7 +57,11 @@ impl TransitionRecord {
     pub fn decode(b: &[u8; RECORD_LEN]) -> Self {
         let mut t = [0u8; 8];
         t[..6].copy_from_slice(&b[..6]);
-        TransitionRecord { offset_us: u64::from_le_bytes(t), uid: u16::from_le_bytes([b[6], b[7]]), status: b[8] }
+        TransitionRecord {
+            offset_us: u64::from_le_bytes(t),
+            uid: u16::from_le_bytes([b[6], b[7]]),
+            status: b[8],
+        }
     }
 }
 
@@ -93,16 +97,26 @@ impl Btlog {
         let protocol = bytes[MAGIC.len()];
         let len_at = MAGIC.len() + 1;
         let len = i32::from_le_bytes([bytes[len_at], bytes[len_at + 1], bytes[len_at + 2], bytes[len_at + 3]]);
-        let len = usize::try_from(len).map_err(|_| BtlogError::Truncated { what: "tree XML", offset: len_at })?;
+        let len = usize::try_from(len).map_err(|_| BtlogError::Truncated {
+            what: "tree XML",
+            offset: len_at,
+        })?;
         let xml_end = header_len.checked_add(len).filter(|&e| e <= bytes.len());
-        let xml_end = xml_end.ok_or(BtlogError::Truncated { what: "tree XML", offset: header_len })?;
+        let xml_end = xml_end.ok_or(BtlogError::Truncated {
+            what: "tree XML",
+            offset: header_len,
+        })?;
         let tree_xml = std::str::from_utf8(&bytes[header_len..xml_end])
             .map_err(|_| BtlogError::XmlNotUtf8)?
             .to_owned();
-        let ts: [u8; 8] = bytes
-            .get(xml_end..xml_end + 8)
-            .and_then(|s| s.try_into().ok())
-            .ok_or(BtlogError::Truncated { what: "first timestamp", offset: xml_end })?;
+        let ts: [u8; 8] =
+            bytes
+                .get(xml_end..xml_end + 8)
+                .and_then(|s| s.try_into().ok())
+                .ok_or(BtlogError::Truncated {
+                    what: "first timestamp",
+                    offset: xml_end,
+                })?;
         let first_timestamp_us = i64::from_le_bytes(ts);
         let body = &bytes[xml_end + 8..];
         let mut chunks = body.chunks_exact(RECORD_LEN);
@@ -115,9 +129,17 @@ impl Btlog {
             })
             .collect();
         if !chunks.remainder().is_empty() {
-            return Err(BtlogError::PartialRecord { complete: transitions.len(), extra: chunks.remainder().len() });
+            return Err(BtlogError::PartialRecord {
+                complete: transitions.len(),
+                extra: chunks.remainder().len(),
+            });
         }
-        Ok(Btlog { protocol, tree_xml, first_timestamp_us, transitions })
+        Ok(Btlog {
+            protocol,
+            tree_xml,
+            first_timestamp_us,
+            transitions,
+        })
     }
 }
 

@@ -82,7 +82,9 @@ pub struct FileLogger2 {
 
 impl std::fmt::Debug for FileLogger2 {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("FileLogger2").field("clock_base", &self.clock_base).finish_non_exhaustive()
+        f.debug_struct("FileLogger2")
+            .field("clock_base", &self.clock_base)
+            .finish_non_exhaustive()
     }
 }
 
@@ -109,7 +111,11 @@ impl FileLogger2 {
         out.flush()?;
         let shared = Arc::new(Shared {
             pending: Mutex::new(Vec::with_capacity(INITIAL_RECORDS * RECORD_LEN)),
-            sink: Mutex::new(Sink { out, spare: Vec::with_capacity(INITIAL_RECORDS * RECORD_LEN), error: None }),
+            sink: Mutex::new(Sink {
+                out,
+                spare: Vec::with_capacity(INITIAL_RECORDS * RECORD_LEN),
+                error: None,
+            }),
             stop: AtomicBool::new(false),
             wake: Condvar::new(),
         });
@@ -125,14 +131,23 @@ impl FileLogger2 {
                     worker.drain(true);
                 }
             })?;
-        Ok(FileLogger2 { shared, thread: Some(thread), clock_base: clock_now })
+        Ok(FileLogger2 {
+            shared,
+            thread: Some(thread),
+            clock_base: clock_now,
+        })
     }
 
     /// Record that node `uid` changed to status `status_code` at clock time `timestamp`.
     /// Never blocks on I/O and does not allocate in steady state.
     pub fn record(&self, timestamp: Duration, uid: u16, status_code: u8) {
         let offset_us = u64::try_from(timestamp.saturating_sub(self.clock_base).as_micros()).unwrap_or(u64::MAX);
-        let bytes = TransitionRecord { offset_us, uid, status: status_code }.encode();
+        let bytes = TransitionRecord {
+            offset_us,
+            uid,
+            status: status_code,
+        }
+        .encode();
         lock(&self.shared.pending).extend_from_slice(&bytes);
     }
 
@@ -170,4 +185,35 @@ pub fn wall_clock_us() -> i64 {
         .duration_since(UNIX_EPOCH)
         .map(|d| i64::try_from(d.as_micros()).unwrap_or(i64::MAX))
         .unwrap_or(0)
+}
+
+impl FileLogger2 {
+    /// A logger of `tree` to `path` (`.btlog`): header from [`super::tree_xml`], transitions
+    /// relative to the tree clock's current time. `factory` supplies the `<TreeNodesModel>`.
+    pub fn for_tree(
+        path: &Path,
+        tree: &crate::tree::Tree,
+        factory: Option<&crate::factory::Factory>,
+    ) -> Result<Self, BtlogError> {
+        Self::create(path, &super::tree_xml(tree, factory), tree.clock().now())
+    }
+}
+
+/// Registered as a tree observer, the logger records every transition, IDLE included (as BT.CPP's
+/// FileLogger2, which enables transitions to IDLE).
+impl crate::observer::TreeObserver for FileLogger2 {
+    fn on_transition(
+        &mut self,
+        timestamp: Duration,
+        uid: u16,
+        _path: &str,
+        _prev: crate::status::NodeStatus,
+        new: crate::status::NodeStatus,
+    ) {
+        self.record(timestamp, uid, new.code());
+    }
+
+    fn flush(&mut self) {
+        let _ = FileLogger2::flush(self);
+    }
 }

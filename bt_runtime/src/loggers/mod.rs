@@ -1,8 +1,24 @@
-//! Observers that log status transitions: a `.btlog` writer in BT.CPP's FileLogger2 format
-//! (replayable in Groot2) and its reader.
+//! Observers that log status transitions: a text logger (BT.CPP's `StdCoutLogger`) and a `.btlog`
+//! writer in BT.CPP's FileLogger2 format that Groot2 replays, with its reader.
+//!
+//! ```no_run
+//! # fn demo(factory: &bt_runtime::Factory, mut tree: bt_runtime::Tree) -> Result<(), bt_runtime::loggers::BtlogError> {
+//! use bt_runtime::loggers::{FileLogger2, TextLogger};
+//! let file = FileLogger2::for_tree("run.btlog".as_ref(), &tree, Some(factory))?;
+//! tree.add_observer(Box::new(file));
+//! tree.add_observer(Box::new(TextLogger::stdout(&tree)));
+//! # Ok(()) }
+//! ```
 
 pub mod btlog;
+pub mod console;
 pub mod file_logger;
+pub mod tree_xml;
 
 pub use btlog::{Btlog, BtlogError, TransitionRecord};
+pub use console::TextLogger;
 pub use file_logger::FileLogger2;
+pub use tree_xml::tree_xml;
+
+#[cfg(test)]
+mod tests;
