@@ -204,8 +204,10 @@ fn scenario_missing_a_field_exits_2_naming_it() {
                 .join("\n"),
         ),
         ("controller.dt", text.replace("dt: 0.2", "dt: 0.0")),
+        // The goal inside the obstacle can never be reached: a bad scenario, not a stall.
+        ("goal", text.replace("goal: [2.52, 0.79, 0.0]", "goal: [1.0, 0.5, 0.0]")),
     ] {
-        let path = dir.join(format!("{field}.yaml"));
+        let path = dir.join(format!("{field}-{}.yaml", edited.len()));
         std::fs::write(&path, edited).expect("write");
         let out = sim(&["--scenario", path.to_str().expect("utf8")]);
         let stderr = String::from_utf8_lossy(&out.stderr);

@@ -10,14 +10,15 @@
 //! scenario (`obstacles` and `wall_circles`) as known obstacles.
 //!
 //! Exit code: 0 when the goal was reached, 1 when it was not (stalled or out of time), 2 on an
-//! error (bad scenario or argument: the message names the field).
+//! error (bad scenario or argument: the message names the field; a start or goal whose footprint
+//! overlaps a circle is a bad scenario too).
 
 use super::plot;
 use super::sim_report::{self, Report, SolveStats, StallDetector, StepRecord, Summary};
 use anyhow::Context;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use mecanum_base::MecanumGeometry;
-use nmpc_controller::{plant_step, stage_cost, Nmpc, NmpcSettings, Obstacles, StepStatus};
+use nmpc_controller::{plant_step, stage_cost, Nmpc, NmpcSettings, Obstacles, SolveError, StepStatus};
 use params::scenario::Scenario;
 use std::collections::BTreeMap;
 use std::io::IsTerminal;
@@ -59,7 +60,8 @@ pub struct RunResult {
 
 /// Runs the subcommand; returns the process exit code (0 reached, 1 not reached).
 pub fn run(args: SimArgs) -> anyhow::Result<u8> {
-    let mut scenario = Scenario::load(&args.scenario)?;
+    // The message alone: `ScenarioError::Io` already prints its source, and `{:#}` would repeat it.
+    let mut scenario = Scenario::load(&args.scenario).map_err(|e| anyhow::anyhow!("{e}"))?;
     if let Some(n) = args.horizon {
         anyhow::ensure!(n >= 1, "--horizon: must be >= 1 (got {n})");
         scenario.controller.n = n;
@@ -68,6 +70,7 @@ pub fn run(args: SimArgs) -> anyhow::Result<u8> {
         anyhow::ensure!(t.is_finite() && t > 0.0, "--max-time: must be finite and > 0 (got {t})");
         scenario.max_time = t;
     }
+    check_poses_clear(&scenario).map_err(|msg| anyhow::anyhow!("{}: {msg}", args.scenario.display()))?;
     let geometry = MecanumGeometry::new(scenario.robot.r, scenario.robot.lx, scenario.robot.ly)
         .with_context(|| format!("{}: robot", args.scenario.display()))?;
     let settings = NmpcSettings::from_scenario(&scenario);
@@ -127,6 +130,34 @@ pub fn run(args: SimArgs) -> anyhow::Result<u8> {
     Ok(if summary.reached { 0 } else { 1 })
 }
 
+/// A start or goal pose whose footprint overlaps a circle is a bad scenario (the goal can never
+/// be reached, the start is already a collision): the message names the field and the circle.
+fn check_poses_clear(s: &Scenario) -> Result<(), String> {
+    for (field, pose) in [("start", s.start), ("goal", s.goal)] {
+        let named = s
+            .obstacles
+            .iter()
+            .enumerate()
+            .map(|(i, c)| (format!("obstacles[{i}]"), c))
+            .chain(
+                s.wall_circles
+                    .iter()
+                    .enumerate()
+                    .map(|(i, c)| (format!("wall_circles[{i}]"), c)),
+            );
+        for (name, c) in named {
+            let gap = (pose[0] - c[0]).hypot(pose[1] - c[1]) - s.robot.radius - c[2];
+            if gap < 0.0 {
+                return Err(format!(
+                    "field `{field}`: the robot's footprint (robot.radius = {}) overlaps {name} by {:.3} m",
+                    s.robot.radius, -gap
+                ));
+            }
+        }
+    }
+    Ok(())
+}
+
 fn steps_time(result: &RunResult, scenario: &Scenario) -> f64 {
     result.steps.len() as f64 * scenario.controller.dt
 }
@@ -175,6 +206,12 @@ pub fn simulate(
         match &out.status {
             StepStatus::Solved => {}
             StepStatus::NotConverged => *failed_steps.entry("not converged".to_string()).or_insert(0) += 1,
+            StepStatus::Fallback(e @ (SolveError::InvalidInput(_) | SolveError::GoalInObstacle { .. })) => {
+                anyhow::bail!(
+                    "the controller rejected the scenario at t = {:.2} s: {e}",
+                    steps.len() as f64 * dt
+                )
+            }
             StepStatus::Fallback(e) => *failed_steps.entry(format!("fallback ({e})")).or_insert(0) += 1,
         }
         let u = out.command_rad_s;
