@@ -1,1 +1,55 @@
 //! The `bt_navigator` node, our BT node library (action leaves calling ROS 2 action servers) and the shipped XML trees.
+//!
+//! * [`action_node`]: the generic leaf over any ROS 2 action ([`action_node::RosActionNode`]),
+//!   never blocking the tick; [`nodes`]: every node, one per file, named after its XML ID.
+//! * [`register_nodes`] adds the library to a `bt_runtime::Factory` given a [`NavContext`]
+//!   (the ROS link and the navigator's shared state). Without a ROS link the factory still
+//!   knows every ID and port, which is enough to check trees.
+//! * [`trees_dir`]: the shipped trees (`navigate_paper.xml`, `navigate_w_global_route.xml`).
+
+pub mod action_node;
+pub mod nodes;
+pub mod ros;
+pub mod state;
+pub mod types;
+
+use std::path::PathBuf;
+
+use bt_runtime::Factory;
+
+pub use ros::RosLink;
+pub use state::NavState;
+pub use types::{GoalsPort, Millis, PathPort, PosePort};
+
+/// What the library's nodes need: the ROS link (absent in check-only factories) and the shared state.
+#[derive(Debug, Clone, Default)]
+pub struct NavContext {
+    /// The navigator's node runtime and tokio handle.
+    pub ros: Option<RosLink>,
+    /// Robot pose, obstacles, goals, stop hook.
+    pub state: NavState,
+}
+
+impl NavContext {
+    /// A context without ROS (trees can be checked and pure nodes run).
+    pub fn offline() -> Self {
+        Self::default()
+    }
+}
+
+/// Registers every node of the library into `factory`.
+pub fn register_nodes(factory: &mut Factory, cx: &NavContext) {
+    nodes::register_all(factory, cx);
+}
+
+/// A factory with the built-in catalogue plus our nodes.
+pub fn factory(cx: &NavContext) -> Factory {
+    let mut f = Factory::new();
+    register_nodes(&mut f, cx);
+    f
+}
+
+/// The folder of the shipped trees (`behavior_trees/trees`, resolved at compile time).
+pub fn trees_dir() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("trees")
+}

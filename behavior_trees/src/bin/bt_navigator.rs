@@ -1,0 +1,2 @@
+//! `bt_navigator` binary (placeholder until the navigator lands).
+fn main() {}

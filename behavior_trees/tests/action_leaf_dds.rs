@@ -1,0 +1,166 @@
+//! The generic action leaf against real ros2-client action servers in the same process over DDS
+//! on loopback (each node its own Context, domains 70..79): success, abort with the error code,
+//! cancel on halt, timeout when the server is absent, re-send on a changed goal port.
+
+mod common;
+
+use std::time::Duration;
+
+use behavior_trees::nodes::reach_pose::REACH_POSE_TIMEOUT;
+use behavior_trees::{NavContext, PathPort, PosePort, RosLink};
+use bt_runtime::{NodeStatus, Tree};
+use common::{fake_server, tick_n, tick_until_done, Script, Seen};
+use interfaces::geometry_msgs::PoseStamped;
+use interfaces::nav2_msgs::{ComputePathToPose, ComputePathToPoseResult};
+use interfaces::nav_msgs::Path;
+use interfaces::omninav_msgs::{ReachPose, ReachPoseResult};
+use params::{NoParams, NodeConfig, NodeRuntime};
+
+const LIMIT: Duration = Duration::from_secs(8);
+
+fn pose(x: f64, y: f64) -> PoseStamped {
+    PoseStamped::from_xy_yaw("map", Default::default(), x, y, 0.0)
+}
+
+/// A navigator-side node and a tree built from `xml` with our nodes registered.
+fn client_tree(domain: u16, xml: &str) -> (RosLink, Tree) {
+    let (rt, _) = NodeRuntime::new::<NoParams>(NodeConfig::new("bt_client", domain)).expect("client node");
+    let ros = RosLink::new(rt, tokio::runtime::Handle::current());
+    let cx = NavContext {
+        ros: Some(ros.clone()),
+        ..NavContext::default()
+    };
+    let f = behavior_trees::factory(&cx);
+    let tree = f.create_tree_from_text(xml, None).unwrap_or_else(|e| panic!("{e}"));
+    (ros, tree)
+}
+
+fn reach_xml(extra: &str) -> String {
+    format!(
+        r#"<root BTCPP_format="4"><BehaviorTree ID="T">
+             <ReachPose goal="{{goal}}" error_code_id="{{code}}" error_msg="{{msg}}" {extra}/>
+           </BehaviorTree></root>"#
+    )
+}
+
+/// Ticks (the tree must stay RUNNING) until the server sees the next goal; panics on a cancel or after 8 s.
+async fn next_goal(
+    server: &mut common::FakeServer<ReachPose>,
+    tree: &mut Tree,
+) -> (interfaces::GoalId, interfaces::omninav_msgs::ReachPoseGoal) {
+    for _ in 0..400 {
+        assert_eq!(tick_n(tree, 1).await, NodeStatus::Running);
+        match server.next(Duration::from_millis(10)).await {
+            Some(Seen::Goal(id, g)) => return (id, g),
+            Some(other) => panic!("expected a goal, got {other:?}"),
+            None => {}
+        }
+    }
+    panic!("no goal reached the server");
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn compute_path_succeeds_and_writes_the_path() {
+    let mut path = Path::default();
+    path.poses = vec![pose(0.0, 0.0), pose(1.0, 0.5), pose(2.0, 1.0)];
+    let result = ComputePathToPoseResult {
+        path,
+        ..Default::default()
+    };
+    let mut server = fake_server::<ComputePathToPose, _>(70, "planner", "compute_path_to_pose", move |_| {
+        Script::Succeed(Duration::from_millis(50), result.clone())
+    });
+    let xml = r#"<root BTCPP_format="4"><BehaviorTree ID="T">
+        <ComputePathToPose goal="{goal}" path="{path}" planner_id="route" error_code_id="{code}" server_timeout="3000"/>
+      </BehaviorTree></root>"#;
+    let (_ros, mut tree) = client_tree(70, xml);
+    tree.set("goal", PosePort(pose(2.0, 1.0)));
+    assert_eq!(tick_until_done(&mut tree, LIMIT).await, NodeStatus::Success);
+    let p: PathPort = tree.get("path").expect("path written");
+    assert_eq!(p.0.poses.len(), 3);
+    assert_eq!(tree.get::<u16>("code"), Some(0));
+    match server.next(Duration::from_secs(1)).await {
+        Some(Seen::Goal(_, g)) => {
+            assert_eq!(g.planner_id, "route");
+            assert!(!g.use_start);
+            assert_eq!(g.goal.pose.position.x, 2.0);
+        }
+        other => panic!("expected the goal, got {other:?}"),
+    }
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn abort_fails_with_the_servers_error_code() {
+    let result = ReachPoseResult {
+        error_code: ReachPoseResult::STALLED,
+        error_msg: "stalled".into(),
+        ..Default::default()
+    };
+    let _server = fake_server::<ReachPose, _>(71, "controller", "reach_pose", move |_| {
+        Script::Abort(Duration::from_millis(50), result.clone())
+    });
+    let (_ros, mut tree) = client_tree(71, &reach_xml(r#"server_timeout="3000""#));
+    tree.set("goal", PosePort(pose(1.0, 0.0)));
+    assert_eq!(tick_until_done(&mut tree, LIMIT).await, NodeStatus::Failure);
+    assert_eq!(tree.get::<u16>("code"), Some(ReachPoseResult::STALLED));
+    assert_eq!(tree.get::<String>("msg").as_deref(), Some("stalled"));
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn halt_cancels_the_goal_on_the_server() {
+    let mut server = fake_server::<ReachPose, _>(72, "controller", "reach_pose", |_| {
+        Script::Hold(ReachPoseResult::default())
+    });
+    let (_ros, mut tree) = client_tree(72, &reach_xml(r#"server_timeout="3000""#));
+    tree.set("goal", PosePort(pose(1.0, 0.0)));
+    let (goal_id, _) = next_goal(&mut server, &mut tree).await;
+    assert_eq!(
+        tick_n(&mut tree, 3).await,
+        NodeStatus::Running,
+        "RUNNING while the server works"
+    );
+    tree.halt();
+    match server.next(Duration::from_secs(5)).await {
+        Some(Seen::Cancel(ids)) => assert_eq!(ids, vec![goal_id]),
+        other => panic!("expected the cancel, got {other:?}"),
+    }
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn absent_server_fails_with_the_timeout_code() {
+    let (_ros, mut tree) = client_tree(73, &reach_xml(r#"server_timeout="300""#));
+    tree.set("goal", PosePort(pose(1.0, 0.0)));
+    let start = std::time::Instant::now();
+    assert_eq!(tick_until_done(&mut tree, LIMIT).await, NodeStatus::Failure);
+    assert!(
+        start.elapsed() >= Duration::from_millis(300),
+        "not before server_timeout"
+    );
+    assert_eq!(tree.get::<u16>("code"), Some(REACH_POSE_TIMEOUT));
+    assert!(tree.get::<String>("msg").unwrap_or_default().contains("reach_pose"));
+
+    // Same for ComputePathToPose, with Nav2's TIMEOUT code; `server_timeout` from the blackboard.
+    let xml = r#"<root BTCPP_format="4"><BehaviorTree ID="T">
+        <ComputePathToPose goal="{goal}" path="{path}" error_code_id="{code}"/>
+      </BehaviorTree></root>"#;
+    let (_ros2, mut tree) = client_tree(74, xml);
+    tree.set("goal", PosePort(pose(1.0, 0.0)));
+    tree.set("server_timeout", behavior_trees::Millis::from_ms(200));
+    assert_eq!(tick_until_done(&mut tree, LIMIT).await, NodeStatus::Failure);
+    assert_eq!(tree.get::<u16>("code"), Some(ComputePathToPoseResult::TIMEOUT));
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_changed_goal_port_resends_the_goal() {
+    let mut server = fake_server::<ReachPose, _>(75, "controller", "reach_pose", |_| {
+        Script::Hold(ReachPoseResult::default())
+    });
+    let (_ros, mut tree) = client_tree(75, &reach_xml(r#"server_timeout="3000""#));
+    tree.set("goal", PosePort(pose(1.0, 0.0)));
+    let (_, first) = next_goal(&mut server, &mut tree).await;
+    assert_eq!(first.pose.pose.position.x, 1.0);
+    tree.set("goal", PosePort(pose(3.0, -1.0)));
+    let (_, second) = next_goal(&mut server, &mut tree).await;
+    assert_eq!(second.pose.pose.position.x, 3.0);
+    assert_eq!(second.pose.pose.position.y, -1.0);
+}

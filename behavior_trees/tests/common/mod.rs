@@ -1,0 +1,162 @@
+//! Test helpers: scripted ros2-client action servers on their own DDS Context (loopback), and a
+//! tick loop that never sleeps inside the tick.
+#![allow(dead_code)]
+
+use std::collections::BTreeMap;
+use std::sync::{Arc, Mutex};
+use std::time::Duration;
+
+use bt_runtime::{NodeStatus, Tree};
+use interfaces::{GoalId, RosAction};
+use params::{NoParams, NodeConfig, NodeRuntime};
+use ros2_client::action::GoalEndStatus;
+use tokio::sync::{mpsc, oneshot};
+
+/// What the fake server does with one goal.
+pub enum Script<R> {
+    /// Answer SUCCEEDED with `R` after the delay.
+    Succeed(Duration, R),
+    /// Answer ABORTED with `R` after the delay.
+    Abort(Duration, R),
+    /// Keep running until canceled (then CANCELED with `R`).
+    Hold(R),
+}
+
+/// What the fake server saw.
+#[derive(Debug)]
+pub enum Seen<G> {
+    /// A goal arrived (and was accepted).
+    Goal(GoalId, G),
+    /// A cancel request for these goals arrived.
+    Cancel(Vec<GoalId>),
+}
+
+/// A running fake server; dropping it leaves the graph.
+pub struct FakeServer<A: RosAction> {
+    pub rt: NodeRuntime,
+    pub seen: mpsc::UnboundedReceiver<Seen<A::Goal>>,
+    tasks: Vec<tokio::task::JoinHandle<()>>,
+}
+
+impl<A: RosAction> Drop for FakeServer<A> {
+    fn drop(&mut self) {
+        for t in &self.tasks {
+            t.abort();
+        }
+    }
+}
+
+impl<A: RosAction> FakeServer<A> {
+    /// Waits for the next event, at most `timeout`.
+    pub async fn next(&mut self, timeout: Duration) -> Option<Seen<A::Goal>> {
+        tokio::time::timeout(timeout, self.seen.recv()).await.ok().flatten()
+    }
+}
+
+/// Starts node `node_name` on `domain` serving action `A` on `action_name` with `script`.
+pub fn fake_server<A, F>(domain: u16, node_name: &str, action_name: &str, script: F) -> FakeServer<A>
+where
+    A: RosAction,
+    F: Fn(&A::Goal) -> Script<A::Result> + Send + Sync + 'static,
+{
+    let (mut rt, _) = NodeRuntime::new::<NoParams>(NodeConfig::new(node_name, domain)).expect("server node");
+    let server = Arc::new(rt.action_server::<A>(action_name).expect("action server"));
+    let (seen_tx, seen) = mpsc::unbounded_channel();
+    let cancels: Arc<Mutex<BTreeMap<GoalId, oneshot::Sender<()>>>> = Arc::default();
+    let script = Arc::new(script);
+
+    let goals = {
+        let server = server.clone();
+        let seen_tx = seen_tx.clone();
+        let cancels = cancels.clone();
+        tokio::spawn(async move {
+            loop {
+                let Ok(handle) = server.receive_new_goal().await else {
+                    continue;
+                };
+                let Some(goal) = server.get_new_goal(handle.clone()) else {
+                    continue;
+                };
+                let id = handle.goal_id();
+                let Ok(accepted) = server.accept_goal(handle).await else {
+                    continue;
+                };
+                let Ok(exec) = server.start_executing_goal(accepted).await else {
+                    continue;
+                };
+                let _ = seen_tx.send(Seen::Goal(id, goal.clone()));
+                let (ctx, crx) = oneshot::channel();
+                cancels.lock().unwrap().insert(id, ctx);
+                let server = server.clone();
+                let plan = script(&goal);
+                // Results are sent from their own task: send_result_response waits for the request.
+                tokio::spawn(async move {
+                    let (status, result) = match plan {
+                        Script::Succeed(d, r) => {
+                            tokio::time::sleep(d).await;
+                            (GoalEndStatus::Succeeded, r)
+                        }
+                        Script::Abort(d, r) => {
+                            tokio::time::sleep(d).await;
+                            (GoalEndStatus::Aborted, r)
+                        }
+                        Script::Hold(r) => {
+                            let _ = crx.await;
+                            (GoalEndStatus::Canceled, r)
+                        }
+                    };
+                    let _ = tokio::time::timeout(
+                        Duration::from_secs(10),
+                        server.send_result_response(exec, status, result),
+                    )
+                    .await;
+                });
+            }
+        })
+    };
+    let cancel_task = {
+        let server = server.clone();
+        tokio::spawn(async move {
+            loop {
+                let Ok(req) = server.receive_cancel_request().await else {
+                    continue;
+                };
+                let ids: Vec<GoalId> = req.goals().collect();
+                let _ = server.respond_to_cancel_requests(&req, ids.iter().copied()).await;
+                for id in &ids {
+                    if let Some(tx) = cancels.lock().unwrap().remove(id) {
+                        let _ = tx.send(());
+                    }
+                }
+                let _ = seen_tx.send(Seen::Cancel(ids));
+            }
+        })
+    };
+    FakeServer {
+        rt,
+        seen,
+        tasks: vec![goals, cancel_task],
+    }
+}
+
+/// Ticks `tree` every 10 ms until it is not RUNNING or `limit` passed; returns the last status.
+pub async fn tick_until_done(tree: &mut Tree, limit: Duration) -> NodeStatus {
+    let start = std::time::Instant::now();
+    loop {
+        let s = tree.tick_once().expect("tick");
+        if s != NodeStatus::Running || start.elapsed() > limit {
+            return s;
+        }
+        tokio::time::sleep(Duration::from_millis(10)).await;
+    }
+}
+
+/// Ticks `tree` `n` times, 10 ms apart.
+pub async fn tick_n(tree: &mut Tree, n: usize) -> NodeStatus {
+    let mut s = NodeStatus::Idle;
+    for _ in 0..n {
+        s = tree.tick_once().expect("tick");
+        tokio::time::sleep(Duration::from_millis(10)).await;
+    }
+    s
+}
