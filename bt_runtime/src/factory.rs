@@ -224,7 +224,12 @@ impl Factory {
         for f in files {
             let project = Project::load_file(f);
             let mut diags = project.diagnostics.clone();
-            diags.extend(crate::xml::check::check_all(&project, &models, None));
+            // Nodes declared in the file's own <TreeNodesModel> are known too (as in Groot2).
+            let mut file_models = models.clone();
+            for m in project.declared_models.iter().filter(|m| m.kind != NodeKind::SubTree) {
+                file_models.entry(m.id.clone()).or_insert_with(|| m.clone());
+            }
+            diags.extend(crate::xml::check::check_all(&project, &file_models, None));
             out.extend(diags);
         }
         out
