@@ -1,6 +1,8 @@
 //! Closed-loop runs of the paper scenarios with the NMPC alone, printing outcome and solve-time
 //! figures (median / p95 / max ms per control step). Run in release:
 //! `cargo run --release -p nmpc_controller --example solve_times [-- rti|converged]`.
+//! Knobs for experiments (environment): `NMPC_SLOTS`, `NMPC_QPTOL`, `NMPC_SQPTOL` override
+//! `obstacle_slots_per_stage`, `qp_tolerance`, `sqp_tolerance`; `NMPC_TRACE=1` prints every step.
 
 use mecanum_base::MecanumGeometry;
 use nmpc_controller::{plant_step, stage_cost, state_error, Nmpc, NmpcSettings, Obstacles, SqpMode, StepStatus};
@@ -86,6 +88,12 @@ fn run(scenario: &Scenario, horizon: usize, mode: SqpMode) -> Outcome {
         let r = nmpc.step(x, goal, &obstacles);
         o.solve_ms.push(t.elapsed().as_secs_f64() * 1e3);
         o.sqp_its += r.sqp_iterations;
+        if std::env::var("NMPC_TRACE").is_ok() {
+            eprintln!(
+                "step {} sqp {} qp {} norm {:.2e} x {:.3?}",
+                o.steps, r.sqp_iterations, r.qp_iterations, r.step_norm, x
+            );
+        }
         match r.status {
             StepStatus::Fallback(e) => {
                 o.fallbacks += 1;

@@ -1,9 +1,12 @@
 //! The NMPC controller: one multiple-shooting OCP (Eqs. 16-22) solved by SQP over a kept-alive
 //! Clarabel QP, with warm start by shifting, typed failures and a safe fallback command.
 
+// Small fixed-size matrix code reads best with explicit indices.
+#![allow(clippy::needless_range_loop)]
+
 use crate::model::{discrete_step_jac, stage_cost, terminal_cost, wrap_angle};
 use crate::obstacles::{keep_outs, tangent_half_plane, KeepOut, Obstacles};
-use crate::qp::{Layout, Qp, QpOutcome, A_PATTERN};
+use crate::qp::{Layout, Qp, QpOptions, QpOutcome, A_PATTERN};
 use crate::settings::{NmpcSettings, SettingsError, SqpMode};
 use mecanum_base::MecanumGeometry;
 use std::f64::consts::PI;
@@ -112,17 +115,12 @@ fn build_qp(settings: &NmpcSettings, geometry: &MecanumGeometry) -> Result<Qp, S
     }
     let q = vec![0.0; layout.nv];
     let p = hessian_diag(settings, &layout);
-    Qp::build(
-        layout,
-        a,
-        b,
-        q,
-        p,
-        settings.qp_max_iterations,
-        settings.qp_tolerance,
-        settings.qp_iterative_refinement,
-    )
-    .map_err(|e| SettingsError::OutOfRange {
+    let opts = QpOptions {
+        max_iter: settings.qp_max_iterations,
+        tol: settings.qp_tolerance,
+        iterative_refinement: settings.qp_iterative_refinement,
+    };
+    Qp::build(layout, a, b, q, p, opts).map_err(|e| SettingsError::OutOfRange {
         field: "qp (solver set-up)".into(),
         value: e,
         allowed: "a QP Clarabel accepts",
@@ -183,7 +181,8 @@ impl Nmpc {
     }
 
     /// A controller set up as the scenario file says (settings via
-    /// [`NmpcSettings::from_scenario`], geometry from `robot`).
+    /// [`NmpcSettings::from_scenario`], geometry from `robot`). (Feature `scenario`.)
+    #[cfg(feature = "scenario")]
     pub fn from_scenario(s: &params::scenario::Scenario) -> Result<Self, SettingsError> {
         let g = MecanumGeometry::new(s.robot.r, s.robot.lx, s.robot.ly)?;
         Self::new(NmpcSettings::from_scenario(s), g)

@@ -3,6 +3,9 @@
 //! stage/terminal costs. The closed-loop runner integrates its plant with [`plant_step`], the very
 //! same function the controller predicts with.
 
+// Small fixed-size matrix code reads best with explicit indices.
+#![allow(clippy::needless_range_loop)]
+
 use crate::settings::{Integrator, NmpcSettings};
 use mecanum_base::MecanumGeometry;
 use std::f64::consts::PI;

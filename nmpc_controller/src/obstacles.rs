@@ -24,7 +24,8 @@ pub struct Obstacles {
 
 impl Obstacles {
     /// The scenario's known obstacles plus its wall circles (what a controller with no laser is
-    /// given), no points.
+    /// given), no points. (Feature `scenario`.)
+    #[cfg(feature = "scenario")]
     pub fn from_scenario(s: &params::scenario::Scenario) -> Self {
         Self {
             circles: s

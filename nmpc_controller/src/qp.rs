@@ -67,6 +67,14 @@ pub(crate) struct Qp {
     solver: DefaultSolver<f64>,
 }
 
+/// Clarabel options the QP is built with.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct QpOptions {
+    pub max_iter: u32,
+    pub tol: f64,
+    pub iterative_refinement: bool,
+}
+
 /// What one QP solve returned.
 pub(crate) enum QpOutcome {
     Solved { iterations: u32 },
@@ -96,10 +104,13 @@ impl Qp {
         b: Vec<f64>,
         q: Vec<f64>,
         p_diag: Vec<f64>,
-        max_iter: u32,
-        tol: f64,
-        iterative_refinement: bool,
+        opts: QpOptions,
     ) -> Result<Self, String> {
+        let QpOptions {
+            max_iter,
+            tol,
+            iterative_refinement,
+        } = opts;
         let coords = Self::pattern(&layout);
         debug_assert_eq!(coords.len(), a_vals.len());
         let mut order: Vec<usize> = (0..coords.len()).collect();

@@ -187,7 +187,8 @@ impl NmpcSettings {
 
     /// The settings a scenario file describes (horizon, dt, weights, wheel limits, footprint
     /// radius); the other fields keep their defaults. Call [`NmpcSettings::validate`] (or
-    /// [`crate::Nmpc::new`]) on the result.
+    /// [`crate::Nmpc::new`]) on the result. (Feature `scenario`.)
+    #[cfg(feature = "scenario")]
     pub fn from_scenario(s: &params::scenario::Scenario) -> Self {
         Self {
             horizon: s.controller.n,

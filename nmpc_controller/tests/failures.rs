@@ -138,9 +138,11 @@ fn set_settings_keeps_old_on_error_and_retunes_live() {
     let r = nmpc.step([0.23, -1.37, 0.0], goal, &obstacles);
     assert_eq!(r.status, StepStatus::Solved);
     // Retune weights (same pattern, updated in place) and then the horizon (rebuild).
-    let mut s = NmpcSettings::default();
-    s.q = [100.0, 100.0, 10.0];
-    s.u_max_rad_s = 2.0;
+    let mut s = NmpcSettings {
+        q: [100.0, 100.0, 10.0],
+        u_max_rad_s: 2.0,
+        ..NmpcSettings::default()
+    };
     nmpc.set_settings(s.clone()).expect("weights");
     let r = nmpc.step([0.25, -1.35, 0.0], goal, &obstacles);
     assert!(r.status.has_plan());
@@ -185,7 +187,7 @@ fn nan_state_is_rejected_with_the_shifted_plan_then_zero() {
             StepStatus::Fallback(SolveError::InvalidInput(m)) => assert!(m.contains("state[0]"), "{m}"),
             other => panic!("step {k}: {other:?}"),
         }
-        let expect = if k < n { plan[k] } else { [0.0; 4] };
+        let expect = plan.get(k).copied().unwrap_or([0.0; 4]);
         assert_eq!(r.command_rad_s, expect, "fallback step {k}");
         assert!(r.cost.is_nan());
     }
