@@ -2,8 +2,6 @@
 //! children succeeded, FAILURE when `failure_count` failed (or success became impossible);
 //! negative counts mean "all but N-1" (`-1` = all). Completing halts the remaining children.
 
-use std::collections::BTreeSet;
-
 use crate::ports::{input_port, PortSpec};
 use crate::{Factory, NodeKind, NodeStatus, TickContext, TickError, TreeNode};
 
@@ -20,7 +18,9 @@ pub const PORTS: &[PortSpec] = &[
 /// `Parallel` state.
 #[derive(Debug, Default)]
 pub struct Parallel {
-    completed: BTreeSet<usize>,
+    /// Which children completed (sized once to the child count: no allocation per tick).
+    completed: Vec<bool>,
+    completed_count: usize,
     successes: usize,
     failures: usize,
 }
@@ -35,7 +35,8 @@ fn threshold(t: i32, n: usize) -> usize {
 
 impl Parallel {
     fn clear(&mut self) {
-        self.completed.clear();
+        self.completed.iter_mut().for_each(|c| *c = false);
+        self.completed_count = 0;
         self.successes = 0;
         self.failures = 0;
     }
@@ -46,6 +47,10 @@ impl TreeNode for Parallel {
         let success_t: i32 = ctx.get_input("success_count")?;
         let failure_t: i32 = ctx.get_input("failure_count")?;
         let n = ctx.child_count();
+        if self.completed.len() != n {
+            self.completed = vec![false; n];
+            self.completed_count = 0;
+        }
         let need_success = threshold(success_t, n);
         let need_failure = threshold(failure_t, n);
         if n < need_success {
@@ -57,15 +62,17 @@ impl TreeNode for Parallel {
         ctx.set_running();
         let mut skipped = 0;
         for i in 0..n {
-            if !self.completed.contains(&i) {
+            if !self.completed[i] {
                 match ctx.tick_child(i)? {
                     NodeStatus::Skipped => skipped += 1,
                     NodeStatus::Success => {
-                        self.completed.insert(i);
+                        self.completed[i] = true;
+                        self.completed_count += 1;
                         self.successes += 1;
                     }
                     NodeStatus::Failure => {
-                        self.completed.insert(i);
+                        self.completed[i] = true;
+                        self.completed_count += 1;
                         self.failures += 1;
                     }
                     NodeStatus::Running => {}

@@ -1,8 +1,6 @@
 //! `ParallelAll`: ticks every child until all completed; then FAILURE if at least `max_failures`
 //! failed, else SUCCESS.
 
-use std::collections::BTreeSet;
-
 use crate::ports::{input_port, PortSpec};
 use crate::{Factory, NodeKind, NodeStatus, TickContext, TickError, TreeNode};
 
@@ -14,7 +12,9 @@ pub const PORTS: &[PortSpec] = &[input_port::<i32>("max_failures")
 /// `ParallelAll` state.
 #[derive(Debug, Default)]
 pub struct ParallelAll {
-    completed: BTreeSet<usize>,
+    /// Which children completed (sized once to the child count: no allocation per tick).
+    completed: Vec<bool>,
+    completed_count: usize,
     failures: usize,
 }
 
@@ -22,6 +22,10 @@ impl TreeNode for ParallelAll {
     fn tick(&mut self, ctx: &mut TickContext<'_>) -> Result<NodeStatus, TickError> {
         let max_failures: i32 = ctx.get_input("max_failures")?;
         let n = ctx.child_count();
+        if self.completed.len() != n {
+            self.completed = vec![false; n];
+            self.completed_count = 0;
+        }
         let threshold = if max_failures < 0 {
             usize::try_from((n as i64 + i64::from(max_failures) + 1).max(0)).unwrap_or(0)
         } else {
@@ -33,15 +37,17 @@ impl TreeNode for ParallelAll {
         ctx.set_running();
         let mut skipped = 0;
         for i in 0..n {
-            if self.completed.contains(&i) {
+            if self.completed[i] {
                 continue;
             }
             match ctx.tick_child(i)? {
                 NodeStatus::Success => {
-                    self.completed.insert(i);
+                    self.completed[i] = true;
+                        self.completed_count += 1;
                 }
                 NodeStatus::Failure => {
-                    self.completed.insert(i);
+                    self.completed[i] = true;
+                        self.completed_count += 1;
                     self.failures += 1;
                 }
                 NodeStatus::Running => {}
@@ -52,9 +58,10 @@ impl TreeNode for ParallelAll {
         if skipped == n {
             return Ok(NodeStatus::Skipped);
         }
-        if skipped + self.completed.len() >= n {
+        if skipped + self.completed_count >= n {
             ctx.halt_children();
-            self.completed.clear();
+            self.completed.iter_mut().for_each(|c| *c = false);
+        self.completed_count = 0;
             let s = if self.failures >= threshold { NodeStatus::Failure } else { NodeStatus::Success };
             self.failures = 0;
             return Ok(s);
@@ -63,7 +70,8 @@ impl TreeNode for ParallelAll {
     }
 
     fn halt(&mut self, _ctx: &mut TickContext<'_>) {
-        self.completed.clear();
+        self.completed.iter_mut().for_each(|c| *c = false);
+        self.completed_count = 0;
         self.failures = 0;
     }
 }
