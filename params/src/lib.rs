@@ -16,6 +16,7 @@
 pub mod args;
 pub mod clock;
 pub mod names;
+pub mod param_server;
 pub mod qos;
 pub mod runtime;
 pub mod scenario;

@@ -57,6 +57,13 @@ pub fn services() -> QosProfile {
     reliable(10)
 }
 
+/// Service responses of our servers: reliable, transient local, keep last 10. A response written
+/// before the client's reply reader is matched (the client only waits for its own side) is then
+/// still delivered when the match completes; clients ignore responses to other requests.
+pub fn service_responses() -> QosProfile {
+    reliable(10).durability(Durability::TransientLocal)
+}
+
 /// Action status topic: reliable, transient local, keep last 1.
 pub fn action_status() -> QosProfile {
     reliable(1).durability(Durability::TransientLocal)

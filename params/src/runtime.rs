@@ -6,6 +6,7 @@
 use crate::args::{ArgsError, LogLevel, ParamSource, RosArgs};
 use crate::clock::RosClock;
 use crate::names::{NameError, NameResolver, RemapRule};
+use crate::param_server::ParamServer;
 use crate::qos;
 use crate::shutdown::Shutdown;
 use crate::typed::{describe_value, NodeParams, ParamError, Params};
@@ -290,6 +291,7 @@ pub fn init_tracing(level: Option<LogLevel>, logger_levels: &[(String, LogLevel)
 /// One running node. Create it inside a tokio runtime; drop it to leave the graph.
 pub struct NodeRuntime {
     // Field order = drop order: tasks and node before the context.
+    param_task: JoinHandle<()>,
     clock_task: JoinHandle<()>,
     spinner_task: JoinHandle<()>,
     node: Node,
@@ -360,45 +362,26 @@ impl NodeRuntime {
             .map_err(dds(format!("DDS participant on domain {}", config.domain_id)))?;
         let context = Context::from_domain_participant(participant).map_err(dds("ROS context"))?;
 
-        let mut options = NodeOptions::new()
+        // Parameter services are ours (crate::param_server), not ros2-client's.
+        let options = NodeOptions::new()
             .enable_rosout(config.enable_rosout)
-            .declare_parameter("use_sim_time", ParameterValue::Boolean(use_sim_time));
-        for (name, value) in params.values() {
-            options = options.declare_parameter(name, value);
-        }
-        let p_check = params.clone();
-        let p_set = params.clone();
-        let clock_set = clock.clone();
-        options = options
-            .parameter_validator(Box::new(move |name, value| {
-                if name == "use_sim_time" {
-                    return match value {
-                        ParameterValue::Boolean(_) => Ok(()),
-                        other => Err(format!(
-                            "parameter `use_sim_time`: expected bool, got {}",
-                            describe_value(other)
-                        )),
-                    };
-                }
-                p_check.check(name, value).map(|_| ()).map_err(|e| e.to_string())
-            }))
-            .parameter_set_action(Box::new(move |name, value| {
-                if name == "use_sim_time" {
-                    if let ParameterValue::Boolean(b) = value {
-                        clock_set.set_use_sim_time(*b);
-                    }
-                    return Ok(());
-                }
-                p_set.set(name, value).map_err(|e| e.to_string())
-            }));
+            .start_parameter_services(false);
         let node_name = NodeName::new(names.namespace(), names.node_name()).map_err(dds("node name"))?;
         let mut node = context
             .new_node(node_name, options)
             .map_err(dds(format!("node {}", names.fully_qualified_node_name())))?;
         params.mark_started();
+        let fqn = names.fully_qualified_node_name();
+        let param_server =
+            ParamServer::new(&mut node, &context, &fqn, params.clone(), clock.clone()).map_err(|reason| {
+                RuntimeError::Dds {
+                    what: "parameter services".into(),
+                    reason,
+                }
+            })?;
+        let param_task = handle.spawn(param_server.run());
 
         let spinner = node.spinner().map_err(dds("spinner"))?;
-        let fqn = names.fully_qualified_node_name();
         let spinner_task = handle.spawn(async move {
             if let Err(e) = spinner.spin().await {
                 tracing::error!("spinner of {fqn} stopped: {e}");
@@ -430,6 +413,7 @@ impl NodeRuntime {
             if use_sim_time { ", sim time" } else { "" }
         );
         let rt = NodeRuntime {
+            param_task,
             clock_task,
             spinner_task,
             node,
@@ -488,7 +472,7 @@ impl NodeRuntime {
                 &n,
                 &S::type_name(),
                 qos::services(),
-                qos::services(),
+                qos::service_responses(),
             )
             .map_err(dds(format!("service server {name}")))
     }
@@ -615,6 +599,7 @@ impl NodeRuntime {
 
 impl Drop for NodeRuntime {
     fn drop(&mut self) {
+        self.param_task.abort();
         self.clock_task.abort();
         self.node.stop_spinner();
         self.spinner_task.abort();

@@ -508,24 +508,33 @@ impl<P: NodeParams> Params<P> {
 
     /// Sets one parameter if [`Params::check`] accepts it; on error the old value stays.
     pub fn set(&self, name: &str, value: &ParameterValue) -> Result<(), ParamError> {
+        self.set_many(&[(name.to_string(), value.clone())])
+    }
+
+    /// Sets several parameters as one: all are checked on a candidate, then committed together;
+    /// on any error nothing changes.
+    pub fn set_many(&self, items: &[(String, ParameterValue)]) -> Result<(), ParamError> {
         let mut guard = self.inner.value.write().unwrap_or_else(|e| e.into_inner());
-        let spec = self
-            .inner
-            .specs
-            .iter()
-            .find(|s| s.name == name)
-            .ok_or_else(|| ParamError::Unknown {
-                name: name.to_string(),
-                origin: "set request".to_string(),
-                known: self.names().join(", "),
-            })?;
-        if spec.read_only && self.inner.started.load(Ordering::SeqCst) {
-            return Err(ParamError::ReadOnly { name: name.to_string() });
-        }
         let mut candidate = guard.clone();
-        spec.set(&mut candidate, value)?;
+        for (name, value) in items {
+            let spec = self
+                .inner
+                .specs
+                .iter()
+                .find(|s| s.name == name)
+                .ok_or_else(|| ParamError::Unknown {
+                    name: name.to_string(),
+                    origin: "set request".to_string(),
+                    known: self.names().join(", "),
+                })?;
+            if spec.read_only && self.inner.started.load(Ordering::SeqCst) {
+                return Err(ParamError::ReadOnly { name: name.to_string() });
+            }
+            spec.set(&mut candidate, value)?;
+        }
         candidate.validate()?;
-        if spec.get(&guard) != spec.get(&candidate) {
+        let changed = self.inner.specs.iter().any(|s| s.get(&guard) != s.get(&candidate));
+        if changed {
             *guard = candidate;
             drop(guard);
             self.inner.version.send_modify(|v| *v += 1);

@@ -120,7 +120,7 @@ fn set_req(name: &str, v: ParameterValue) -> SetParametersRequest {
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn parameter_services_refuse_invalid_sets_and_keep_old_values() {
     let cfg = NodeConfig::new("demo_node", 11).param("gain", ParameterValue::Double(2.0));
-    let (_server, params) = NodeRuntime::new::<Demo>(cfg).unwrap();
+    let (server, params) = NodeRuntime::new::<Demo>(cfg).unwrap();
     assert_eq!(params.get().gain, 2.0);
     let (mut other, _) = NodeRuntime::new::<NoParams>(NodeConfig::new("param_client", 11)).unwrap();
 
@@ -203,6 +203,14 @@ async fn parameter_services_refuse_invalid_sets_and_keep_old_values() {
     let vals: Vec<ParameterValue> = got.values.into_iter().map(ParameterValue::from).collect();
     assert_eq!(vals, [ParameterValue::Double(3.5), ParameterValue::Double(0.0)]);
 
+    // use_sim_time switches our clock
+    assert!(!server.clock().is_sim());
+    let r = call_service(&set, set_req("use_sim_time", ParameterValue::Boolean(true)), T)
+        .await
+        .unwrap();
+    assert!(r.results[0].successful, "{}", r.results[0].reason);
+    assert!(server.clock().is_sim());
+
     let describe: Client<DescribeParametersRequest, DescribeParametersResponse> =
         client(&mut other, "/demo_node", "DescribeParameters");
     other.wait_for_service(&describe, T).await.unwrap();
@@ -217,6 +225,14 @@ async fn parameter_services_refuse_invalid_sets_and_keep_old_values() {
     .unwrap();
     assert_eq!(d.values[0].name, "gain");
     assert_eq!(d.values[0].r#type, 3);
+    assert_eq!(d.values[0].description, "controller gain (1)");
+    assert_eq!(
+        (
+            d.values[0].floating_point_range[0].from_value,
+            d.values[0].floating_point_range[0].to_value
+        ),
+        (0.0, 10.0)
+    );
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]

@@ -1,0 +1,146 @@
+//! Interop with a stock ROS 2 peer (rclpy 9 on Fast DDS, `../shared/ros-peer/param.py`): it lists,
+//! gets and sets the parameters of one of our nodes; a set out of range is refused with the reason
+//! and the node keeps its value. Skipped (with a printed reason) only when the peer venv is absent
+//! and OMNINAV_REQUIRE_PEER is not set; CI sets it after running the peer's setup.sh.
+
+use params::{NodeConfig, NodeParams, NodeRuntime, ParamError, ParamSpec, ParameterValue};
+use std::path::PathBuf;
+use std::process::Command;
+
+#[derive(Debug, Clone, PartialEq)]
+struct Demo {
+    gain: f64,
+    frame: String,
+    joints: Vec<String>,
+}
+
+impl Default for Demo {
+    fn default() -> Self {
+        Demo {
+            gain: 1.0,
+            frame: "odom".into(),
+            joints: vec!["fl".into(), "fr".into()],
+        }
+    }
+}
+
+impl NodeParams for Demo {
+    fn specs() -> Vec<ParamSpec<Self>> {
+        vec![
+            Self::param("gain", "controller gain (1)", |p| &p.gain, |p| &mut p.gain).range(0.0, 10.0),
+            Self::param("frame", "world frame", |p| &p.frame, |p| &mut p.frame),
+            Self::param("joints", "joint names", |p| &p.joints, |p| &mut p.joints),
+        ]
+    }
+    fn validate(&self) -> Result<(), ParamError> {
+        if self.frame.is_empty() {
+            return Err(ParamError::invalid("frame", "must not be empty"));
+        }
+        Ok(())
+    }
+}
+
+struct Peer {
+    python: PathBuf,
+    dir: PathBuf,
+    domain: u16,
+}
+
+impl Peer {
+    fn find(domain: u16) -> Option<Peer> {
+        let repo = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..");
+        let venv = std::env::var_os("OMNINAV_ROS_VENV")
+            .map(PathBuf::from)
+            .unwrap_or_else(|| repo.join(".venv-ros"));
+        let dir = std::env::var_os("ROS_PEER_DIR")
+            .map(PathBuf::from)
+            .unwrap_or_else(|| repo.join("../shared/ros-peer"));
+        let python = venv.join("bin/python");
+        let ok = python.is_file() && dir.join("param.py").is_file();
+        if !ok {
+            let why = format!(
+                "no ROS peer: {} or {} missing",
+                python.display(),
+                dir.join("param.py").display()
+            );
+            assert!(
+                std::env::var_os("OMNINAV_REQUIRE_PEER").is_none(),
+                "OMNINAV_REQUIRE_PEER is set but {why}"
+            );
+            println!("skipped: {why} (run ../shared/ros-peer/setup.sh .venv-ros)");
+            return None;
+        }
+        Some(Peer { python, dir, domain })
+    }
+
+    /// Runs `param.py ARGS`, returning (exit code, stdout, stderr).
+    fn param(&self, args: &[&str]) -> (i32, String, String) {
+        let out = Command::new(&self.python)
+            .arg(self.dir.join("param.py"))
+            .args(args)
+            .args(["--timeout", "20"])
+            .env("ROS_DOMAIN_ID", self.domain.to_string())
+            .env("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+            .env("RMW_IMPLEMENTATION", "rmw_fastrtps_cpp")
+            .env_remove("ROS_LOCALHOST_ONLY")
+            .output()
+            .expect("running param.py");
+        let r = (
+            out.status.code().unwrap_or(-1),
+            String::from_utf8_lossy(&out.stdout).to_string(),
+            String::from_utf8_lossy(&out.stderr).to_string(),
+        );
+        println!(
+            "param.py {args:?} -> {} {:?} {:?}",
+            r.0,
+            r.1.trim(),
+            r.2.lines().last().unwrap_or("")
+        );
+        r
+    }
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn rclpy_lists_gets_and_sets_our_parameters() {
+    let domain = 13;
+    let Some(peer) = Peer::find(domain) else { return };
+    let cfg = NodeConfig::new("peer_demo", domain).param("gain", ParameterValue::Double(2.0));
+    let (rt, params) = NodeRuntime::new::<Demo>(cfg).unwrap();
+    let peer = std::sync::Arc::new(peer);
+    let run = |args: Vec<&'static str>| {
+        let peer = peer.clone();
+        async move { tokio::task::spawn_blocking(move || peer.param(&args)).await.unwrap() }
+    };
+
+    let (code, out, _) = run(vec!["list", "/peer_demo"]).await;
+    assert_eq!(code, 0);
+    let names: Vec<&str> = out.lines().collect();
+    assert_eq!(names, ["frame", "gain", "joints", "use_sim_time"]);
+
+    let (code, out, _) = run(vec!["get", "/peer_demo", "gain"]).await;
+    assert_eq!((code, out.trim()), (0, "Double value is: 2.0"));
+
+    let (code, out, _) = run(vec!["set", "/peer_demo", "gain", "3.5"]).await;
+    assert_eq!((code, out.trim()), (0, "Set parameter successful"));
+    assert_eq!(params.get().gain, 3.5);
+
+    let (code, out, _) = run(vec!["set", "/peer_demo", "gain", "11"]).await;
+    assert_eq!(code, 1);
+    assert_eq!(
+        out.trim(),
+        "Setting parameter failed: parameter `gain` = 11 is out of range [0, 10]"
+    );
+    assert_eq!(
+        params.get(),
+        Demo {
+            gain: 3.5,
+            ..Demo::default()
+        }
+    );
+
+    let (code, out, _) = run(vec!["get", "/peer_demo", "gain"]).await;
+    assert_eq!((code, out.trim()), (0, "Double value is: 3.5"));
+    let (code, out, _) = run(vec!["set", "/peer_demo", "use_sim_time", "true"]).await;
+    assert_eq!((code, out.trim()), (0, "Set parameter successful"));
+    assert!(rt.clock().is_sim());
+}
