@@ -1,0 +1,76 @@
+//! The shipped trees pass bt_runtime's loader check with our nodes registered, and the paper
+//! tree's retry structure holds when every server call fails (no ROS link, manual clock).
+
+use std::sync::Arc;
+use std::time::Duration;
+
+use behavior_trees::{factory, trees_dir, NavContext, PosePort};
+use bt_runtime::{ManualClock, NodeStatus};
+use interfaces::geometry_msgs::PoseStamped;
+
+const TREES: &[&str] = &["navigate_paper.xml", "navigate_w_global_route.xml"];
+
+#[test]
+fn shipped_trees_pass_the_loader_check() {
+    let f = factory(&NavContext::offline());
+    for t in TREES {
+        let path = trees_dir().join(t);
+        if let Err(e) = f.load_file(&path) {
+            panic!("{t} does not load:\n{e}");
+        }
+        f.create_tree_from_file(&path, None)
+            .unwrap_or_else(|e| panic!("{t} does not instantiate:\n{e}"));
+    }
+}
+
+#[test]
+fn a_misspelt_node_is_reported_with_file_line_and_column() {
+    let f = factory(&NavContext::offline());
+    let xml = "<root BTCPP_format=\"4\">\n<BehaviorTree ID=\"T\">\n  <ReachPoze goal=\"{goal}\"/>\n</BehaviorTree>\n</root>\n";
+    let err = f.load_str(xml, "bad.xml").expect_err("unknown ID must not load");
+    let text = err.to_string();
+    assert!(text.starts_with("bad.xml:3:"), "{text}");
+    assert!(text.contains("ReachPose"), "closest name suggested: {text}");
+}
+
+/// Without servers every ComputePathToPose fails: the task is tried 1 + 3 times, the global
+/// recovery runs once and the task again 1 + 3 times, then the tree fails. Recoveries counted.
+#[test]
+fn paper_tree_retries_then_fails_when_nothing_answers() {
+    for t in TREES {
+        let cx = NavContext::offline();
+        cx.state.set_goal(
+            Some(PoseStamped::from_xy_yaw("map", Default::default(), 1.0, 0.0, 0.0)),
+            Vec::new(),
+        );
+        let mut f = factory(&cx);
+        let clock = ManualClock::new();
+        f.set_clock(Arc::new(clock.clone()));
+        let mut tree = f.create_tree_from_file(trees_dir().join(t), None).unwrap();
+        tree.set("goal", PosePort(PoseStamped::default()));
+        let rec = bt_runtime::TransitionRecorder::new();
+        let log = rec.transitions.clone();
+        tree.add_observer(Box::new(rec));
+        let mut status = NodeStatus::Running;
+        for _ in 0..10_000 {
+            status = tree.tick_once().unwrap();
+            if status != NodeStatus::Running {
+                break;
+            }
+            clock.advance(Duration::from_millis(50));
+        }
+        assert_eq!(status, NodeStatus::Failure, "{t}");
+        let plans = log
+            .lock()
+            .unwrap()
+            .iter()
+            .filter(|tr| tr.path.contains("ComputePathToPose") && tr.new == NodeStatus::Failure)
+            .count();
+        assert_eq!(plans, 8, "{t}: 2 x (1 + 3) planning attempts");
+        let recoveries: i32 = tree.get("number_recoveries").unwrap_or(0);
+        assert!(
+            recoveries >= 7,
+            "{t}: 6 contextual + 1 global recoveries at least, got {recoveries}"
+        );
+    }
+}

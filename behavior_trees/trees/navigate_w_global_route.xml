@@ -1,0 +1,89 @@
+<?xml version="1.0"?>
+<!--
+  Beyond the paper (its future work): the paper's tree (navigate_paper.xml) plus a global route
+  for local minima. When ReachPose stalls (STALLED 9202: the corridor's local minimum, where
+  the NMPC alone cannot get around the obstacle circles), the recovery switches the task to
+  route mode ({use_route}): ComputePathToPose with planner_id="route" asks nmpc_controller for a
+  global route around the (inflated) obstacle circles, and LoopPoses hands its poses one by one
+  to ReachPose, so the robot reaches the goal through intermediate poses. Each waypoint is
+  still guarded by GoalUpdated and PoseIsFeasible (checked on every tick); a new obstacle or
+  goal replans the route. Keys as in navigate_paper.xml, plus {route} and {waypoint}.
+-->
+<root BTCPP_format="4" main_tree_to_execute="NavigateWithGlobalRoute">
+
+  <BehaviorTree ID="NavigateWithGlobalRoute">
+    <Sequence name="Root">
+      <Script code="replan := false; use_route := false; compute_path_error_code := 0; reach_pose_error_code := 0"/>
+      <WaitGoal goal="{goal}"/>
+      <RecoveryNode number_of_retries="1" name="GlobalRecovery">
+        <SubTree ID="NavigationTaskWithRoute" _autoremap="true"/>
+        <Sequence name="GlobalRecoveryActions">
+          <GlobalRecoveryAction path="{path}"/>
+          <ForceSuccess>
+            <ClearEntireCostmap name="ClearObstacles-Global" service_name="obstacle_layer/clear_entirely"/>
+          </ForceSuccess>
+          <Wait wait_duration="2.0"/>
+        </Sequence>
+      </RecoveryNode>
+    </Sequence>
+  </BehaviorTree>
+
+  <BehaviorTree ID="NavigationTaskWithRoute">
+    <RecoveryNode number_of_retries="3" name="NavigateWithRetries">
+      <IfThenElse name="DirectOrRoute">
+        <ScriptCondition code="use_route == true"/>
+        <!-- route mode: a global route through intermediate poses -->
+        <Sequence name="FollowRoute">
+          <ComputePathToPose goal="{goal}" path="{route}" planner_id="route"
+                             error_code_id="{compute_path_error_code}" error_msg="{compute_path_error_msg}"/>
+          <LoopPoses path="{route}" value="{waypoint}" skip_within="0.3">
+            <ReactiveSequence name="ReachWaypointWhileFeasible">
+              <Inverter name="GoalUnchanged" _onFailure="replan := true">
+                <GoalUpdated goal="{goal}"/>
+              </Inverter>
+              <PoseIsFeasible goal="{waypoint}" path="{route}" _onFailure="replan := true"/>
+              <ReachPose goal="{waypoint}"
+                         error_code_id="{reach_pose_error_code}" error_msg="{reach_pose_error_msg}"/>
+            </ReactiveSequence>
+          </LoopPoses>
+        </Sequence>
+        <!-- direct mode: the paper's plan and reach -->
+        <Sequence name="PlanAndReach">
+          <ComputePathToPose goal="{goal}" path="{path}"
+                             error_code_id="{compute_path_error_code}" error_msg="{compute_path_error_msg}"/>
+          <ReactiveSequence name="ReachWhileFeasible">
+            <Inverter name="GoalUnchanged" _onFailure="replan := true">
+              <GoalUpdated goal="{goal}"/>
+            </Inverter>
+            <PoseIsFeasible goal="{goal}" path="{path}" _onFailure="replan := true"/>
+            <ReachPose goal="{goal}" path="{path}"
+                       error_code_id="{reach_pose_error_code}" error_msg="{reach_pose_error_msg}"/>
+          </ReactiveSequence>
+        </Sequence>
+      </IfThenElse>
+      <Fallback name="ContextualRecoveries">
+        <ScriptCondition name="Replan" code="replan == true" _onSuccess="replan := false"/>
+        <Sequence name="Stalled-SwitchToRoute">
+          <ScriptCondition code="reach_pose_error_code == 9202 &amp;&amp; use_route == false"/>
+          <Script code="use_route := true"/>
+        </Sequence>
+        <Sequence name="PlanningFailed">
+          <ScriptCondition code="compute_path_error_code == 208 || compute_path_error_code == 206 || compute_path_error_code == 205"/>
+          <ForceSuccess>
+            <ClearEntireCostmap name="ClearObstacles-Plan" service_name="obstacle_layer/clear_entirely"/>
+          </ForceSuccess>
+          <Wait wait_duration="0.5"/>
+        </Sequence>
+        <Sequence name="ReachFailed">
+          <ScriptCondition code="reach_pose_error_code == 9202 || reach_pose_error_code == 9201"/>
+          <ForceSuccess>
+            <ClearEntireCostmap name="ClearObstacles-Reach" service_name="obstacle_layer/clear_entirely"/>
+          </ForceSuccess>
+          <Wait wait_duration="1.0"/>
+        </Sequence>
+        <Wait name="WaitAndRetry" wait_duration="1.0"/>
+      </Fallback>
+    </RecoveryNode>
+  </BehaviorTree>
+
+</root>
