@@ -28,9 +28,63 @@ impl Rng {
 }
 
 const SCRIPT_TOKENS: &[&str] = &[
-    ":=", "=", "+=", "-=", "*=", "/=", "+", "-", "*", "/", "..", "&", "|", "^", "~", "!", "&&", "||", "==", "!=", "<",
-    "<=", ">", ">=", "?", ":", "(", ")", ";", "'", "'abc'", "''", "true", "false", "0", "1", "2", "3.5", "1e3", "0x1F",
-    "9223372036854775807", "x", "d", "b", "s", "e", "RED", "@root", "new", " ", "\n", ".", "é", "\"", "#", "0.", "3e",
+    ":=",
+    "=",
+    "+=",
+    "-=",
+    "*=",
+    "/=",
+    "+",
+    "-",
+    "*",
+    "/",
+    "..",
+    "&",
+    "|",
+    "^",
+    "~",
+    "!",
+    "&&",
+    "||",
+    "==",
+    "!=",
+    "<",
+    "<=",
+    ">",
+    ">=",
+    "?",
+    ":",
+    "(",
+    ")",
+    ";",
+    "'",
+    "'abc'",
+    "''",
+    "true",
+    "false",
+    "0",
+    "1",
+    "2",
+    "3.5",
+    "1e3",
+    "0x1F",
+    "9223372036854775807",
+    "x",
+    "d",
+    "b",
+    "s",
+    "e",
+    "RED",
+    "@root",
+    "new",
+    " ",
+    "\n",
+    ".",
+    "é",
+    "\"",
+    "#",
+    "0.",
+    "3e",
 ];
 
 fn env() -> MapEnv {
@@ -74,13 +128,12 @@ fn must_not_panic(what: &str, input: &str, f: impl FnOnce()) {
 #[test]
 fn random_scripts_never_panic() {
     let mut rng = Rng(0x5EED_0001);
-    for _ in 0..20_000 {
+    for _ in 0..50_000 {
         let n = 1 + rng.below(24);
-        let src: String = (0..n).map(|_| rng.pick(SCRIPT_TOKENS)).collect::<Vec<_>>().join(if rng.below(2) == 0 {
-            ""
-        } else {
-            " "
-        });
+        let src: String = (0..n)
+            .map(|_| rng.pick(SCRIPT_TOKENS))
+            .collect::<Vec<_>>()
+            .join(if rng.below(2) == 0 { "" } else { " " });
         must_not_panic("script", &src, || run_script(&src));
     }
     // Raw bytes too (lossy UTF-8, as the libFuzzer target does).
@@ -97,12 +150,47 @@ const SEED_TREES: &[&str] = &[
 ];
 
 const XML_TOKENS: &[&str] = &[
-    "<", ">", "/>", "</", "\"", "=", "{", "}", "@", "&amp;", "&lt;", "&#10;", "<![CDATA[x]]>", "<!-- c -->",
-    "<Sequence>", "</Sequence>", "<Fallback>", "</Fallback>", "<ReactiveSequence>", "</ReactiveSequence>",
-    "<AlwaysSuccess/>", "<AlwaysFailure/>", "<Sleep msec=\"10\"/>", "<Repeat num_cycles=\"-1\">", "</Repeat>",
-    "<SubTree ID=\"Sub\"/>", "<SubTree ID=\"Main\"/>", "<BehaviorTree ID=\"Sub\">", "</BehaviorTree>",
-    "_skipIf=\"x\"", "_while=\"true\"", "code=\"x := \"", "<Script code=\"n += 1\"/>", "<include path=\"none.xml\"/>",
-    "BTCPP_format=\"3\"", "ID=\"\"", "name=\"n\"", "<Timeout msec=\"x\">", "</Timeout>", "\u{0}", "é",
+    "<",
+    ">",
+    "/>",
+    "</",
+    "\"",
+    "=",
+    "{",
+    "}",
+    "@",
+    "&amp;",
+    "&lt;",
+    "&#10;",
+    "<![CDATA[x]]>",
+    "<!-- c -->",
+    "<Sequence>",
+    "</Sequence>",
+    "<Fallback>",
+    "</Fallback>",
+    "<ReactiveSequence>",
+    "</ReactiveSequence>",
+    "<AlwaysSuccess/>",
+    "<AlwaysFailure/>",
+    "<Sleep msec=\"10\"/>",
+    "<Repeat num_cycles=\"-1\">",
+    "</Repeat>",
+    "<SubTree ID=\"Sub\"/>",
+    "<SubTree ID=\"Main\"/>",
+    "<BehaviorTree ID=\"Sub\">",
+    "</BehaviorTree>",
+    "_skipIf=\"x\"",
+    "_while=\"true\"",
+    "code=\"x := \"",
+    "<Script code=\"n += 1\"/>",
+    "<include path=\"none.xml\"/>",
+    "BTCPP_format=\"3\"",
+    "ID=\"\"",
+    "name=\"n\"",
+    "<Timeout msec=\"x\">",
+    "</Timeout>",
+    "\u{0}",
+    "é",
 ];
 
 fn load_and_tick(xml: &str) {
@@ -148,16 +236,25 @@ fn mutate(rng: &mut Rng, seed: &str) -> String {
 #[test]
 fn mutated_xml_never_panics() {
     let mut rng = Rng(0x5EED_0002);
-    for i in 0..1_500 {
+    for i in 0..6_000 {
         let xml = mutate(&mut rng, SEED_TREES[i % SEED_TREES.len()]);
         must_not_panic("xml loader", &xml, || load_and_tick(&xml));
     }
 }
 
-/// Inputs found by the libFuzzer targets (minimized); each once crashed or hung something.
+/// Hand-picked edge cases (deep nesting, unterminated literals, non-ASCII). Minimized inputs that
+/// the libFuzzer targets find are appended here; none so far (see the fuzz/Cargo.toml header).
 #[test]
-fn fuzz_regressions() {
-    for src in ["((((((((((1", "-----------1", "1+1+1+1+1+1+1+1+1+1+1+1", "'", "0x", "x:=é", "a?b:c?d:e"] {
+fn fuzz_edge_cases() {
+    for src in [
+        "((((((((((1",
+        "-----------1",
+        "1+1+1+1+1+1+1+1+1+1+1+1",
+        "'",
+        "0x",
+        "x:=é",
+        "a?b:c?d:e",
+    ] {
         must_not_panic("script", src, || run_script(src));
     }
 }
