@@ -1,0 +1,469 @@
+//! The node's ROS parameters as one typed struct (served by `params`' parameter services and
+//! tunable while running with `ros2 param set`), and their translation into the NMPC, executor
+//! and planner settings. A value that any of those would refuse is refused at the parameter, with
+//! the parameter's name and the allowed range.
+
+use super::executor::ExecutorSettings;
+use super::planner::PlanSettings;
+use crate::settings::{NmpcSettings, SettingsError, SqpMode};
+use mecanum_base::MecanumGeometry;
+use params::{NodeParams, ParamError, ParamSpec};
+
+/// Parameters of the `nmpc_controller` node. Defaults: the paper's sim1 set-up.
+#[derive(Debug, Clone, PartialEq)]
+pub struct NmpcNodeParams {
+    /// `Q`: diagonal state weight [x, y, yaw].
+    pub q: Vec<f64>,
+    /// `R`: diagonal input weight, one per wheel (FL, FR, RL, RR).
+    pub r: Vec<f64>,
+    /// `P`: diagonal terminal weight [x, y, yaw].
+    pub p: Vec<f64>,
+    /// `N`: horizon (steps).
+    pub horizon: usize,
+    /// `dt`: sampling time of the prediction and of the control loop (s).
+    pub dt_s: f64,
+    /// `u_min`: lower wheel-speed limit (rad/s).
+    pub u_min_rad_s: f64,
+    /// `u_max`: upper wheel-speed limit (rad/s).
+    pub u_max_rad_s: f64,
+    /// `wheel_radius` (m).
+    pub wheel_radius_m: f64,
+    /// `lx`: half wheel-base (m).
+    pub lx_m: f64,
+    /// `ly`: half track (m).
+    pub ly_m: f64,
+    /// `robot_radius`: footprint radius (m).
+    pub robot_radius_m: f64,
+    /// `safety_radius`: safety radius R around laser points (m).
+    pub safety_radius_m: f64,
+    /// `sqp_mode`: `converged` or `rti` (one QP per step).
+    pub sqp_mode: String,
+    /// `max_sqp_iterations` per control step in `converged` mode.
+    pub max_sqp_iterations: usize,
+    /// `xy_goal_tolerance` (m).
+    pub xy_goal_tolerance_m: f64,
+    /// `yaw_goal_tolerance` (rad).
+    pub yaw_goal_tolerance_rad: f64,
+    /// `stall_time`: abort STALLED after this long without progress (s).
+    pub stall_time_s: f64,
+    /// `stall_min_progress`: what counts as progress (m; the same number in rad for the yaw).
+    pub stall_min_progress_m: f64,
+    /// `odom_timeout`: abort ODOM_STALE when odometry is older (s).
+    pub odom_timeout_s: f64,
+    /// `max_consecutive_failures` of the solver before aborting.
+    pub max_consecutive_failures: u32,
+    /// `path_lookahead`: along a ReachPose reference path, track the pose this far ahead (m).
+    pub path_lookahead_m: f64,
+    /// `known_obstacles`: circles known beforehand, flat `[x, y, radius, x, y, radius, ...]` (m).
+    pub known_obstacles: Vec<f64>,
+    /// `obstacle_timeout`: ignore an `obstacles` message older than this (s).
+    pub obstacle_timeout_s: f64,
+    /// `global_frame`: the frame of odometry, obstacles and goals.
+    pub global_frame: String,
+    /// `planner_time_budget`: wall-time budget of one compute_path_to_pose (s).
+    pub planner_time_budget_s: f64,
+    /// `planner_max_sim_time`: simulated time a rollout may take to reach the goal (s).
+    pub planner_max_sim_time_s: f64,
+    /// `route_margin`: the route planner's margin beyond the footprint (m).
+    pub route_margin_m: f64,
+}
+
+impl Default for NmpcNodeParams {
+    fn default() -> Self {
+        let s = NmpcSettings::default();
+        let e = ExecutorSettings::default();
+        let pl = PlanSettings::default();
+        Self {
+            q: s.q.to_vec(),
+            r: s.r.to_vec(),
+            p: s.p.to_vec(),
+            horizon: s.horizon,
+            dt_s: s.dt_s,
+            u_min_rad_s: s.u_min_rad_s,
+            u_max_rad_s: s.u_max_rad_s,
+            wheel_radius_m: 0.1,
+            lx_m: 0.3,
+            ly_m: 0.2,
+            robot_radius_m: s.robot_radius_m,
+            safety_radius_m: s.safety_radius_m,
+            sqp_mode: "converged".into(),
+            max_sqp_iterations: s.max_sqp_iterations,
+            xy_goal_tolerance_m: e.xy_tolerance_m,
+            yaw_goal_tolerance_rad: e.yaw_tolerance_rad,
+            stall_time_s: e.stall_time_s,
+            stall_min_progress_m: e.stall_min_progress_m,
+            odom_timeout_s: e.odom_timeout_s,
+            max_consecutive_failures: e.max_consecutive_failures,
+            path_lookahead_m: e.path_lookahead_m,
+            known_obstacles: Vec::new(),
+            obstacle_timeout_s: 2.0,
+            global_frame: "odom".into(),
+            planner_time_budget_s: pl.time_budget_s,
+            planner_max_sim_time_s: pl.max_sim_time_s,
+            route_margin_m: pl.route_margin_m,
+        }
+    }
+}
+
+/// The parameter name of an [`NmpcSettings`] field, for errors.
+fn param_of_setting(field: &str) -> &'static str {
+    match field.split('[').next().unwrap_or(field) {
+        "horizon" => "N",
+        "dt_s" => "dt",
+        "q" => "Q",
+        "r" => "R",
+        "p" => "P",
+        "u_min_rad_s" => "u_min",
+        "u_max_rad_s" => "u_max",
+        "robot_radius_m" => "robot_radius",
+        "safety_radius_m" => "safety_radius",
+        "max_sqp_iterations" => "max_sqp_iterations",
+        _ => "nmpc",
+    }
+}
+
+fn fixed<const K: usize>(name: &str, v: &[f64]) -> Result<[f64; K], ParamError> {
+    <[f64; K]>::try_from(v)
+        .map_err(|_| ParamError::invalid(name, format!("needs exactly {K} numbers, got {}", v.len())))
+}
+
+impl NmpcNodeParams {
+    /// The NMPC settings these parameters describe (unchecked beyond the array lengths).
+    pub fn nmpc_settings(&self) -> Result<NmpcSettings, ParamError> {
+        let mode = match self.sqp_mode.as_str() {
+            "converged" => SqpMode::Converged,
+            "rti" => SqpMode::RealTimeIteration,
+            other => {
+                return Err(ParamError::invalid(
+                    "sqp_mode",
+                    format!("`{other}`: allowed `converged` or `rti`"),
+                ))
+            }
+        };
+        Ok(NmpcSettings {
+            horizon: self.horizon,
+            dt_s: self.dt_s,
+            q: fixed::<3>("Q", &self.q)?,
+            r: fixed::<4>("R", &self.r)?,
+            p: fixed::<3>("P", &self.p)?,
+            u_min_rad_s: self.u_min_rad_s,
+            u_max_rad_s: self.u_max_rad_s,
+            robot_radius_m: self.robot_radius_m,
+            safety_radius_m: self.safety_radius_m,
+            mode,
+            max_sqp_iterations: self.max_sqp_iterations,
+            ..NmpcSettings::default()
+        })
+    }
+
+    /// The base geometry.
+    pub fn geometry(&self) -> Result<MecanumGeometry, ParamError> {
+        MecanumGeometry::new(self.wheel_radius_m, self.lx_m, self.ly_m).map_err(|e| {
+            let name = match &e {
+                mecanum_base::kinematics::GeometryError::NonPositive { field, .. } => match *field {
+                    "wheel_radius_m" => "wheel_radius",
+                    "half_wheelbase_m" => "lx",
+                    _ => "ly",
+                },
+            };
+            ParamError::invalid(name, e.to_string())
+        })
+    }
+
+    /// The executor settings.
+    pub fn executor_settings(&self) -> ExecutorSettings {
+        ExecutorSettings {
+            xy_tolerance_m: self.xy_goal_tolerance_m,
+            yaw_tolerance_rad: self.yaw_goal_tolerance_rad,
+            stall_time_s: self.stall_time_s,
+            stall_min_progress_m: self.stall_min_progress_m,
+            stall_min_progress_rad: self.stall_min_progress_m,
+            odom_timeout_s: self.odom_timeout_s,
+            max_consecutive_failures: self.max_consecutive_failures,
+            path_lookahead_m: self.path_lookahead_m,
+        }
+    }
+
+    /// The planner settings.
+    pub fn plan_settings(&self) -> PlanSettings {
+        PlanSettings {
+            time_budget_s: self.planner_time_budget_s,
+            max_sim_time_s: self.planner_max_sim_time_s,
+            xy_tolerance_m: self.xy_goal_tolerance_m,
+            yaw_tolerance_rad: self.yaw_goal_tolerance_rad,
+            stall_time_s: self.stall_time_s,
+            stall_min_progress_m: self.stall_min_progress_m,
+            max_consecutive_failures: self.max_consecutive_failures,
+            route_margin_m: self.route_margin_m,
+            ..PlanSettings::default()
+        }
+    }
+
+    /// `known_obstacles` as circles `[x, y, radius]`.
+    pub fn known_circles(&self) -> Vec<[f64; 3]> {
+        self.known_obstacles
+            .chunks_exact(3)
+            .map(|c| [c[0], c[1], c[2]])
+            .collect()
+    }
+}
+
+impl NodeParams for NmpcNodeParams {
+    fn specs() -> Vec<ParamSpec<Self>> {
+        vec![
+            Self::param(
+                "Q",
+                "diagonal state weight [x, y, yaw] (3 numbers, >= 0)",
+                |p| &p.q,
+                |p| &mut p.q,
+            )
+            .range(0.0, 1e9),
+            Self::param(
+                "R",
+                "diagonal wheel-speed weight FL, FR, RL, RR (4 numbers, > 0)",
+                |p| &p.r,
+                |p| &mut p.r,
+            )
+            .range(0.0, 1e9),
+            Self::param(
+                "P",
+                "diagonal terminal weight [x, y, yaw] (3 numbers, >= 0)",
+                |p| &p.p,
+                |p| &mut p.p,
+            )
+            .range(0.0, 1e9),
+            Self::param("N", "prediction horizon (steps)", |p| &p.horizon, |p| &mut p.horizon).range(1.0, 500.0),
+            Self::param(
+                "dt",
+                "sampling time of prediction and control loop (s)",
+                |p| &p.dt_s,
+                |p| &mut p.dt_s,
+            )
+            .range(0.001, 10.0),
+            Self::param(
+                "u_min",
+                "lower wheel-speed limit (rad/s), <= 0",
+                |p| &p.u_min_rad_s,
+                |p| &mut p.u_min_rad_s,
+            )
+            .range(-1000.0, 0.0),
+            Self::param(
+                "u_max",
+                "upper wheel-speed limit (rad/s), >= 0",
+                |p| &p.u_max_rad_s,
+                |p| &mut p.u_max_rad_s,
+            )
+            .range(0.0, 1000.0),
+            Self::param(
+                "wheel_radius",
+                "wheel radius (m)",
+                |p| &p.wheel_radius_m,
+                |p| &mut p.wheel_radius_m,
+            )
+            .range(1e-4, 10.0),
+            Self::param("lx", "half wheel-base (m)", |p| &p.lx_m, |p| &mut p.lx_m).range(1e-4, 10.0),
+            Self::param("ly", "half track (m)", |p| &p.ly_m, |p| &mut p.ly_m).range(1e-4, 10.0),
+            Self::param(
+                "robot_radius",
+                "footprint radius (m)",
+                |p| &p.robot_radius_m,
+                |p| &mut p.robot_radius_m,
+            )
+            .range(0.0, 10.0),
+            Self::param(
+                "safety_radius",
+                "safety radius R around laser points (m)",
+                |p| &p.safety_radius_m,
+                |p| &mut p.safety_radius_m,
+            )
+            .range(0.0, 10.0),
+            Self::param(
+                "sqp_mode",
+                "`converged` (iterate SQP) or `rti` (one QP per step)",
+                |p| &p.sqp_mode,
+                |p| &mut p.sqp_mode,
+            ),
+            Self::param(
+                "max_sqp_iterations",
+                "SQP iterations per control step in converged mode",
+                |p| &p.max_sqp_iterations,
+                |p| &mut p.max_sqp_iterations,
+            )
+            .range(1.0, 1000.0),
+            Self::param(
+                "xy_goal_tolerance",
+                "goal position tolerance (m)",
+                |p| &p.xy_goal_tolerance_m,
+                |p| &mut p.xy_goal_tolerance_m,
+            )
+            .range(1e-4, 10.0),
+            Self::param(
+                "yaw_goal_tolerance",
+                "goal yaw tolerance (rad)",
+                |p| &p.yaw_goal_tolerance_rad,
+                |p| &mut p.yaw_goal_tolerance_rad,
+            )
+            .range(1e-4, 3.15),
+            Self::param(
+                "stall_time",
+                "abort STALLED after no progress for (s)",
+                |p| &p.stall_time_s,
+                |p| &mut p.stall_time_s,
+            )
+            .range(0.01, 3600.0),
+            Self::param(
+                "stall_min_progress",
+                "progress that resets the stall timer (m, and rad for the yaw)",
+                |p| &p.stall_min_progress_m,
+                |p| &mut p.stall_min_progress_m,
+            )
+            .range(0.0, 10.0),
+            Self::param(
+                "odom_timeout",
+                "abort ODOM_STALE when odometry is older than (s)",
+                |p| &p.odom_timeout_s,
+                |p| &mut p.odom_timeout_s,
+            )
+            .range(0.001, 3600.0),
+            Self::param(
+                "max_consecutive_failures",
+                "failed solves in a row before aborting",
+                |p| &p.max_consecutive_failures,
+                |p| &mut p.max_consecutive_failures,
+            )
+            .range(1.0, 10000.0),
+            Self::param(
+                "path_lookahead",
+                "along a reference path, track the pose this far ahead (m)",
+                |p| &p.path_lookahead_m,
+                |p| &mut p.path_lookahead_m,
+            )
+            .range(1e-3, 100.0),
+            Self::param(
+                "known_obstacles",
+                "known circles, flat [x, y, radius, ...] (m)",
+                |p| &p.known_obstacles,
+                |p| &mut p.known_obstacles,
+            ),
+            Self::param(
+                "obstacle_timeout",
+                "ignore an obstacles message older than (s)",
+                |p| &p.obstacle_timeout_s,
+                |p| &mut p.obstacle_timeout_s,
+            )
+            .range(0.001, 3600.0),
+            Self::param(
+                "global_frame",
+                "frame of odometry, obstacles and goals",
+                |p| &p.global_frame,
+                |p| &mut p.global_frame,
+            )
+            .read_only(),
+            Self::param(
+                "planner_time_budget",
+                "wall-time budget of one compute_path_to_pose (s)",
+                |p| &p.planner_time_budget_s,
+                |p| &mut p.planner_time_budget_s,
+            )
+            .range(0.001, 600.0),
+            Self::param(
+                "planner_max_sim_time",
+                "simulated time a rollout may take to reach the goal (s)",
+                |p| &p.planner_max_sim_time_s,
+                |p| &mut p.planner_max_sim_time_s,
+            )
+            .range(0.01, 3600.0),
+            Self::param(
+                "route_margin",
+                "route planner margin beyond the footprint (m)",
+                |p| &p.route_margin_m,
+                |p| &mut p.route_margin_m,
+            )
+            .range(0.0, 10.0),
+        ]
+    }
+
+    fn validate(&self) -> Result<(), ParamError> {
+        let s = self.nmpc_settings()?;
+        s.validate().map_err(|e| match &e {
+            SettingsError::OutOfRange { field, .. } => ParamError::invalid(param_of_setting(field), e.to_string()),
+            SettingsError::Geometry(_) => ParamError::invalid("wheel_radius", e.to_string()),
+        })?;
+        self.geometry()?;
+        if !self.known_obstacles.len().is_multiple_of(3) {
+            return Err(ParamError::invalid(
+                "known_obstacles",
+                format!(
+                    "needs triples [x, y, radius, ...], got {} numbers",
+                    self.known_obstacles.len()
+                ),
+            ));
+        }
+        if let Some(c) = self.known_circles().iter().find(|c| c[2] < 0.0) {
+            return Err(ParamError::invalid(
+                "known_obstacles",
+                format!("radius {} < 0 in {c:?}", c[2]),
+            ));
+        }
+        if self.global_frame.is_empty() {
+            return Err(ParamError::invalid("global_frame", "must not be empty"));
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use params::{ParameterValue, Params};
+
+    #[test]
+    fn defaults_are_valid_and_match_the_settings() {
+        let p = Params::<NmpcNodeParams>::defaults().expect("defaults");
+        let v = p.get();
+        assert_eq!(v.nmpc_settings().expect("settings"), NmpcSettings::default());
+        assert_eq!(v.executor_settings(), ExecutorSettings::default());
+        assert!(p.names().contains(&"Q") && p.names().contains(&"N"));
+    }
+
+    #[test]
+    fn bad_sets_are_refused_with_the_key_and_keep_the_old_value() {
+        let p = Params::<NmpcNodeParams>::defaults().expect("defaults");
+        p.set("Q", &ParameterValue::DoubleArray(vec![1.0, 2.0, 3.0]))
+            .expect("valid Q");
+        assert_eq!(p.get().q, vec![1.0, 2.0, 3.0]);
+        let e = p
+            .set("Q", &ParameterValue::DoubleArray(vec![1.0, 2.0]))
+            .expect_err("two numbers");
+        assert!(
+            e.to_string().contains("`Q`") && e.to_string().contains("exactly 3"),
+            "{e}"
+        );
+        let e = p
+            .set("R", &ParameterValue::DoubleArray(vec![0.0; 4]))
+            .expect_err("zero R");
+        assert!(e.to_string().contains("`R`"), "{e}");
+        let e = p.set("N", &ParameterValue::Integer(0)).expect_err("N = 0");
+        assert!(
+            e.to_string().contains("`N`") && e.to_string().contains("[1, 500]"),
+            "{e}"
+        );
+        let e = p
+            .set("u_min", &ParameterValue::Double(1.0))
+            .expect_err("positive u_min");
+        assert!(e.to_string().contains("u_min"), "{e}");
+        let e = p
+            .set("known_obstacles", &ParameterValue::DoubleArray(vec![1.0, 2.0]))
+            .expect_err("not triples");
+        assert!(e.to_string().contains("known_obstacles"), "{e}");
+        let e = p
+            .set("sqp_mode", &ParameterValue::String("fast".into()))
+            .expect_err("unknown mode");
+        assert!(e.to_string().contains("rti"), "{e}");
+        assert_eq!(p.get().q, vec![1.0, 2.0, 3.0]);
+        assert_eq!(p.get().horizon, 20);
+        p.set("known_obstacles", &ParameterValue::DoubleArray(vec![1.0, 0.0, 0.5]))
+            .expect("one circle");
+        assert_eq!(p.get().known_circles(), vec![[1.0, 0.0, 0.5]]);
+    }
+}
