@@ -52,6 +52,14 @@ pub enum ParamError {
         /// Why, with the allowed values.
         reason: String,
     },
+    /// A start-up value refused, with where it came from (`FILE (section /**)`, `-p name:=...`).
+    #[error("{origin}: {source}")]
+    At {
+        /// Where the value was given.
+        origin: String,
+        /// The refusal.
+        source: Box<ParamError>,
+    },
     /// Read-only parameters cannot change after start-up.
     #[error("parameter `{name}` is read-only after start-up")]
     ReadOnly {
@@ -430,7 +438,10 @@ impl<P: NodeParams> Params<P> {
                         .collect::<Vec<_>>()
                         .join(", "),
                 })?;
-            spec.set(&mut p, value)?;
+            spec.set(&mut p, value).map_err(|e| ParamError::At {
+                origin: origin.clone(),
+                source: Box::new(e),
+            })?;
         }
         p.validate()?;
         let (version, _) = watch::channel(0);
@@ -622,11 +633,14 @@ mod tests {
         assert!(e.to_string().contains("rate_hz"), "lists the known names: {e}");
 
         let e = Params::<Demo>::with_overrides(&[o("rate_hz", ParameterValue::Double(0.0))]).unwrap_err();
-        assert_eq!(e.to_string(), "parameter `rate_hz` = 0 is out of range [1, 1000]");
+        assert_eq!(e.to_string(), "-p: parameter `rate_hz` = 0 is out of range [1, 1000]");
         let e = Params::<Demo>::with_overrides(&[o("rate_hz", ParameterValue::Double(f64::NAN))]).unwrap_err();
-        assert!(matches!(e, ParamError::Range { .. }));
+        assert!(matches!(e, ParamError::At { source, .. } if matches!(*source, ParamError::Range { .. })));
         let e = Params::<Demo>::with_overrides(&[o("beams", ParameterValue::Integer(-1))]).unwrap_err();
-        assert!(matches!(e, ParamError::Type { .. }), "{e}");
+        assert!(
+            matches!(&e, ParamError::At { source, .. } if matches!(**source, ParamError::Type { .. })),
+            "{e}"
+        );
         let e = Params::<Demo>::with_overrides(&[o("frame", ParameterValue::Integer(1))]).unwrap_err();
         assert!(e.to_string().contains("`frame`: expected string"), "{e}");
         let e = Params::<Demo>::with_overrides(&[o("range.min_m", ParameterValue::Double(20.0))]).unwrap_err();

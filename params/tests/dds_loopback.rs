@@ -242,8 +242,105 @@ async fn startup_refuses_unknown_and_out_of_range_parameters() {
     assert!(e.to_string().contains("unknown parameter `gian`"), "{e}");
     let e =
         NodeRuntime::new::<Demo>(NodeConfig::new("bad2", 12).param("gain", ParameterValue::Double(-1.0))).unwrap_err();
-    assert_eq!(e.to_string(), "parameter `gain` = -1 is out of range [0, 10]");
+    assert_eq!(
+        e.to_string(),
+        "NodeConfig::params: parameter `gain` = -1 is out of range [0, 10]"
+    );
     let e = NodeRuntime::new::<Demo>(NodeConfig::new("bad3", 12).param("use_sim_time", ParameterValue::Integer(1)))
         .unwrap_err();
     assert!(e.to_string().contains("use_sim_time"), "{e}");
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn sim_time_follows_clock_published_by_another_node() {
+    use interfaces::builtin_interfaces::Time;
+    use interfaces::rosgraph_msgs::Clock;
+    let (mut sim, _) = NodeRuntime::new::<NoParams>(NodeConfig::new("sim", 15)).unwrap();
+    let cfg = NodeConfig::new("follower", 15).param("use_sim_time", ParameterValue::Boolean(true));
+    let (follower, _) = NodeRuntime::new::<NoParams>(cfg).unwrap();
+    let clock_pub = sim.publisher::<Clock>("/clock", qos::clock_publisher()).unwrap();
+    let clock = follower.clock();
+    assert!(clock.is_sim());
+    assert_eq!(clock.now_nanos(), 0, "no /clock yet: time zero");
+    tokio::time::timeout(T, async {
+        let mut t = 100.0;
+        while clock.now_s() < 100.0 {
+            let _ = clock_pub
+                .async_publish(Clock {
+                    clock: Time::from_secs_f64(t),
+                })
+                .await;
+            t += 0.01;
+            tokio::time::sleep(Duration::from_millis(10)).await;
+        }
+    })
+    .await
+    .expect("follower never saw /clock");
+    // a sim-time sleep ends when /clock passes its deadline
+    let start = clock.now_s();
+    let c2 = clock.clone();
+    let sleeper = tokio::spawn(async move { c2.sleep(Duration::from_secs(5)).await });
+    let mut t = start;
+    while !sleeper.is_finished() && t < start + 10.0 {
+        t += 0.5;
+        let _ = clock_pub
+            .async_publish(Clock {
+                clock: Time::from_secs_f64(t),
+            })
+            .await;
+        tokio::time::sleep(Duration::from_millis(20)).await;
+    }
+    tokio::time::timeout(T, sleeper).await.unwrap().unwrap();
+    assert!(clock.now_s() >= start + 5.0);
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn action_server_and_client_through_the_runtime() {
+    use interfaces::omninav_msgs::{ReachPose, ReachPoseFeedback, ReachPoseGoal, ReachPoseResult};
+    use ros2_client::action::GoalEndStatus;
+    let (mut srv_rt, _) = NodeRuntime::new::<NoParams>(NodeConfig::new("nmpc", 16)).unwrap();
+    let (mut cli_rt, _) = NodeRuntime::new::<NoParams>(NodeConfig::new("bt", 16)).unwrap();
+    let server = srv_rt.action_server::<ReachPose>("reach_pose").unwrap();
+    let client = cli_rt.action_client::<ReachPose>("/reach_pose").unwrap();
+
+    let serve = tokio::spawn(async move {
+        let new_goal = server.receive_new_goal().await.unwrap();
+        let goal = server.get_new_goal(new_goal.clone()).unwrap();
+        let accepted = server.accept_goal(new_goal).await.unwrap();
+        let executing = server.start_executing_goal(accepted).await.unwrap();
+        let fb = ReachPoseFeedback {
+            distance_remaining: 1.0,
+            ..Default::default()
+        };
+        server.publish_feedback(executing.clone(), fb).await.unwrap();
+        let result = ReachPoseResult {
+            error_code: 0,
+            error_msg: String::new(),
+            final_pose: goal.pose.clone(),
+        };
+        server
+            .send_result_response(executing, GoalEndStatus::Succeeded, result)
+            .await
+            .unwrap();
+        goal
+    });
+
+    cli_rt.wait_for_service(client.goal_client(), T).await.unwrap();
+    let goal = ReachPoseGoal {
+        pose: interfaces::geometry_msgs::PoseStamped::from_xy_yaw("odom", Default::default(), 1.0, 2.0, 0.5),
+        xy_tolerance: 0.05,
+        ..Default::default()
+    };
+    let (goal_id, resp) = params::with_timeout("send goal", T, client.async_send_goal(goal.clone()))
+        .await
+        .unwrap()
+        .unwrap();
+    assert!(resp.accepted);
+    let (status, result) = params::with_timeout("result", T, client.async_request_result(goal_id))
+        .await
+        .unwrap()
+        .unwrap();
+    assert_eq!(status, ros2_client::action::GoalStatusEnum::Succeeded);
+    assert_eq!(result.final_pose.pose, goal.pose.pose);
+    assert_eq!(tokio::time::timeout(T, serve).await.unwrap().unwrap(), goal);
 }
