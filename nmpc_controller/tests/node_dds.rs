@@ -28,6 +28,8 @@ const T: Duration = Duration::from_secs(15);
 struct PlantLog {
     cmds: Vec<(Instant, Twist)>,
     pose: [f64; 3],
+    /// Stop publishing odometry (to make it stale).
+    mute: bool,
 }
 
 struct Stack {
@@ -102,7 +104,9 @@ async fn start(domain: u16, params: &[(&str, ParameterValue)], start: [f64; 3]) 
                         pose: PoseWithCovariance { pose: interfaces::geometry_msgs::Pose::from_xy_yaw(pose[0], pose[1], pose[2]), ..Default::default() },
                         ..Default::default()
                     };
-                    let _ = odom_pub.publish(odom);
+                    if !plant_log.lock().unwrap().mute {
+                        let _ = odom_pub.publish(odom);
+                    }
                 }
             }
         }
@@ -442,5 +446,108 @@ async fn refused_parameter_set_keeps_the_old_value() {
             ParameterValue::Double(-4.0)
         ]
     );
+    s.stop().await;
+}
+
+async fn reach(
+    c: &ActionClient<ReachPoseGoal, ReachPoseResult, <ReachPose as RosAction>::Feedback>,
+    goal: ReachPoseGoal,
+) -> (GoalStatusEnum, ReachPoseResult) {
+    let (id, resp) = tokio::time::timeout(T, c.async_send_goal(goal))
+        .await
+        .expect("goal answered")
+        .expect("sent");
+    assert!(resp.accepted);
+    tokio::time::timeout(T, c.async_request_result(id))
+        .await
+        .expect("result in time")
+        .expect("result")
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 4)]
+async fn preemption_invalid_goals_and_stale_odometry_abort_with_codes() {
+    let mut s = start(54, &fast(), [0.0, 0.0, 0.0]).await;
+    let c = action_client::<ReachPose>(&mut s.client, "reach_pose").await;
+
+    // A far goal, preempted by a near one: the first ends ABORTED, the second SUCCEEDED.
+    let far = ReachPoseGoal {
+        pose: pose(5.0, 0.0, 0.0),
+        ..Default::default()
+    };
+    let (far_id, resp) = tokio::time::timeout(T, c.async_send_goal(far))
+        .await
+        .expect("answered")
+        .expect("sent");
+    assert!(resp.accepted);
+    let far_result = c.async_request_result(far_id);
+    tokio::time::sleep(Duration::from_millis(300)).await;
+    let near = ReachPoseGoal {
+        pose: pose(0.2, 0.3, 0.0),
+        ..Default::default()
+    };
+    let (near_status, near_r) = reach(&c, near).await;
+    let (far_status, far_r) = tokio::time::timeout(T, far_result)
+        .await
+        .expect("far result")
+        .expect("far");
+    assert_eq!(far_status, GoalStatusEnum::Aborted, "{far_r:?}");
+    assert!(far_r.error_msg.contains("preempted"), "{}", far_r.error_msg);
+    assert_eq!(near_status, GoalStatusEnum::Succeeded, "{near_r:?}");
+
+    // NaN in the goal, a negative tolerance, a foreign frame.
+    let (st, r) = reach(
+        &c,
+        ReachPoseGoal {
+            pose: pose(f64::NAN, 0.0, 0.0),
+            ..Default::default()
+        },
+    )
+    .await;
+    assert_eq!(
+        (st, r.error_code),
+        (GoalStatusEnum::Aborted, ReachPoseResult::INVALID_GOAL),
+        "{}",
+        r.error_msg
+    );
+    let (_, r) = reach(
+        &c,
+        ReachPoseGoal {
+            pose: pose(1.0, 0.0, 0.0),
+            xy_tolerance: -1.0,
+            ..Default::default()
+        },
+    )
+    .await;
+    assert_eq!(r.error_code, ReachPoseResult::INVALID_GOAL, "{}", r.error_msg);
+    let mut in_map = pose(1.0, 0.0, 0.0);
+    in_map.header.frame_id = "map".into();
+    let (_, r) = reach(
+        &c,
+        ReachPoseGoal {
+            pose: in_map,
+            ..Default::default()
+        },
+    )
+    .await;
+    assert_eq!(r.error_code, ReachPoseResult::TF_ERROR, "{}", r.error_msg);
+
+    // Odometry stops: ODOM_STALE, and the robot is commanded to zero.
+    s.log.lock().unwrap().mute = true;
+    let (st, r) = reach(
+        &c,
+        ReachPoseGoal {
+            pose: pose(1.0, 0.0, 0.0),
+            ..Default::default()
+        },
+    )
+    .await;
+    assert_eq!(
+        (st, r.error_code),
+        (GoalStatusEnum::Aborted, ReachPoseResult::ODOM_STALE),
+        "{}",
+        r.error_msg
+    );
+    tokio::time::sleep(Duration::from_millis(100)).await;
+    assert_eq!(s.log.lock().unwrap().cmds.last().map(|c| c.1), Some(Twist::default()));
     s.stop().await;
 }
