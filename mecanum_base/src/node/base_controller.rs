@@ -58,9 +58,12 @@ impl Default for BaseControllerParams {
 impl NodeParams for BaseControllerParams {
     fn specs() -> Vec<ParamSpec<Self>> {
         vec![
-            Self::param("wheel_radius_m", "wheel radius r (m)", |p| &p.wheel_radius_m, |p| {
-                &mut p.wheel_radius_m
-            })
+            Self::param(
+                "wheel_radius_m",
+                "wheel radius r (m)",
+                |p| &p.wheel_radius_m,
+                |p| &mut p.wheel_radius_m,
+            )
             .range(0.001, 10.0),
             Self::param(
                 "half_wheelbase_m",
@@ -116,9 +119,12 @@ impl NodeParams for BaseControllerParams {
                 |p| &p.joint_names,
                 |p| &mut p.joint_names,
             ),
-            Self::param("frame_id", "header frame of wheel_commands", |p| &p.frame_id, |p| {
-                &mut p.frame_id
-            }),
+            Self::param(
+                "frame_id",
+                "header frame of wheel_commands",
+                |p| &p.frame_id,
+                |p| &mut p.frame_id,
+            ),
         ]
     }
 

@@ -40,10 +40,15 @@ pub enum NodeError {
 
 /// Default wheel joint names, in the order FL, FR, RL, RR.
 pub fn default_joint_names() -> Vec<String> {
-    ["wheel_front_left_joint", "wheel_front_right_joint", "wheel_rear_left_joint", "wheel_rear_right_joint"]
-        .iter()
-        .map(|s| s.to_string())
-        .collect()
+    [
+        "wheel_front_left_joint",
+        "wheel_front_right_joint",
+        "wheel_rear_left_joint",
+        "wheel_rear_right_joint",
+    ]
+    .iter()
+    .map(|s| s.to_string())
+    .collect()
 }
 
 pub(crate) fn check_joint_names(key: &str, names: &[String]) -> Result<(), params::ParamError> {
@@ -79,3 +84,9 @@ impl Throttle {
         }
     }
 }
+
+#[cfg(test)]
+mod dds_tests;
+
+#[cfg(test)]
+mod peer_tests;

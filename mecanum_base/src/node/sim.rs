@@ -112,9 +112,12 @@ impl Default for MecanumSimParams {
 impl NodeParams for MecanumSimParams {
     fn specs() -> Vec<ParamSpec<Self>> {
         vec![
-            Self::param("scenario", "scenario file; empty = empty world", |p| &p.scenario, |p| {
-                &mut p.scenario
-            })
+            Self::param(
+                "scenario",
+                "scenario file; empty = empty world",
+                |p| &p.scenario,
+                |p| &mut p.scenario,
+            )
             .read_only(),
             Self::param(
                 "start_pose",
@@ -124,9 +127,12 @@ impl NodeParams for MecanumSimParams {
             )
             .range(-1e6, 1e6)
             .read_only(),
-            Self::param("wheel_radius_m", "wheel radius without a scenario (m)", |p| &p.wheel_radius_m, |p| {
-                &mut p.wheel_radius_m
-            })
+            Self::param(
+                "wheel_radius_m",
+                "wheel radius without a scenario (m)",
+                |p| &p.wheel_radius_m,
+                |p| &mut p.wheel_radius_m,
+            )
             .range(0.001, 10.0)
             .read_only(),
             Self::param(
@@ -137,9 +143,12 @@ impl NodeParams for MecanumSimParams {
             )
             .range(0.001, 10.0)
             .read_only(),
-            Self::param("half_track_m", "half track ly without a scenario (m)", |p| &p.half_track_m, |p| {
-                &mut p.half_track_m
-            })
+            Self::param(
+                "half_track_m",
+                "half track ly without a scenario (m)",
+                |p| &p.half_track_m,
+                |p| &mut p.half_track_m,
+            )
             .range(0.001, 10.0)
             .read_only(),
             Self::param(
@@ -150,39 +159,68 @@ impl NodeParams for MecanumSimParams {
             )
             .range(0.001, 1000.0)
             .read_only(),
-            Self::param("rate_hz", "integration and odom/tf rate (Hz of sim time)", |p| &p.rate_hz, |p| {
-                &mut p.rate_hz
-            })
+            Self::param(
+                "rate_hz",
+                "integration and odom/tf rate (Hz of sim time)",
+                |p| &p.rate_hz,
+                |p| &mut p.rate_hz,
+            )
             .range(1.0, 1000.0),
-            Self::param("scan_rate_hz", "laser scan rate (Hz of sim time)", |p| &p.scan_rate_hz, |p| {
-                &mut p.scan_rate_hz
-            })
+            Self::param(
+                "scan_rate_hz",
+                "laser scan rate (Hz of sim time)",
+                |p| &p.scan_rate_hz,
+                |p| &mut p.scan_rate_hz,
+            )
             .range(0.1, 200.0),
             Self::param("beams", "beams per laser", |p| &p.beams, |p| &mut p.beams)
                 .range(2.0, 100_000.0)
                 .read_only(),
-            Self::param("fov_rad", "field of view of each laser (rad)", |p| &p.fov_rad, |p| &mut p.fov_rad)
-                .range(0.01, std::f64::consts::TAU)
-                .read_only(),
-            Self::param("range_min_m", "laser minimum range (m)", |p| &p.range_min_m, |p| {
-                &mut p.range_min_m
-            })
+            Self::param(
+                "fov_rad",
+                "field of view of each laser (rad)",
+                |p| &p.fov_rad,
+                |p| &mut p.fov_rad,
+            )
+            .range(0.01, std::f64::consts::TAU)
+            .read_only(),
+            Self::param(
+                "range_min_m",
+                "laser minimum range (m)",
+                |p| &p.range_min_m,
+                |p| &mut p.range_min_m,
+            )
             .range(0.0, 1000.0)
             .read_only(),
-            Self::param("range_max_m", "laser maximum range (m)", |p| &p.range_max_m, |p| {
-                &mut p.range_max_m
-            })
+            Self::param(
+                "range_max_m",
+                "laser maximum range (m)",
+                |p| &p.range_max_m,
+                |p| &mut p.range_max_m,
+            )
             .range(0.01, 1000.0)
             .read_only(),
-            Self::param("noise_std_m", "gaussian range noise, std dev (m)", |p| &p.noise_std_m, |p| {
-                &mut p.noise_std_m
-            })
+            Self::param(
+                "noise_std_m",
+                "gaussian range noise, std dev (m)",
+                |p| &p.noise_std_m,
+                |p| &mut p.noise_std_m,
+            )
             .range(0.0, 10.0)
             .read_only(),
-            Self::param("seed", "noise seed (rear laser: seed + 1)", |p| &p.seed, |p| &mut p.seed).read_only(),
-            Self::param("front_laser_frame", "front laser frame id", |p| &p.front_laser_frame, |p| {
-                &mut p.front_laser_frame
-            })
+            Self::param(
+                "seed",
+                "noise seed (rear laser: seed + 1)",
+                |p| &p.seed,
+                |p| &mut p.seed,
+            )
+            .read_only(),
+            Self::param(
+                "front_laser_frame",
+                "front laser frame id",
+                |p| &p.front_laser_frame,
+                |p| &mut p.front_laser_frame,
+            )
             .read_only(),
             Self::param(
                 "front_laser_pose",
@@ -192,9 +230,12 @@ impl NodeParams for MecanumSimParams {
             )
             .range(-100.0, 100.0)
             .read_only(),
-            Self::param("rear_laser_frame", "rear laser frame id", |p| &p.rear_laser_frame, |p| {
-                &mut p.rear_laser_frame
-            })
+            Self::param(
+                "rear_laser_frame",
+                "rear laser frame id",
+                |p| &p.rear_laser_frame,
+                |p| &mut p.rear_laser_frame,
+            )
             .read_only(),
             Self::param(
                 "rear_laser_pose",
@@ -204,9 +245,20 @@ impl NodeParams for MecanumSimParams {
             )
             .range(-100.0, 100.0)
             .read_only(),
-            Self::param("odom_frame", "world (odometry) frame id", |p| &p.odom_frame, |p| &mut p.odom_frame)
-                .read_only(),
-            Self::param("base_frame", "robot base frame id", |p| &p.base_frame, |p| &mut p.base_frame).read_only(),
+            Self::param(
+                "odom_frame",
+                "world (odometry) frame id",
+                |p| &p.odom_frame,
+                |p| &mut p.odom_frame,
+            )
+            .read_only(),
+            Self::param(
+                "base_frame",
+                "robot base frame id",
+                |p| &p.base_frame,
+                |p| &mut p.base_frame,
+            )
+            .read_only(),
             Self::param(
                 "joint_names",
                 "wheel joint names FL, FR, RL, RR in wheel_commands",
@@ -249,9 +301,15 @@ impl NodeParams for MecanumSimParams {
         if !(self.start_pose.is_empty() || self.start_pose.len() == 3) {
             return Err(ParamError::invalid("start_pose", "must be empty or [x, y, yaw]"));
         }
-        for (key, v) in [("front_laser_pose", &self.front_laser_pose), ("rear_laser_pose", &self.rear_laser_pose)] {
+        for (key, v) in [
+            ("front_laser_pose", &self.front_laser_pose),
+            ("rear_laser_pose", &self.rear_laser_pose),
+        ] {
             if v.len() != 3 {
-                return Err(ParamError::invalid(key, format!("must be [x, y, yaw] (got {} values)", v.len())));
+                return Err(ParamError::invalid(
+                    key,
+                    format!("must be [x, y, yaw] (got {} values)", v.len()),
+                ));
             }
         }
         if self.range_min_m >= self.range_max_m {
@@ -276,7 +334,10 @@ impl NodeParams for MecanumSimParams {
             ));
         }
         if let Some(i) = self.obstacles.chunks(3).position(|c| c[2] < 0.0) {
-            return Err(ParamError::invalid("obstacles", format!("radius of circle {i} must be >= 0")));
+            return Err(ParamError::invalid(
+                "obstacles",
+                format!("radius of circle {i} must be >= 0"),
+            ));
         }
         Ok(())
     }
@@ -364,11 +425,19 @@ fn wheel_speeds(msg: &JointState, joint_names: &[String]) -> Result<[f64; 4], St
             .map_err(|_| format!("no joint names and {} velocities (need 4)", msg.velocity.len()));
     }
     if msg.name.len() != msg.velocity.len() {
-        return Err(format!("{} names but {} velocities", msg.name.len(), msg.velocity.len()));
+        return Err(format!(
+            "{} names but {} velocities",
+            msg.name.len(),
+            msg.velocity.len()
+        ));
     }
     let mut out = [0.0; 4];
     for (k, j) in joint_names.iter().enumerate() {
-        let i = msg.name.iter().position(|n| n == j).ok_or_else(|| format!("joint `{j}` missing"))?;
+        let i = msg
+            .name
+            .iter()
+            .position(|n| n == j)
+            .ok_or_else(|| format!("joint `{j}` missing"))?;
         out[k] = msg.velocity[i];
     }
     Ok(out)
@@ -417,7 +486,14 @@ pub async fn run_mecanum_sim(mut rt: NodeRuntime, params: Params<MecanumSimParam
         .lasers
         .iter()
         .map(|l| {
-            TransformStamped::planar(t0, &p.base_frame, &l.frame_id, l.mount.x_m, l.mount.y_m, l.mount.yaw_rad)
+            TransformStamped::planar(
+                t0,
+                &p.base_frame,
+                &l.frame_id,
+                l.mount.x_m,
+                l.mount.y_m,
+                l.mount.yaw_rad,
+            )
         })
         .collect();
     if let Err(e) = tf_static_pub.async_publish(TFMessage { transforms: statics }).await {
