@@ -52,12 +52,12 @@ impl Gen {
     fn leaf(&mut self, indent: usize) {
         self.nodes += 1;
         let pad = " ".repeat(indent);
-        let leaf = match self.next(6) {
-            0 => "<AlwaysSuccess/>".to_string(),
-            1 => "<AlwaysFailure/>".to_string(),
-            2 => format!("<Pulse ticks=\"{}\"/>", self.next(4)),
-            3 => "<ScriptCondition code=\"counter &lt; 1000000000\"/>".to_string(),
-            4 => "<Script code=\"counter += 1\"/>".to_string(),
+        let leaf = match self.next(8) {
+            0..=2 => "<AlwaysSuccess/>".to_string(),
+            3 => "<AlwaysFailure/>".to_string(),
+            4 => format!("<Pulse ticks=\"{}\"/>", self.next(4)),
+            5 => "<ScriptCondition code=\"counter &lt; 1000000000\"/>".to_string(),
+            6 => "<Script code=\"counter += 1\"/>".to_string(),
             _ => format!("<Pulse ticks=\"{}\"/>", 1 + self.next(3)),
         };
         self.out.push_str(&format!("{pad}{leaf}\n"));
@@ -73,9 +73,13 @@ impl Gen {
         let kind = self.next(10);
         match kind {
             0..=5 => {
-                let tag = ["Sequence", "Fallback", "ReactiveSequence", "ReactiveFallback", "SequenceWithMemory", "Parallel"]
+                let tag = ["Sequence", "Fallback", "ReactiveSequence", "Sequence", "ParallelAll", "Parallel"]
                     [kind as usize];
-                let attrs = if tag == "Parallel" { " success_count=\"-1\" failure_count=\"-1\"" } else { "" };
+                let attrs = match tag {
+                    "Parallel" => " success_count=\"-1\" failure_count=\"-1\"",
+                    "ParallelAll" => " max_failures=\"-1\"",
+                    _ => "",
+                };
                 self.out.push_str(&format!("{pad}<{tag}{attrs}>\n"));
                 let children = 2 + self.next(4) as usize;
                 for _ in 0..children {
@@ -86,7 +90,7 @@ impl Gen {
             6..=8 => {
                 let (open, close) = match kind {
                     6 => ("<ForceSuccess>".to_string(), "</ForceSuccess>"),
-                    7 => ("<Inverter>".to_string(), "</Inverter>"),
+                    7 => ("<RetryUntilSuccessful num_attempts=\"2\">".to_string(), "</RetryUntilSuccessful>"),
                     _ => (format!("<Repeat num_cycles=\"{}\">", 1 + self.next(3)), "</Repeat>"),
                 };
                 self.out.push_str(&format!("{pad}{open}\n"));
@@ -105,6 +109,8 @@ impl Gen {
 }
 
 /// XML of a tree of about `target` nodes: controls, decorators, running actions and scripts.
+/// The root is a `ParallelAll` of branches each kept alive by `KeepRunningUntilFailure` +
+/// `ForceSuccess`, so every branch is re-evaluated on every tick (a reactive workload).
 /// Returns the XML and the exact node count.
 pub fn mixed_tree_xml(target: usize) -> (String, usize) {
     let mut g = Gen { seed: 42, nodes: 0, target, out: String::new() };
@@ -112,11 +118,14 @@ pub fn mixed_tree_xml(target: usize) -> (String, usize) {
     g.nodes += 1;
     g.out.push_str("      <Script code=\"counter := 0\"/>\n");
     g.nodes += 1;
-    g.out.push_str("      <KeepRunningUntilFailure>\n        <ForceSuccess>\n          <Parallel success_count=\"-1\" failure_count=\"-1\">\n");
-    g.nodes += 3;
+    g.out.push_str("      <ParallelAll max_failures=\"-1\">\n");
+    g.nodes += 1;
     while g.nodes < target {
-        g.node(6, 12);
+        g.out.push_str("        <KeepRunningUntilFailure>\n          <ForceSuccess>\n");
+        g.nodes += 2;
+        g.node(4, 12);
+        g.out.push_str("          </ForceSuccess>\n        </KeepRunningUntilFailure>\n");
     }
-    g.out.push_str("          </Parallel>\n        </ForceSuccess>\n      </KeepRunningUntilFailure>\n    </Sequence>\n  </BehaviorTree>\n</root>\n");
+    g.out.push_str("      </ParallelAll>\n    </Sequence>\n  </BehaviorTree>\n</root>\n");
     (g.out, g.nodes)
 }

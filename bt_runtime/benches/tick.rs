@@ -11,6 +11,15 @@ fn tick_mixed(c: &mut Criterion) {
     let (xml, nodes) = mixed_tree::mixed_tree_xml(1000);
     let mut tree = f.create_tree_from_text(&xml, None).expect("tree loads");
     assert_eq!(tree.node_count(), nodes);
+    // Work per tree tick, averaged over 1,000 steady-state ticks.
+    for _ in 0..100 {
+        tree.tick_once().expect("tick");
+    }
+    let before = tree.node_ticks();
+    for _ in 0..1000 {
+        tree.tick_once().expect("tick");
+    }
+    println!("mixed tree: {nodes} nodes, {:.0} node ticks per tree tick", (tree.node_ticks() - before) as f64 / 1000.0);
     let mut g = c.benchmark_group("tick");
     g.throughput(Throughput::Elements(1));
     g.bench_function(format!("mixed_{nodes}_nodes"), |b| b.iter(|| tree.tick_once().expect("tick")));

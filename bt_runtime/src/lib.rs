@@ -105,6 +105,7 @@ pub mod ports;
 pub mod script;
 pub mod status;
 pub mod tree;
+pub mod tree_xml;
 pub mod value;
 pub mod xml;
 

@@ -76,6 +76,8 @@ pub(crate) struct Core {
     pub clock: Arc<dyn Clock>,
     pub enums: Arc<std::collections::HashMap<String, i64>>,
     pub observers: Vec<Option<Box<dyn TreeObserver>>>,
+    /// Number of node ticks executed so far (every `execute_tick`, pre-conditions included).
+    pub executed: u64,
 }
 
 /// Handle returned by [`Tree::add_observer`].
@@ -87,6 +89,8 @@ pub struct ObserverId(usize);
 pub struct Tree {
     pub(crate) core: Core,
     pub(crate) main_tree_id: String,
+    /// Models of the node IDs used (for [`Tree::to_xml`]).
+    pub(crate) models: Vec<crate::model::NodeModel>,
 }
 
 impl std::fmt::Debug for Tree {
@@ -192,6 +196,7 @@ impl Core {
 
     /// BT.CPP's `TreeNode::executeTick` (+ `DecoratorNode::executeTick`).
     pub(crate) fn execute_tick(&mut self, i: usize) -> Result<NodeStatus, TickError> {
+        self.executed += 1;
         let new = match self.check_preconditions(i)? {
             Some(s) => s,
             None => {
@@ -453,6 +458,11 @@ impl Tree {
         if !self.core.slots.is_empty() {
             self.core.reset_child(0);
         }
+    }
+
+    /// Node ticks executed since the tree was built (a measure of work per tree tick).
+    pub fn node_ticks(&self) -> u64 {
+        self.core.executed
     }
 
     /// Status of the root.

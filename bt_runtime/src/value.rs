@@ -67,9 +67,15 @@ impl Value {
     }
 }
 
-/// Shortest round-trip form of a double (`0.1`, `2.5e-7`, `3`).
+/// Shortest round-trip form of a double (`0.1`, `2.5e-7`, `1e21`, `3`): the shortest digits that
+/// read back to the same value, in exponent form for very large or small magnitudes.
 pub fn format_double(d: f64) -> String {
-    format!("{d}")
+    let a = d.abs();
+    if d.is_finite() && a != 0.0 && !(1e-5..1e16).contains(&a) {
+        format!("{d:e}")
+    } else {
+        format!("{d}")
+    }
 }
 
 /// A user type stored in [`Value::Any`]. Implemented for every [`PortValue`].
@@ -413,5 +419,30 @@ impl PortValue for AnyPort {
     }
     fn to_port_string(&self) -> String {
         self.0.to_text().unwrap_or_default()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn doubles_print_in_shortest_round_trip_form() {
+        for (d, s) in [(0.1, "0.1"), (2.5e-7, "2.5e-7"), (1e21, "1e21"), (3.0, "3"), (-0.5, "-0.5"), (123456.789, "123456.789")] {
+            assert_eq!(format_double(d), s);
+            assert_eq!(format_double(d).parse::<f64>().unwrap(), d);
+        }
+    }
+
+    #[test]
+    fn typed_reads_convert_like_bt_cpp() {
+        assert_eq!(i32::from_value(&Value::Str("42".into())), Some(42));
+        assert_eq!(f64::from_value(&Value::Int(2)), Some(2.0));
+        assert_eq!(i32::from_value(&Value::Double(2.5)), None);
+        assert_eq!(u32::from_value(&Value::Int(-1)), None);
+        assert_eq!(bool::from_value(&Value::Str("true".into())), Some(true));
+        assert_eq!(String::from_value(&Value::Int(7)), Some("7".into()));
+        assert!(SharedQueue::<i32>::from_port_str("1;x").is_err());
+        assert_eq!(SharedQueue::<i32>::from_port_str("1;2;3").unwrap().len(), 3);
     }
 }

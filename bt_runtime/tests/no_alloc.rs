@@ -50,12 +50,16 @@ fn steady_state_tick_allocates_nothing() {
     assert!(ALLOCS.load(Ordering::SeqCst) >= 1, "{probe:?}");
     ALLOCS.store(0, Ordering::SeqCst);
     // ... and the ticks do not.
+    let before = tree.node_ticks();
     COUNTING.store(true, Ordering::SeqCst);
     for _ in 0..200 {
         let _ = tree.tick_once();
     }
     COUNTING.store(false, Ordering::SeqCst);
     assert_eq!(ALLOCS.load(Ordering::SeqCst), 0, "allocations during 200 steady-state ticks");
+    let per_tick = (tree.node_ticks() - before) / 200;
+    println!("{per_tick} node ticks per tree tick");
+    assert!(per_tick >= 150, "the tree does real work each tick ({per_tick} node ticks)");
     let counter: i64 = tree.get("counter").unwrap();
     assert!(counter > 0, "the scripts ran");
     assert!(statuses.contains(&bt_runtime::NodeStatus::Running));

@@ -370,13 +370,19 @@ pub(crate) fn instantiate(factory: &Factory, project: &Project, tree_id: Option<
     if w.slots.len() > usize::from(u16::MAX) - 1 {
         return Err(LoadError { errors: vec![project.error(0, 0, "tree has more than 65534 nodes")] });
     }
+    let mut used: Vec<&str> = w.slots.iter().map(|s| s.id.as_str()).collect();
+    used.sort_unstable();
+    used.dedup();
+    let used_models = used.iter().filter_map(|id| models.get(*id).cloned()).collect();
     Ok(Tree {
+        models: used_models,
         core: Core {
             slots: w.slots,
             store: w.store,
             clock: Arc::clone(&factory.clock),
             enums: Arc::new(factory.enums.clone()),
             observers: Vec::new(),
+            executed: 0,
         },
         main_tree_id: id,
     })
