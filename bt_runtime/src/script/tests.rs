@@ -609,3 +609,20 @@ fn key_listing_for_the_loader() {
     assert_eq!(p.read_names().collect::<Vec<_>>(), ["b", "RED", "c"]);
     assert_eq!(p.source(), "a := b + 1; c += RED; d = 'x'");
 }
+
+#[test]
+fn btcpp_tutorial_09_scripts() {
+    let mut env = MapEnv::default()
+        .with_enum("RED", 1)
+        .with_enum("BLUE", 2)
+        .with_enum("THE_ANSWER", 42);
+    run(&mut env, " msg:='hello world' ").unwrap();
+    run(&mut env, " A:=THE_ANSWER; B:=3.14; color:=RED ").unwrap();
+    assert_eq!(run(&mut env, "A>-B && color != BLUE").unwrap(), Bool(true));
+    assert_eq!(env.vars["msg"], s("hello world"));
+    assert_eq!(
+        env.vars["color"],
+        Int(1),
+        "enums are stored as integers (BT.CPP stores 1.0)"
+    );
+}
