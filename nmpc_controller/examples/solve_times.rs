@@ -2,7 +2,7 @@
 //! figures (median / p95 / max ms per control step). Run in release:
 //! `cargo run --release -p nmpc_controller --example solve_times [-- rti|converged]`.
 //! Knobs for experiments (environment): `NMPC_SLOTS`, `NMPC_QPTOL`, `NMPC_SQPTOL` override
-//! `obstacle_slots_per_stage`, `qp_tolerance`, `sqp_tolerance`; `NMPC_TRACE=1` prints every step.
+//! `obstacle_slots_per_stage`, `qp_tolerance`, `sqp_tolerance`; `NMPC_CURV=0|1` sets `obstacle_curvature`; `NMPC_TRACE=1` prints every step.
 
 use mecanum_base::MecanumGeometry;
 use nmpc_controller::{plant_step, stage_cost, state_error, Nmpc, NmpcSettings, Obstacles, SqpMode, StepStatus};
@@ -40,6 +40,9 @@ fn run(scenario: &Scenario, horizon: usize, mode: SqpMode) -> Outcome {
     }
     if let Some(v) = env("NMPC_SQPTOL") {
         s.sqp_tolerance = v;
+    }
+    if let Some(v) = env("NMPC_CURV") {
+        s.obstacle_curvature = v != 0.0;
     }
     let mut nmpc = Nmpc::new(s.clone(), g).expect("settings");
     let obstacles = Obstacles::from_scenario(scenario);

@@ -97,6 +97,13 @@ pub struct Nmpc {
     plan_valid: usize,
     candidates: Vec<KeepOut>,
     scratch: Vec<(f64, usize)>,
+    /// The obstacle in each slot of the last linearisation, index `(k - 1) * slots + s`.
+    slot_obs: Vec<Option<KeepOut>>,
+    /// Multipliers of the obstacle rows from the last QP with their obstacles (same indexing),
+    /// for the curvature term of the SQP Hessian.
+    duals: Vec<Option<(KeepOut, f64)>>,
+    /// Linear cost term without curvature corrections.
+    q_base: Vec<f64>,
 }
 
 fn build_qp(settings: &NmpcSettings, geometry: &MecanumGeometry) -> Result<Qp, SettingsError> {
@@ -177,6 +184,9 @@ impl Nmpc {
             plan_valid: 0,
             candidates: Vec::new(),
             scratch: Vec::new(),
+            slot_obs: Vec::new(),
+            duals: Vec::new(),
+            q_base: Vec::new(),
         })
     }
 
@@ -243,6 +253,7 @@ impl Nmpc {
     pub fn reset(&mut self) {
         self.has_plan = false;
         self.plan_valid = 0;
+        self.duals.clear();
     }
 
     /// Predicted states x_0..x_N of the current plan (N + 1 of them). Yaw is continuous along the
@@ -274,6 +285,13 @@ impl Nmpc {
         )
         .0;
         self.plan_valid = self.plan_valid.saturating_sub(1);
+        let slots = self.qp.layout.slots;
+        if self.duals.len() == n * slots {
+            self.duals.rotate_left(slots);
+            self.duals[(n - 1) * slots..].iter_mut().for_each(|d| *d = None);
+        } else {
+            self.duals.clear();
+        }
     }
 
     fn fallback(&self, err: SolveError, t0: Instant, sqp_iterations: usize, qp_iterations: u32) -> StepResult {
@@ -363,8 +381,11 @@ impl Nmpc {
         let mut it = 0;
         while it < max_it {
             it += 1;
-            self.linearise();
-            match self.qp.solve() {
+            let outcome = match self.linearise() {
+                Ok(()) => self.qp.solve(),
+                Err(m) => QpOutcome::Numerical(m),
+            };
+            match outcome {
                 QpOutcome::Solved { iterations } => qp_iterations += iterations,
                 other => {
                     let err = match other {
@@ -374,10 +395,12 @@ impl Nmpc {
                         QpOutcome::Solved { .. } => SolveError::Numerical("unreachable".into()),
                     };
                     (self.xs, self.us) = backup;
+                    self.duals.clear();
                     return self.fallback(err, t0, it, qp_iterations);
                 }
             }
             step_norm = self.read_solution();
+            self.read_duals();
             if self.settings.mode == SqpMode::RealTimeIteration || step_norm <= self.settings.sqp_tolerance {
                 converged = true;
                 break;
@@ -408,16 +431,68 @@ impl Nmpc {
     fn fill_cost(&mut self, g: &[f64; 3]) {
         let s = &self.settings;
         let l = &self.qp.layout;
+        self.q_base.clear();
+        self.q_base.resize(l.nv, 0.0);
         for k in 0..=l.n {
             let w = if k < l.n { &s.q } else { &s.p };
             for i in 0..3 {
-                self.qp.q[l.xcol(k) + i] = -2.0 * w[i] * g[i];
+                self.q_base[l.xcol(k) + i] = -2.0 * w[i] * g[i];
             }
         }
     }
 
+    /// Stores the multipliers of the obstacle rows of the last QP with their obstacles.
+    fn read_duals(&mut self) {
+        let l = &self.qp.layout;
+        let z = self.qp.z();
+        self.duals.clear();
+        self.duals.resize(l.n * l.slots, None);
+        for k in 1..=l.n {
+            for sl in 0..l.slots {
+                let i = (k - 1) * l.slots + sl;
+                if let Some(ko) = self.slot_obs.get(i).copied().flatten() {
+                    let lambda = z[l.row_obs(k, sl)];
+                    if lambda.is_finite() && lambda > 1e-9 {
+                        self.duals[i] = Some((ko, lambda));
+                    }
+                }
+            }
+        }
+    }
+
+    /// The curvature term of the Lagrangian's (x, y) Hessian block at state k from the stored
+    /// multipliers, `-sum lambda (I - n n') / rho`, shifted so that the block stays positive
+    /// definite (>= a tenth of its base weight). Returns [xx, xy, yy].
+    fn curvature(&self, k: usize, p_bar: [f64; 2], base: [f64; 2]) -> [f64; 3] {
+        let slots = self.qp.layout.slots;
+        let mut c = [0.0; 3];
+        if !self.settings.obstacle_curvature || self.duals.len() != self.qp.layout.n * slots || k == 0 {
+            return c;
+        }
+        for (ko, lambda) in self.duals[(k - 1) * slots..k * slots].iter().flatten() {
+            let d = [p_bar[0] - ko.centre[0], p_bar[1] - ko.centre[1]];
+            let rho = d[0].hypot(d[1]);
+            if rho < 1e-6 {
+                continue;
+            }
+            let n = [d[0] / rho, d[1] / rho];
+            let w = lambda / rho;
+            c[0] -= w * (1.0 - n[0] * n[0]);
+            c[1] += w * n[0] * n[1];
+            c[2] -= w * (1.0 - n[1] * n[1]);
+        }
+        let (a, b, cc) = (base[0] + c[0], c[1], base[1] + c[2]);
+        let mu = 0.5 * (a + cc) - (0.25 * (a - cc) * (a - cc) + b * b).sqrt();
+        let floor = 0.1 * base[0].min(base[1]);
+        if mu < floor {
+            c[0] += floor - mu;
+            c[2] += floor - mu;
+        }
+        c
+    }
+
     /// Linearises dynamics and obstacle constraints at the current plan (xs, us).
-    fn linearise(&mut self) {
+    fn linearise(&mut self) -> Result<(), String> {
         let s = &self.settings;
         let n = s.horizon;
         let layout = self.qp.layout.clone();
@@ -433,8 +508,21 @@ impl Nmpc {
         }
         let slots = layout.slots;
         let x0 = self.xs[0];
+        self.slot_obs.clear();
+        self.slot_obs.resize(n * slots, None);
+        self.qp.q.copy_from_slice(&self.q_base);
+        let mut curved = false;
         for k in 1..=n {
             let p_bar = [self.xs[k][0], self.xs[k][1]];
+            let w = if k < n { self.settings.q } else { self.settings.p };
+            let c = self.curvature(k, p_bar, [2.0 * w[0], 2.0 * w[1]]);
+            if c != [0.0; 3] || self.qp.p_xy[k] != [0.0; 3] {
+                curved = true;
+            }
+            self.qp.p_xy[k] = c;
+            // The correction is centred at the linearisation point: 1/2 (p - p_bar)' C (p - p_bar).
+            self.qp.q[layout.xcol(k)] -= c[0] * p_bar[0] + c[1] * p_bar[1];
+            self.qp.q[layout.xcol(k) + 1] -= c[1] * p_bar[0] + c[2] * p_bar[1];
             self.scratch.clear();
             self.scratch
                 .extend(self.candidates.iter().enumerate().map(|(i, c)| (c.gap(p_bar), i)));
@@ -448,6 +536,7 @@ impl Nmpc {
                 let row = layout.row_obs(k, sl);
                 if let Some(&(_, i)) = self.scratch.get(sl) {
                     let c = &self.candidates[i];
+                    self.slot_obs[(k - 1) * slots + sl] = Some(*c);
                     let (nrm, rhs) = tangent_half_plane(c, p_bar, [x0[0] - c.centre[0], x0[1] - c.centre[1]]);
                     self.qp.a_vals[e] = -nrm[0];
                     self.qp.a_vals[e + 1] = -nrm[1];
@@ -459,6 +548,10 @@ impl Nmpc {
                 }
             }
         }
+        if curved {
+            self.qp.push_p()?;
+        }
+        Ok(())
     }
 
     /// Copies the QP solution into the plan; returns max |change|.

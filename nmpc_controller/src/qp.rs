@@ -63,7 +63,14 @@ pub(crate) struct Qp {
     a_csc: Vec<f64>,
     pub b: Vec<f64>,
     pub q: Vec<f64>,
+    /// Base cost Hessian diagonal (2Q, 2R, 2P), length nv.
     pub p_diag: Vec<f64>,
+    /// Per state k = 0..N, a symmetric 2x2 correction [xx, xy, yy] of the (x, y) Hessian block
+    /// (obstacle-constraint curvature); zero for Gauss-Newton.
+    pub p_xy: Vec<[f64; 3]>,
+    p_csc: Vec<f64>,
+    p_diag_pos: Vec<usize>,
+    p_off_pos: Vec<usize>,
     solver: DefaultSolver<f64>,
 }
 
@@ -129,13 +136,25 @@ impl Qp {
             colptr[c + 1] += colptr[c];
         }
         let a = CscMatrix::new(layout.m, layout.nv, colptr, rowval, a_csc.clone());
-        let p = CscMatrix::new(
-            layout.nv,
-            layout.nv,
-            (0..=layout.nv).collect(),
-            (0..layout.nv).collect(),
-            p_diag.clone(),
-        );
+        // Upper-triangular P: the diagonal plus the (x_k, y_k) entry of every state block.
+        let mut p_colptr = vec![0usize];
+        let mut p_rowval = Vec::new();
+        let mut p_diag_pos = vec![0; layout.nv];
+        let mut p_off_pos = vec![0; layout.n + 1];
+        for c in 0..layout.nv {
+            if c % 7 == 1 {
+                p_off_pos[c / 7] = p_rowval.len();
+                p_rowval.push(c - 1);
+            }
+            p_diag_pos[c] = p_rowval.len();
+            p_rowval.push(c);
+            p_colptr.push(p_rowval.len());
+        }
+        let mut p_csc = vec![0.0; p_rowval.len()];
+        for c in 0..layout.nv {
+            p_csc[p_diag_pos[c]] = p_diag[c];
+        }
+        let p = CscMatrix::new(layout.nv, layout.nv, p_colptr, p_rowval, p_csc.clone());
         let cones = [
             SupportedConeT::ZeroConeT(layout.n_eq),
             SupportedConeT::NonnegativeConeT(layout.m - layout.n_eq),
@@ -163,7 +182,11 @@ impl Qp {
             a_csc,
             b,
             q,
+            p_xy: vec![[0.0; 3]; p_off_pos.len()],
             p_diag,
+            p_csc,
+            p_diag_pos,
+            p_off_pos,
             solver,
         })
     }
@@ -253,9 +276,24 @@ impl Qp {
         }
     }
 
-    /// Pushes a new cost Hessian diagonal to the solver.
+    /// Pushes the cost Hessian (base diagonal plus the 2x2 corrections) to the solver.
     pub fn push_p(&mut self) -> Result<(), String> {
-        self.solver.update_P(&self.p_diag).map_err(|e| e.to_string())
+        for (c, &pos) in self.p_diag_pos.iter().enumerate() {
+            self.p_csc[pos] = self.p_diag[c];
+        }
+        for (k, &off) in self.p_off_pos.iter().enumerate() {
+            let [xx, xy, yy] = self.p_xy[k];
+            let col = 7 * k;
+            self.p_csc[self.p_diag_pos[col]] += xx;
+            self.p_csc[self.p_diag_pos[col + 1]] += yy;
+            self.p_csc[off] = xy;
+        }
+        self.solver.update_P(&self.p_csc).map_err(|e| e.to_string())
+    }
+
+    /// The dual solution (multipliers, >= 0 on the inequality rows) of the last solve.
+    pub fn z(&self) -> &[f64] {
+        &self.solver.solution.z
     }
 
     /// Pushes A, b and q to the solver and solves. The primal solution is in [`Qp::x`].

@@ -69,3 +69,36 @@ fn corridor_stalls_between_obstacles_1_and_3() {
         assert!(gap < 0.25, "stall {last:?} is {gap} m from obstacle {i}");
     }
 }
+
+#[test]
+fn obstacle_curvature_changes_iterations_not_the_solution() {
+    let s = scenario("paper_sim1.yaml");
+    let g = common::geometry(&s);
+    let obstacles = nmpc_controller::Obstacles::from_scenario(&s);
+    let mut plans = Vec::new();
+    for curvature in [false, true] {
+        let settings = NmpcSettings {
+            obstacle_curvature: curvature,
+            sqp_tolerance: 1e-7,
+            max_sqp_iterations: 200,
+            ..NmpcSettings::from_scenario(&s)
+        };
+        let mut nmpc = nmpc_controller::Nmpc::new(settings, g).expect("valid");
+        let r = nmpc.step(s.start, s.goal, &obstacles);
+        assert_eq!(r.status, nmpc_controller::StepStatus::Solved, "curvature {curvature}");
+        plans.push((nmpc.predicted_inputs().to_vec(), r.sqp_iterations, r.cost));
+    }
+    let (a, b) = (&plans[0], &plans[1]);
+    for (ua, ub) in a.0.iter().zip(&b.0) {
+        for i in 0..4 {
+            assert!((ua[i] - ub[i]).abs() < 1e-4, "{ua:?} vs {ub:?}");
+        }
+    }
+    assert!((a.2 - b.2).abs() <= 1e-6 * a.2, "cost {} vs {}", a.2, b.2);
+    assert!(
+        b.1 < a.1,
+        "curvature should need fewer SQP iterations: {} vs {}",
+        b.1,
+        a.1
+    );
+}
