@@ -8,6 +8,8 @@
 //! * [`trees_dir`]: the shipped trees (`navigate_paper.xml`, `navigate_w_global_route.xml`).
 
 pub mod action_node;
+#[cfg(feature = "node")]
+pub mod navigator;
 pub mod nodes;
 pub mod ros;
 pub mod state;
@@ -17,6 +19,8 @@ use std::path::PathBuf;
 
 use bt_runtime::Factory;
 
+#[cfg(feature = "node")]
+pub use navigator::{run_from_args, spawn_bt_navigator, start, NavigatorError, NavigatorHandle, NavigatorParams};
 pub use ros::RosLink;
 pub use state::NavState;
 pub use types::{GoalsPort, Millis, PathPort, PosePort};

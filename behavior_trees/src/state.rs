@@ -15,6 +15,8 @@ pub type StopHook = Arc<dyn Fn() + Send + Sync>;
 pub struct NavStateData {
     /// Latest robot pose in the global frame (from odometry).
     pub robot_pose: Option<PoseStamped>,
+    /// Planar speed of the robot from the latest odometry (m/s).
+    pub robot_speed_m_s: f64,
     /// Latest obstacle circles (`radius` includes the safety radius).
     pub obstacles: Option<ObstacleArray>,
     /// The goal of the active navigation (NavigateToPose, or the current pose of NavigateThroughPoses).

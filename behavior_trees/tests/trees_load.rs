@@ -8,7 +8,11 @@ use behavior_trees::{factory, trees_dir, NavContext, PosePort};
 use bt_runtime::{ManualClock, NodeStatus};
 use interfaces::geometry_msgs::PoseStamped;
 
-const TREES: &[&str] = &["navigate_paper.xml", "navigate_w_global_route.xml"];
+const TREES: &[&str] = &[
+    "navigate_paper.xml",
+    "navigate_w_global_route.xml",
+    "navigate_through_poses_paper.xml",
+];
 
 #[test]
 fn shipped_trees_pass_the_loader_check() {
@@ -37,7 +41,7 @@ fn a_misspelt_node_is_reported_with_file_line_and_column() {
 /// recovery runs once and the task again 1 + 3 times, then the tree fails. Recoveries counted.
 #[test]
 fn paper_tree_retries_then_fails_when_nothing_answers() {
-    for t in TREES {
+    for t in &TREES[..2] {
         let cx = NavContext::offline();
         cx.state.set_goal(
             Some(PoseStamped::from_xy_yaw("map", Default::default(), 1.0, 0.0, 0.0)),

@@ -1,0 +1,967 @@
+//! The `bt_navigator` node (Nav2's BT navigator, in Rust): action servers `navigate_to_pose` and
+//! `navigate_through_poses`, the `goal_pose` topic (RViz's goal tool), a behavior tree ticked
+//! every `bt_loop_duration`, Nav2's feedback, cancel (halt, zero `cmd_vel`, CANCELED),
+//! preemption in place (the blackboard `goal` is updated, `GoalUpdated` fires), and the failing
+//! leaf's error code in the result (the lowest non-zero `<prefix>_error_code`, as Nav2 Jazzy).
+//!
+//! Start it in-process with [`spawn_bt_navigator`] (tests, `omninav demo`) or from a command
+//! line with [`run_from_args`] (the `bt_navigator` binary).
+//!
+//! One loop task owns the tree; goal, cancel and topic tasks only forward messages to it, and
+//! results are sent from spawned tasks (ros2-client's `send_result_response` waits for the
+//! client's result request), so the loop never blocks.
+
+use std::collections::HashMap;
+use std::path::{Path as FsPath, PathBuf};
+use std::sync::Arc;
+use std::time::{Duration, Instant};
+
+use bt_runtime::{Clock, Factory, NodeStatus, Tree};
+use futures::StreamExt;
+use interfaces::builtin_interfaces::Duration as RosDuration;
+use interfaces::geometry_msgs::{PoseStamped, Twist};
+use interfaces::nav2_msgs::{
+    NavigateThroughPoses, NavigateThroughPosesFeedback, NavigateThroughPosesResult, NavigateToPose,
+    NavigateToPoseFeedback, NavigateToPoseResult, WaypointStatus,
+};
+use interfaces::nav_msgs::Odometry;
+use interfaces::omninav_msgs::ObstacleArray;
+use interfaces::{GoalId, RosAction};
+use params::{
+    qos, NodeConfig, NodeParams, NodeRuntime, ParamError, ParamSpec, Params, RosClock, RuntimeError, Shutdown,
+};
+use ros2_client::action::{AsyncActionServer, ExecutingGoalHandle, GoalEndStatus};
+use ros2_client::Publisher;
+use thiserror::Error;
+use tokio::sync::mpsc;
+
+use crate::nodes::NUMBER_RECOVERIES;
+use crate::types::{planar_distance, GoalsPort, Millis, PathPort, PosePort};
+use crate::{register_nodes, trees_dir, NavContext, NavState, RosLink};
+
+/// Why the navigator could not start.
+#[derive(Debug, Error)]
+pub enum NavigatorError {
+    /// Node runtime (DDS, parameters, names).
+    #[error(transparent)]
+    Runtime(#[from] RuntimeError),
+    /// Parameters.
+    #[error(transparent)]
+    Param(#[from] ParamError),
+}
+
+/// The navigator's parameters (Nav2's names where Nav2 has them). Times in ms as Nav2.
+#[derive(Debug, Clone, PartialEq)]
+pub struct NavigatorParams {
+    /// Tree file for NavigateToPose goals with an empty `behavior_tree` (default: the shipped
+    /// `trees/navigate_paper.xml`).
+    pub default_nav_to_pose_bt_xml: String,
+    /// Tree file for NavigateThroughPoses goals with an empty `behavior_tree` (default: the
+    /// shipped `trees/navigate_through_poses_paper.xml`).
+    pub default_nav_through_poses_bt_xml: String,
+    /// Tick period (ms), [1, 1000]; Nav2's default 10.
+    pub bt_loop_duration: i64,
+    /// Default `server_timeout` of the action leaves (ms, discovery included), [1, 60000].
+    /// Nav2's default is 20 ms; ours 1000 because it also covers DDS discovery (~0.13 s).
+    pub default_server_timeout: i64,
+    /// Robot frame (for the record; poses come from `odom_topic`).
+    pub robot_base_frame: String,
+    /// Frame of goals, feedback poses and obstacles (our stack has no map: `odom`).
+    pub global_frame: String,
+    /// Odometry topic (nav_msgs/Odometry) giving the robot pose in `global_frame`.
+    pub odom_topic: String,
+    /// Obstacle circles topic (omninav_msgs/ObstacleArray) read by `PoseIsFeasible`.
+    pub obstacles_topic: String,
+    /// Velocity topic on which cancel / failure commands zero (geometry_msgs/Twist).
+    pub cmd_vel_topic: String,
+    /// Most poses a NavigateThroughPoses goal may carry (the paper: five), [1, 100].
+    pub max_poses: i64,
+    /// Blackboard keys `<prefix>_error_code` / `<prefix>_error_msg` reset at each goal and read
+    /// for the result (Nav2's `error_code_name_prefixes`).
+    pub error_code_name_prefixes: Vec<String>,
+    /// Blackboard key of the goal pose (Nav2's `goal_blackboard_id`).
+    pub goal_blackboard_id: String,
+    /// Blackboard key of the goal poses (Nav2's `goals_blackboard_id`).
+    pub goals_blackboard_id: String,
+    /// Blackboard key of the planned path used for `distance_remaining` (Nav2's `path_blackboard_id`).
+    pub path_blackboard_id: String,
+}
+
+impl Default for NavigatorParams {
+    fn default() -> Self {
+        NavigatorParams {
+            default_nav_to_pose_bt_xml: trees_dir().join("navigate_paper.xml").display().to_string(),
+            default_nav_through_poses_bt_xml: trees_dir()
+                .join("navigate_through_poses_paper.xml")
+                .display()
+                .to_string(),
+            bt_loop_duration: 10,
+            default_server_timeout: 1000,
+            robot_base_frame: "base_link".into(),
+            global_frame: "odom".into(),
+            odom_topic: "odom".into(),
+            obstacles_topic: "obstacles".into(),
+            cmd_vel_topic: "cmd_vel".into(),
+            max_poses: 5,
+            error_code_name_prefixes: vec!["compute_path".into(), "reach_pose".into()],
+            goal_blackboard_id: "goal".into(),
+            goals_blackboard_id: "goals".into(),
+            path_blackboard_id: "path".into(),
+        }
+    }
+}
+
+impl NodeParams for NavigatorParams {
+    fn specs() -> Vec<ParamSpec<Self>> {
+        vec![
+            Self::param(
+                "default_nav_to_pose_bt_xml",
+                "tree file for NavigateToPose goals without behavior_tree",
+                |p| &p.default_nav_to_pose_bt_xml,
+                |p| &mut p.default_nav_to_pose_bt_xml,
+            ),
+            Self::param(
+                "default_nav_through_poses_bt_xml",
+                "tree file for NavigateThroughPoses goals without behavior_tree",
+                |p| &p.default_nav_through_poses_bt_xml,
+                |p| &mut p.default_nav_through_poses_bt_xml,
+            ),
+            Self::param(
+                "bt_loop_duration",
+                "tick period (ms)",
+                |p| &p.bt_loop_duration,
+                |p| &mut p.bt_loop_duration,
+            )
+            .range(1.0, 1000.0),
+            Self::param(
+                "default_server_timeout",
+                "default server_timeout of the action leaves (ms, discovery included)",
+                |p| &p.default_server_timeout,
+                |p| &mut p.default_server_timeout,
+            )
+            .range(1.0, 60000.0),
+            Self::param(
+                "robot_base_frame",
+                "robot frame",
+                |p| &p.robot_base_frame,
+                |p| &mut p.robot_base_frame,
+            )
+            .read_only(),
+            Self::param(
+                "global_frame",
+                "frame of goals and poses",
+                |p| &p.global_frame,
+                |p| &mut p.global_frame,
+            )
+            .read_only(),
+            Self::param("odom_topic", "odometry topic", |p| &p.odom_topic, |p| &mut p.odom_topic).read_only(),
+            Self::param(
+                "obstacles_topic",
+                "obstacle circles topic",
+                |p| &p.obstacles_topic,
+                |p| &mut p.obstacles_topic,
+            )
+            .read_only(),
+            Self::param(
+                "cmd_vel_topic",
+                "velocity topic for zero commands",
+                |p| &p.cmd_vel_topic,
+                |p| &mut p.cmd_vel_topic,
+            )
+            .read_only(),
+            Self::param(
+                "max_poses",
+                "most poses of a NavigateThroughPoses goal",
+                |p| &p.max_poses,
+                |p| &mut p.max_poses,
+            )
+            .range(1.0, 100.0),
+            Self::param(
+                "error_code_name_prefixes",
+                "blackboard <prefix>_error_code keys for the result",
+                |p| &p.error_code_name_prefixes,
+                |p| &mut p.error_code_name_prefixes,
+            ),
+            Self::param(
+                "goal_blackboard_id",
+                "blackboard key of the goal",
+                |p| &p.goal_blackboard_id,
+                |p| &mut p.goal_blackboard_id,
+            )
+            .read_only(),
+            Self::param(
+                "goals_blackboard_id",
+                "blackboard key of the goals",
+                |p| &p.goals_blackboard_id,
+                |p| &mut p.goals_blackboard_id,
+            )
+            .read_only(),
+            Self::param(
+                "path_blackboard_id",
+                "blackboard key of the path",
+                |p| &p.path_blackboard_id,
+                |p| &mut p.path_blackboard_id,
+            )
+            .read_only(),
+        ]
+    }
+
+    fn validate(&self) -> Result<(), ParamError> {
+        for (name, v) in [
+            ("default_nav_to_pose_bt_xml", &self.default_nav_to_pose_bt_xml),
+            (
+                "default_nav_through_poses_bt_xml",
+                &self.default_nav_through_poses_bt_xml,
+            ),
+            ("goal_blackboard_id", &self.goal_blackboard_id),
+            ("goals_blackboard_id", &self.goals_blackboard_id),
+            ("path_blackboard_id", &self.path_blackboard_id),
+            ("odom_topic", &self.odom_topic),
+            ("obstacles_topic", &self.obstacles_topic),
+            ("cmd_vel_topic", &self.cmd_vel_topic),
+        ] {
+            if v.trim().is_empty() {
+                return Err(ParamError::invalid(name, "must not be empty"));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// The tree clock following the node's clock (sim time when `use_sim_time`).
+struct TreeClock(RosClock);
+
+impl Clock for TreeClock {
+    fn now(&self) -> Duration {
+        Duration::from_nanos(u64::try_from(self.0.now_nanos()).unwrap_or(0))
+    }
+}
+
+type ToPoseServer = AsyncActionServer<
+    <NavigateToPose as RosAction>::Goal,
+    <NavigateToPose as RosAction>::Result,
+    <NavigateToPose as RosAction>::Feedback,
+>;
+type ThroughServer = AsyncActionServer<
+    <NavigateThroughPoses as RosAction>::Goal,
+    <NavigateThroughPoses as RosAction>::Result,
+    <NavigateThroughPoses as RosAction>::Feedback,
+>;
+type ToPoseHandle = ExecutingGoalHandle<<NavigateToPose as RosAction>::Goal>;
+type ThroughHandle = ExecutingGoalHandle<<NavigateThroughPoses as RosAction>::Goal>;
+
+/// Who asked for the goal.
+#[derive(Clone)]
+enum Origin {
+    ToPose(ToPoseHandle),
+    Through(ThroughHandle),
+    /// The `goal_pose` topic (no client to answer).
+    Topic,
+}
+
+impl Origin {
+    fn goal_id(&self) -> Option<GoalId> {
+        match self {
+            Origin::ToPose(h) => Some(h.goal_id()),
+            Origin::Through(h) => Some(h.goal_id()),
+            Origin::Topic => None,
+        }
+    }
+    fn is_through(&self) -> bool {
+        matches!(self, Origin::Through(_))
+    }
+}
+
+/// A message to the loop.
+enum Msg {
+    Goal {
+        origin: Origin,
+        poses: Vec<PoseStamped>,
+        behavior_tree: String,
+    },
+    Cancel(ros2_client::action::CancelHandle, bool),
+}
+
+/// The goal being navigated.
+struct Active {
+    origin: Origin,
+    tree_file: PathBuf,
+    poses: Vec<PoseStamped>,
+    start_ns: i64,
+    last_feedback: Option<Instant>,
+}
+
+/// How a goal ended.
+#[derive(Debug, Clone, PartialEq)]
+enum End {
+    Succeeded,
+    Aborted(u16, String),
+    Canceled,
+}
+
+/// A running navigator started with [`spawn_bt_navigator`].
+pub struct NavigatorHandle {
+    shutdown: Shutdown,
+    state: NavState,
+    task: tokio::task::JoinHandle<()>,
+}
+
+impl std::fmt::Debug for NavigatorHandle {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("NavigatorHandle").field("state", &self.state).finish()
+    }
+}
+
+impl NavigatorHandle {
+    /// The navigator's shared state (robot pose, obstacles, goal) as its nodes see it.
+    pub fn state(&self) -> &NavState {
+        &self.state
+    }
+    /// Stops the navigator (halting any goal) and waits for its loop to end.
+    pub async fn shutdown(self) {
+        self.shutdown.trigger();
+        let _ = self.task.await;
+    }
+    /// True once the loop ended.
+    pub fn is_finished(&self) -> bool {
+        self.task.is_finished()
+    }
+}
+
+/// Starts a navigator in the current tokio runtime from `config` (its own DDS Context; loopback
+/// when `config.localhost_only`). Parameters come from `config` (defaults of [`NavigatorParams`]
+/// otherwise). Returns once every endpoint exists; navigation runs on a spawned task.
+pub fn spawn_bt_navigator(config: NodeConfig) -> Result<NavigatorHandle, NavigatorError> {
+    let (rt, params) = NodeRuntime::new::<NavigatorParams>(config)?;
+    start(rt, params)
+}
+
+/// The `bt_navigator` binary: `--ros-args` from `args` (program name first), runs until
+/// SIGINT/SIGTERM.
+pub async fn run_from_args(args: impl IntoIterator<Item = String>) -> Result<(), NavigatorError> {
+    let (rt, params, _user) = NodeRuntime::from_args::<NavigatorParams>("bt_navigator", args)?;
+    let shutdown = rt.shutdown();
+    let nav = start(rt, params)?;
+    shutdown.wait().await;
+    nav.shutdown().await;
+    Ok(())
+}
+
+/// Starts the navigator on an existing runtime (the binary's path; also usable by launchers).
+pub fn start(mut rt: NodeRuntime, params: Params<NavigatorParams>) -> Result<NavigatorHandle, NavigatorError> {
+    let p = params.get();
+    let to_pose: Arc<ToPoseServer> = Arc::new(rt.action_server::<NavigateToPose>("navigate_to_pose")?);
+    let through: Arc<ThroughServer> = Arc::new(rt.action_server::<NavigateThroughPoses>("navigate_through_poses")?);
+    let goal_sub = rt.subscription::<PoseStamped>("goal_pose", qos::default())?;
+    let odom_sub = rt.subscription::<Odometry>(&p.odom_topic, qos::reliable(10))?;
+    let obstacles_sub = rt.subscription::<ObstacleArray>(&p.obstacles_topic, qos::reliable(10))?;
+    let cmd_vel: Arc<Publisher<Twist>> = Arc::new(rt.publisher::<Twist>(&p.cmd_vel_topic, qos::default())?);
+    let clock = rt.clock();
+    let shutdown = rt.shutdown();
+    let handle = tokio::runtime::Handle::current();
+    let ros = RosLink::new(rt, handle.clone());
+    let state = NavState::new();
+    {
+        let cmd_vel = cmd_vel.clone();
+        state.set_stop_hook(Arc::new(move || {
+            if cmd_vel.publish(Twist::default()).is_err() {
+                tracing::warn!("zero cmd_vel not published");
+            }
+        }));
+    }
+    let (tx, rx) = mpsc::unbounded_channel();
+    let mut tasks = Vec::new();
+
+    // Goal and cancel receivers: accept and forward; the loop decides.
+    {
+        let (server, txc) = (to_pose.clone(), tx.clone());
+        tasks.push(handle.spawn(async move {
+            loop {
+                let Ok(new) = server.receive_new_goal().await else {
+                    continue;
+                };
+                let Some(goal) = server.get_new_goal(new.clone()) else {
+                    continue;
+                };
+                let Ok(acc) = server.accept_goal(new).await else {
+                    continue;
+                };
+                let Ok(exec) = server.start_executing_goal(acc).await else {
+                    continue;
+                };
+                let _ = txc.send(Msg::Goal {
+                    origin: Origin::ToPose(exec),
+                    poses: vec![goal.pose],
+                    behavior_tree: goal.behavior_tree,
+                });
+            }
+        }));
+        let (server, txc) = (to_pose.clone(), tx.clone());
+        tasks.push(handle.spawn(async move {
+            loop {
+                if let Ok(c) = server.receive_cancel_request().await {
+                    let _ = txc.send(Msg::Cancel(c, false));
+                }
+            }
+        }));
+    }
+    {
+        let (server, txc) = (through.clone(), tx.clone());
+        let max_poses = params.clone();
+        tasks.push(handle.spawn(async move {
+            loop {
+                let Ok(new) = server.receive_new_goal().await else { continue };
+                let Some(goal) = server.get_new_goal(new.clone()) else { continue };
+                let max = usize::try_from(max_poses.read().max_poses).unwrap_or(5);
+                if goal.poses.goals.is_empty() || goal.poses.goals.len() > max {
+                    tracing::warn!(
+                        "navigate_through_poses: rejecting a goal with {} poses (1..={max} allowed, parameter max_poses)",
+                        goal.poses.goals.len()
+                    );
+                    let _ = server.reject_goal(new).await;
+                    continue;
+                }
+                let Ok(acc) = server.accept_goal(new).await else { continue };
+                let Ok(exec) = server.start_executing_goal(acc).await else { continue };
+                let _ = txc.send(Msg::Goal {
+                    origin: Origin::Through(exec),
+                    poses: goal.poses.goals,
+                    behavior_tree: goal.behavior_tree,
+                });
+            }
+        }));
+        let (server, txc) = (through.clone(), tx.clone());
+        tasks.push(handle.spawn(async move {
+            loop {
+                if let Ok(c) = server.receive_cancel_request().await {
+                    let _ = txc.send(Msg::Cancel(c, true));
+                }
+            }
+        }));
+    }
+    // goal_pose: starts / preempts a NavigateToPose with the default tree, as Nav2's.
+    {
+        let tx = tx.clone();
+        tasks.push(handle.spawn(async move {
+            let stream = goal_sub.async_stream();
+            futures::pin_mut!(stream);
+            while let Some(m) = stream.next().await {
+                match m {
+                    Ok((pose, _)) => {
+                        let _ = tx.send(Msg::Goal {
+                            origin: Origin::Topic,
+                            poses: vec![pose],
+                            behavior_tree: String::new(),
+                        });
+                    }
+                    Err(e) => tracing::warn!("goal_pose: {e}"),
+                }
+            }
+        }));
+    }
+    {
+        let state = state.clone();
+        let frame = p.global_frame.clone();
+        tasks.push(handle.spawn(async move {
+            let stream = odom_sub.async_stream();
+            futures::pin_mut!(stream);
+            while let Some(m) = stream.next().await {
+                let Ok((odom, _)) = m else { continue };
+                let pose = odom.pose.pose;
+                let v = odom.twist.twist.linear;
+                let finite = [
+                    pose.position.x,
+                    pose.position.y,
+                    pose.orientation.z,
+                    pose.orientation.w,
+                    v.x,
+                    v.y,
+                ]
+                .iter()
+                .all(|x| x.is_finite());
+                if !finite {
+                    tracing::warn!("odometry with NaN/inf dropped");
+                    continue;
+                }
+                let mut d = state.lock();
+                let frame_id = if odom.header.frame_id.is_empty() {
+                    frame.clone()
+                } else {
+                    odom.header.frame_id
+                };
+                d.robot_pose = Some(PoseStamped {
+                    header: interfaces::std_msgs::Header::new(odom.header.stamp, frame_id),
+                    pose,
+                });
+                d.robot_speed_m_s = v.x.hypot(v.y);
+            }
+        }));
+    }
+    {
+        let state = state.clone();
+        tasks.push(handle.spawn(async move {
+            let stream = obstacles_sub.async_stream();
+            futures::pin_mut!(stream);
+            while let Some(m) = stream.next().await {
+                if let Ok((o, _)) = m {
+                    state.set_obstacles(o);
+                }
+            }
+        }));
+    }
+
+    let cx = NavContext {
+        ros: Some(ros.clone()),
+        state: state.clone(),
+    };
+    let mut factory = Factory::new();
+    register_nodes(&mut factory, &cx);
+    factory.set_clock(Arc::new(TreeClock(clock.clone())));
+    let nav = Loop {
+        params,
+        factory,
+        trees: HashMap::new(),
+        active: None,
+        state: state.clone(),
+        clock,
+        to_pose,
+        through,
+        cmd_vel,
+        _ros: ros,
+    };
+    let sd = shutdown.clone();
+    let task = handle.spawn(async move {
+        nav.run(rx, sd).await;
+        for t in tasks {
+            t.abort();
+        }
+    });
+    Ok(NavigatorHandle { shutdown, state, task })
+}
+
+struct Loop {
+    params: Params<NavigatorParams>,
+    factory: Factory,
+    trees: HashMap<PathBuf, Tree>,
+    active: Option<Active>,
+    state: NavState,
+    clock: RosClock,
+    to_pose: Arc<ToPoseServer>,
+    through: Arc<ThroughServer>,
+    cmd_vel: Arc<Publisher<Twist>>,
+    _ros: RosLink,
+}
+
+impl Loop {
+    async fn run(mut self, mut rx: mpsc::UnboundedReceiver<Msg>, shutdown: Shutdown) {
+        let period = Duration::from_millis(u64::try_from(self.params.read().bt_loop_duration).unwrap_or(10));
+        let mut interval = tokio::time::interval(period);
+        interval.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Delay);
+        let mut current_period = period;
+        loop {
+            tokio::select! {
+                _ = shutdown.wait() => {
+                    if self.active.is_some() {
+                        self.finish(End::Aborted(NavigateToPoseResult::UNKNOWN, "bt_navigator shutting down".into()));
+                    }
+                    return;
+                }
+                m = rx.recv() => match m {
+                    None => return,
+                    Some(Msg::Goal { origin, poses, behavior_tree }) => self.on_goal(origin, poses, behavior_tree),
+                    Some(Msg::Cancel(c, through)) => self.on_cancel(c, through).await,
+                },
+                _ = interval.tick() => {
+                    self.tick();
+                    // bt_loop_duration is tunable while running.
+                    let p = Duration::from_millis(u64::try_from(self.params.read().bt_loop_duration).unwrap_or(10));
+                    if p != current_period {
+                        current_period = p;
+                        interval = tokio::time::interval(p);
+                        interval.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Delay);
+                    }
+                }
+            }
+        }
+    }
+
+    fn tree_file(&self, origin: &Origin, requested: &str) -> PathBuf {
+        let p = self.params.read();
+        if requested.trim().is_empty() {
+            PathBuf::from(if origin.is_through() {
+                &p.default_nav_through_poses_bt_xml
+            } else {
+                &p.default_nav_to_pose_bt_xml
+            })
+        } else {
+            let r = FsPath::new(requested.trim());
+            // A bare file name is looked up among the shipped trees too.
+            if !r.exists() && r.components().count() == 1 && trees_dir().join(r).exists() {
+                trees_dir().join(r)
+            } else {
+                r.to_path_buf()
+            }
+        }
+    }
+
+    fn load_code(origin: &Origin) -> u16 {
+        if origin.is_through() {
+            NavigateThroughPosesResult::FAILED_TO_LOAD_BEHAVIOR_TREE
+        } else {
+            NavigateToPoseResult::FAILED_TO_LOAD_BEHAVIOR_TREE
+        }
+    }
+
+    fn on_goal(&mut self, origin: Origin, poses: Vec<PoseStamped>, behavior_tree: String) {
+        let file = self.tree_file(&origin, &behavior_tree);
+        if let Some(a) = &self.active {
+            let same_kind = a.origin.is_through() == origin.is_through();
+            if same_kind && a.tree_file != file {
+                // Nav2: preemption with another tree is refused; the new goal is aborted.
+                let msg = format!(
+                    "preemption with another behavior tree ({}) refused: cancel the current goal first",
+                    file.display()
+                );
+                tracing::warn!("{msg}");
+                self.send_end(&origin, End::Aborted(Self::load_code(&origin), msg), &poses);
+                return;
+            }
+            if same_kind && !origin.is_through() {
+                // Preemption in place: the old goal is aborted (as Nav2's action server does),
+                // the blackboard goal changes and GoalUpdated fires.
+                let old = std::mem::replace(&mut self.active.as_mut().expect("active").origin, origin);
+                let old_poses = std::mem::replace(&mut self.active.as_mut().expect("active").poses, poses.clone());
+                self.send_end(&old, End::Aborted(0, "preempted by a new goal".into()), &old_poses);
+                let key = self.params.read().goal_blackboard_id.clone();
+                if let Some(tree) = self.trees.get_mut(&file) {
+                    tree.set(&key, PosePort(poses[0].clone()));
+                }
+                self.state.set_goal(Some(poses[0].clone()), Vec::new());
+                tracing::info!("goal preempted in place: {:?}", poses[0].pose.xy_yaw());
+                return;
+            }
+            // Another kind of goal, or new poses for NavigateThroughPoses: restart the tree.
+            let end = End::Aborted(0, "preempted by a new goal".into());
+            self.finish(end);
+        }
+        // Load (or reuse) the tree.
+        if !self.trees.contains_key(&file) {
+            if !file.exists() {
+                let msg = format!("behavior tree file {} does not exist", file.display());
+                tracing::warn!("{msg}");
+                self.send_end(&origin, End::Aborted(Self::load_code(&origin), msg), &poses);
+                return;
+            }
+            match self.factory.create_tree_from_file(&file, None) {
+                Ok(t) => {
+                    self.trees.insert(file.clone(), t);
+                }
+                Err(e) => {
+                    let msg = format!("behavior tree {} failed to load:\n{e}", file.display());
+                    tracing::warn!("{msg}");
+                    self.send_end(&origin, End::Aborted(Self::load_code(&origin), msg), &poses);
+                    return;
+                }
+            }
+        }
+        let p = self.params.get();
+        let Some(tree) = self.trees.get_mut(&file) else { return };
+        tree.halt();
+        tree.set(&p.goal_blackboard_id, PosePort(poses[0].clone()));
+        tree.set(
+            &p.goals_blackboard_id,
+            GoalsPort(if origin.is_through() { poses.clone() } else { Vec::new() }),
+        );
+        tree.set(
+            "server_timeout",
+            Millis::from_ms(u64::try_from(p.default_server_timeout).unwrap_or(1000)),
+        );
+        tree.set(NUMBER_RECOVERIES, 0i32);
+        for prefix in &p.error_code_name_prefixes {
+            tree.set(&format!("{prefix}_error_code"), 0u16);
+            tree.set(&format!("{prefix}_error_msg"), String::new());
+        }
+        self.state.set_goal(
+            Some(poses[0].clone()),
+            if origin.is_through() { poses.clone() } else { Vec::new() },
+        );
+        tracing::info!("navigating to {} pose(s) with {}", poses.len(), file.display());
+        self.active = Some(Active {
+            origin,
+            tree_file: file,
+            poses,
+            start_ns: self.clock.now_nanos(),
+            last_feedback: None,
+        });
+    }
+
+    async fn on_cancel(&mut self, c: ros2_client::action::CancelHandle, through: bool) {
+        let active_id = self
+            .active
+            .as_ref()
+            .filter(|a| a.origin.is_through() == through)
+            .and_then(|a| a.origin.goal_id());
+        let accept: Vec<GoalId> = c.goals().filter(|g| Some(*g) == active_id).collect();
+        let r = if through {
+            self.through
+                .respond_to_cancel_requests(&c, accept.iter().copied())
+                .await
+        } else {
+            self.to_pose
+                .respond_to_cancel_requests(&c, accept.iter().copied())
+                .await
+        };
+        if let Err(e) = r {
+            tracing::warn!("cancel response: {e:?}");
+        }
+        if !accept.is_empty() {
+            tracing::info!("goal canceled");
+            self.finish(End::Canceled);
+        }
+    }
+
+    /// Ends the active goal: halts the tree (cancels the leaves' goals), commands zero velocity
+    /// unless it succeeded, and answers the client.
+    fn finish(&mut self, end: End) {
+        let Some(a) = self.active.take() else { return };
+        if let Some(tree) = self.trees.get_mut(&a.tree_file) {
+            tree.halt();
+        }
+        if end != End::Succeeded && self.cmd_vel.publish(Twist::default()).is_err() {
+            tracing::warn!("zero cmd_vel not published");
+        }
+        self.state.set_goal(None, Vec::new());
+        self.send_end(&a.origin, end, &a.poses);
+    }
+
+    fn send_end(&self, origin: &Origin, end: End, poses: &[PoseStamped]) {
+        let (status, code, msg) = match &end {
+            End::Succeeded => (GoalEndStatus::Succeeded, 0, String::new()),
+            End::Aborted(c, m) => (GoalEndStatus::Aborted, *c, m.clone()),
+            End::Canceled => (GoalEndStatus::Canceled, 0, String::new()),
+        };
+        tracing::info!("goal ended: {status:?} {code} {msg}");
+        // Results go out from their own task: send_result_response waits for the result request.
+        const RESULT_WAIT: Duration = Duration::from_secs(30);
+        match origin {
+            Origin::ToPose(h) => {
+                let (s, h) = (self.to_pose.clone(), h.clone());
+                let r = NavigateToPoseResult {
+                    error_code: code,
+                    error_msg: msg,
+                };
+                tokio::spawn(async move {
+                    let _ = tokio::time::timeout(RESULT_WAIT, s.send_result_response(h, status, r)).await;
+                });
+            }
+            Origin::Through(h) => {
+                let (s, h) = (self.through.clone(), h.clone());
+                let waypoint_status = if end == End::Succeeded {
+                    WaypointStatus::COMPLETED
+                } else {
+                    WaypointStatus::PENDING
+                };
+                let waypoint_statuses = poses
+                    .iter()
+                    .enumerate()
+                    .map(|(i, p)| WaypointStatus {
+                        waypoint_status,
+                        waypoint_index: u32::try_from(i).unwrap_or(u32::MAX),
+                        waypoint_pose: p.clone(),
+                        ..Default::default()
+                    })
+                    .collect();
+                let r = NavigateThroughPosesResult {
+                    error_code: code,
+                    error_msg: msg,
+                    waypoint_statuses,
+                };
+                tokio::spawn(async move {
+                    let _ = tokio::time::timeout(RESULT_WAIT, s.send_result_response(h, status, r)).await;
+                });
+            }
+            Origin::Topic => {}
+        }
+    }
+
+    /// The lowest non-zero `<prefix>_error_code` and its message (Nav2 Jazzy's rule).
+    fn failing_code(&self, tree: &Tree) -> Option<(u16, String)> {
+        let p = self.params.read();
+        p.error_code_name_prefixes
+            .iter()
+            .filter_map(|prefix| {
+                let code: u16 = tree.get(&format!("{prefix}_error_code"))?;
+                let msg: String = tree.get(&format!("{prefix}_error_msg")).unwrap_or_default();
+                (code != 0).then_some((code, msg))
+            })
+            .min_by_key(|(c, _)| *c)
+    }
+
+    fn tick(&mut self) {
+        let Some(a) = &self.active else { return };
+        let file = a.tree_file.clone();
+        let through = a.origin.is_through();
+        let Some(tree) = self.trees.get_mut(&file) else { return };
+        let status = tree.tick_once();
+        match status {
+            Ok(NodeStatus::Running) => self.feedback(),
+            Ok(NodeStatus::Success) => self.finish(End::Succeeded),
+            Ok(_) => {
+                let (code, msg) = self
+                    .trees
+                    .get(&file)
+                    .and_then(|t| self.failing_code(t))
+                    .unwrap_or_else(|| {
+                        let c = if through {
+                            NavigateThroughPosesResult::UNKNOWN
+                        } else {
+                            NavigateToPoseResult::UNKNOWN
+                        };
+                        (c, "the behavior tree failed".into())
+                    });
+                self.finish(End::Aborted(code, msg));
+            }
+            Err(e) => {
+                let c = if through {
+                    NavigateThroughPosesResult::UNKNOWN
+                } else {
+                    NavigateToPoseResult::UNKNOWN
+                };
+                self.finish(End::Aborted(c, format!("behavior tree error: {e}")));
+            }
+        }
+    }
+
+    fn feedback(&mut self) {
+        const FEEDBACK_PERIOD: Duration = Duration::from_millis(50);
+        let Some(a) = self.active.as_mut() else { return };
+        if a.last_feedback.is_some_and(|t| t.elapsed() < FEEDBACK_PERIOD) {
+            return;
+        }
+        a.last_feedback = Some(Instant::now());
+        let Some(tree) = self.trees.get(&a.tree_file) else {
+            return;
+        };
+        let p = self.params.read();
+        let (robot, speed) = {
+            let d = self.state.lock();
+            (d.robot_pose.clone(), d.robot_speed_m_s)
+        };
+        let goal: Option<PosePort> = tree.get(&p.goal_blackboard_id);
+        let path: Option<PathPort> = tree.get(&p.path_blackboard_id);
+        let current = robot.clone().unwrap_or_default();
+        let mut distance = match (&robot, &goal) {
+            (Some(r), Some(g)) => path_remaining(r, &g.0, path.as_ref().map(|p| &p.0.poses[..])),
+            _ => 0.0,
+        };
+        let mut poses_remaining = 1usize;
+        if a.origin.is_through() {
+            if let Some(g) = &goal {
+                if let Some(i) = a.poses.iter().position(|q| *q == g.0) {
+                    poses_remaining = a.poses.len() - i;
+                    distance += a.poses[i..]
+                        .windows(2)
+                        .map(|w| planar_distance(&w[0], &w[1]))
+                        .sum::<f64>();
+                }
+            }
+        }
+        let eta = if speed > 0.01 { distance / speed } else { 0.0 };
+        let nav_time = RosDuration::from_nanos(self.clock.now_nanos() - a.start_ns);
+        let recoveries = i16::try_from(tree.get::<i32>(NUMBER_RECOVERIES).unwrap_or(0)).unwrap_or(i16::MAX);
+        match &a.origin {
+            Origin::ToPose(h) => {
+                let fb = NavigateToPoseFeedback {
+                    current_pose: current,
+                    navigation_time: nav_time,
+                    estimated_time_remaining: RosDuration::from_secs_f64(eta),
+                    number_of_recoveries: recoveries,
+                    distance_remaining: distance as f32,
+                };
+                let (s, h) = (self.to_pose.clone(), h.clone());
+                tokio::spawn(async move {
+                    let _ = s.publish_feedback(h, fb).await;
+                });
+            }
+            Origin::Through(h) => {
+                let fb = NavigateThroughPosesFeedback {
+                    current_pose: current,
+                    navigation_time: nav_time,
+                    estimated_time_remaining: RosDuration::from_secs_f64(eta),
+                    number_of_recoveries: recoveries,
+                    distance_remaining: distance as f32,
+                    number_of_poses_remaining: i16::try_from(poses_remaining).unwrap_or(i16::MAX),
+                    waypoint_statuses: Vec::new(),
+                };
+                let (s, h) = (self.through.clone(), h.clone());
+                tokio::spawn(async move {
+                    let _ = s.publish_feedback(h, fb).await;
+                });
+            }
+            Origin::Topic => {}
+        }
+    }
+}
+
+/// Distance left (m): along `path` from its pose nearest to the robot when the path ends at the
+/// goal, else straight to the goal.
+fn path_remaining(robot: &PoseStamped, goal: &PoseStamped, path: Option<&[PoseStamped]>) -> f64 {
+    let straight = planar_distance(robot, goal);
+    let Some(poses) = path.filter(|p| p.len() >= 2) else {
+        return straight;
+    };
+    let Some(last) = poses.last() else { return straight };
+    if planar_distance(last, goal) > 0.5 {
+        return straight; // the path is for another goal
+    }
+    let nearest = poses
+        .iter()
+        .enumerate()
+        .min_by(|a, b| planar_distance(robot, a.1).total_cmp(&planar_distance(robot, b.1)))
+        .map_or(0, |(i, _)| i);
+    planar_distance(robot, &poses[nearest])
+        + poses[nearest..]
+            .windows(2)
+            .map(|w| planar_distance(&w[0], &w[1]))
+            .sum::<f64>()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use params::Params;
+
+    fn pose(x: f64, y: f64) -> PoseStamped {
+        PoseStamped::from_xy_yaw("odom", Default::default(), x, y, 0.0)
+    }
+
+    #[test]
+    fn defaults_validate_and_point_at_shipped_trees() {
+        let p = Params::<NavigatorParams>::defaults().unwrap().get();
+        assert!(FsPath::new(&p.default_nav_to_pose_bt_xml).exists());
+        assert!(FsPath::new(&p.default_nav_through_poses_bt_xml).exists());
+        assert_eq!(p.bt_loop_duration, 10);
+    }
+
+    #[test]
+    fn bad_parameters_name_the_key_and_range() {
+        let e = Params::<NavigatorParams>::with_overrides(&[(
+            "bt_loop_duration".into(),
+            params::ParameterValue::Integer(0),
+            "test".into(),
+        )])
+        .unwrap_err();
+        assert!(
+            e.to_string().contains("bt_loop_duration") && e.to_string().contains("[1, 1000]"),
+            "{e}"
+        );
+    }
+
+    #[test]
+    fn distance_follows_the_path_when_it_leads_to_the_goal() {
+        let path = [pose(0.0, 0.0), pose(0.0, 1.0), pose(1.0, 1.0)];
+        assert!((path_remaining(&pose(0.0, 0.0), &pose(1.0, 1.0), Some(&path)) - 2.0).abs() < 1e-9);
+        // a path for another goal is ignored
+        assert!((path_remaining(&pose(0.0, 0.0), &pose(3.0, 4.0), Some(&path)) - 5.0).abs() < 1e-9);
+    }
+}

@@ -1,0 +1,327 @@
+//! bt_navigator end to end over DDS on loopback (domains 80..89), with scripted
+//! compute_path_to_pose / reach_pose servers and a user node as the client: success with
+//! feedback, the failing leaf's error code in the result, cancel (CANCELED, zero cmd_vel, goal
+//! canceled on the server), preemption in place, bad tree files, NavigateThroughPoses bounds,
+//! and the goal_pose topic.
+
+mod common;
+
+use std::path::PathBuf;
+use std::time::Duration;
+
+use behavior_trees::{spawn_bt_navigator, NavigatorHandle};
+use common::{fake_server, FakeServer, Script, Seen};
+use interfaces::geometry_msgs::{PoseStamped, Twist};
+use interfaces::nav2_msgs::{
+    ComputePathToPose, ComputePathToPoseResult, NavigateThroughPoses, NavigateThroughPosesGoal, NavigateToPose,
+    NavigateToPoseGoal, NavigateToPoseResult,
+};
+use interfaces::nav_msgs::{Goals, Path};
+use interfaces::omninav_msgs::{ReachPose, ReachPoseResult};
+use interfaces::{GoalId, GoalStatusEnum, RosAction};
+use params::{qos, NoParams, NodeConfig, NodeRuntime, ParameterValue};
+use ros2_client::ActionClient;
+
+const WAIT: Duration = Duration::from_secs(8);
+
+fn pose(x: f64, y: f64) -> PoseStamped {
+    PoseStamped::from_xy_yaw("odom", Default::default(), x, y, 0.0)
+}
+
+fn test_tree(name: &str) -> String {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/trees")
+        .join(name)
+        .display()
+        .to_string()
+}
+
+type Client<A> = ActionClient<<A as RosAction>::Goal, <A as RosAction>::Result, <A as RosAction>::Feedback>;
+
+struct User {
+    rt: NodeRuntime,
+    to_pose: Client<NavigateToPose>,
+    through: Client<NavigateThroughPoses>,
+}
+
+impl User {
+    async fn new(domain: u16) -> User {
+        let (mut rt, _) = NodeRuntime::new::<NoParams>(NodeConfig::new("user", domain)).unwrap();
+        let to_pose = rt.action_client::<NavigateToPose>("navigate_to_pose").unwrap();
+        let through = rt
+            .action_client::<NavigateThroughPoses>("navigate_through_poses")
+            .unwrap();
+        rt.wait_for_service(to_pose.goal_client(), WAIT).await.unwrap();
+        rt.wait_for_service(through.goal_client(), WAIT).await.unwrap();
+        rt.wait_for_service(to_pose.result_client(), WAIT).await.unwrap();
+        rt.wait_for_service(through.result_client(), WAIT).await.unwrap();
+        User { rt, to_pose, through }
+    }
+
+    async fn send(&self, p: PoseStamped, tree: &str) -> GoalId {
+        let goal = NavigateToPoseGoal {
+            pose: p,
+            behavior_tree: tree.to_string(),
+        };
+        let (id, resp) = tokio::time::timeout(WAIT, self.to_pose.async_send_goal(goal))
+            .await
+            .unwrap()
+            .unwrap();
+        assert!(resp.accepted);
+        id
+    }
+
+    async fn result(&self, id: GoalId) -> (GoalStatusEnum, NavigateToPoseResult) {
+        tokio::time::timeout(Duration::from_secs(20), self.to_pose.async_request_result(id))
+            .await
+            .unwrap()
+            .unwrap()
+    }
+}
+
+/// Navigator with fast settings on `domain`.
+fn navigator(domain: u16, tree: &str, through_tree: &str) -> NavigatorHandle {
+    let cfg = NodeConfig::new("bt_navigator", domain)
+        .param("default_nav_to_pose_bt_xml", ParameterValue::String(test_tree(tree)))
+        .param(
+            "default_nav_through_poses_bt_xml",
+            ParameterValue::String(test_tree(through_tree)),
+        )
+        .param("default_server_timeout", ParameterValue::Integer(2000));
+    spawn_bt_navigator(cfg).unwrap()
+}
+
+fn planner(domain: u16, code: u16) -> FakeServer<ComputePathToPose> {
+    fake_server::<ComputePathToPose, _>(domain, "planner", "compute_path_to_pose", move |g| {
+        let mut path = Path::default();
+        path.poses = vec![pose(0.0, 0.0), g.goal.clone()];
+        let r = ComputePathToPoseResult {
+            path,
+            error_code: code,
+            error_msg: format!("code {code}"),
+            ..Default::default()
+        };
+        if code == 0 {
+            Script::Succeed(Duration::from_millis(20), r)
+        } else {
+            Script::Abort(Duration::from_millis(20), r)
+        }
+    })
+}
+
+async fn next_goal<A: RosAction>(server: &mut FakeServer<A>) -> (GoalId, A::Goal)
+where
+    A::Goal: std::fmt::Debug,
+{
+    loop {
+        match server.next(WAIT).await {
+            Some(Seen::Goal(id, g)) => return (id, g),
+            Some(Seen::Cancel(_)) => continue,
+            None => panic!("no goal reached the server"),
+        }
+    }
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn navigate_to_pose_succeeds_with_feedback() {
+    let d = 80;
+    let _planner = planner(d, 0);
+    let _reach = fake_server::<ReachPose, _>(d, "controller", "reach_pose", |_| {
+        Script::Succeed(Duration::from_millis(600), ReachPoseResult::default())
+    });
+    let nav = navigator(d, "quick.xml", "quick_through.xml");
+    let user = User::new(d).await;
+    let id = user.send(pose(2.0, 1.0), "").await;
+    let mut feedback = None;
+    for _ in 0..200 {
+        if let Ok(Some(fb)) = user.to_pose.receive_feedback(id) {
+            feedback = Some(fb);
+            break;
+        }
+        tokio::time::sleep(Duration::from_millis(10)).await;
+    }
+    let fb = feedback.expect("feedback while running");
+    assert!(fb.navigation_time.to_secs_f64() >= 0.0);
+    let (status, result) = user.result(id).await;
+    assert_eq!(status, GoalStatusEnum::Succeeded);
+    assert_eq!(result.error_code, 0);
+    nav.shutdown().await;
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn failing_leaf_code_is_the_result_code_and_behavior_tree_selects_the_file() {
+    let d = 81;
+    let mut planner = planner(d, ComputePathToPoseResult::GOAL_OCCUPIED);
+    // The default tree would need a reach_pose server; the goal's behavior_tree picks quick.xml.
+    let nav = navigator(d, "does_not_matter.xml", "quick_through.xml");
+    let user = User::new(d).await;
+    let id = user.send(pose(2.0, 1.0), &test_tree("quick.xml")).await;
+    let (status, result) = user.result(id).await;
+    assert_eq!(status, GoalStatusEnum::Aborted);
+    assert_eq!(result.error_code, ComputePathToPoseResult::GOAL_OCCUPIED);
+    assert_eq!(result.error_msg, "code 206");
+    // quick.xml: 1 + 1 planning attempts
+    let mut plans = 0;
+    while let Some(Seen::Goal(..)) = planner.next(Duration::from_millis(100)).await {
+        plans += 1;
+    }
+    assert_eq!(plans, 2);
+    nav.shutdown().await;
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn cancel_halts_the_tree_zeroes_cmd_vel_and_ends_canceled() {
+    let d = 82;
+    let _planner = planner(d, 0);
+    let mut reach = fake_server::<ReachPose, _>(d, "controller", "reach_pose", |_| {
+        Script::Hold(ReachPoseResult::default())
+    });
+    let nav = navigator(d, "quick.xml", "quick_through.xml");
+    let mut user = User::new(d).await;
+    let cmd_vel = user.rt.subscription::<Twist>("cmd_vel", qos::default()).unwrap();
+    user.rt.wait_for_publisher(&cmd_vel, WAIT).await.unwrap();
+    let id = user.send(pose(2.0, 1.0), "").await;
+    let (reach_id, _) = next_goal(&mut reach).await;
+    let resp = tokio::time::timeout(
+        WAIT,
+        user.to_pose
+            .async_cancel_goal(id, ros2_client::builtin_interfaces::Time::ZERO),
+    )
+    .await
+    .unwrap()
+    .unwrap();
+    assert_eq!(resp.goals_canceling.len(), 1);
+    let (status, _) = user.result(id).await;
+    assert_eq!(status, GoalStatusEnum::Canceled);
+    match reach.next(WAIT).await {
+        Some(Seen::Cancel(ids)) => assert_eq!(ids, vec![reach_id]),
+        other => panic!("reach_pose goal not canceled: {other:?}"),
+    }
+    let (twist, _) = tokio::time::timeout(WAIT, cmd_vel.async_take()).await.unwrap().unwrap();
+    assert_eq!(twist, Twist::default());
+    nav.shutdown().await;
+    drop(user);
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_new_goal_preempts_in_place() {
+    let d = 83;
+    let _planner = planner(d, 0);
+    let mut reach = fake_server::<ReachPose, _>(d, "controller", "reach_pose", |_| {
+        Script::Hold(ReachPoseResult::default())
+    });
+    let nav = navigator(d, "quick.xml", "quick_through.xml");
+    let user = User::new(d).await;
+    let first = user.send(pose(2.0, 1.0), "").await;
+    let (_, g1) = next_goal(&mut reach).await;
+    assert_eq!(g1.pose.pose.position.x, 2.0);
+    let second = user.send(pose(-1.0, 3.0), "").await;
+    let (status, _) = user.result(first).await;
+    assert_eq!(status, GoalStatusEnum::Aborted, "the preempted goal ends, as Nav2's");
+    let (_, g2) = next_goal(&mut reach).await;
+    assert_eq!(
+        (g2.pose.pose.position.x, g2.pose.pose.position.y),
+        (-1.0, 3.0),
+        "GoalUpdated -> replanned, new goal sent"
+    );
+    let _ = user
+        .to_pose
+        .async_cancel_goal(second, ros2_client::builtin_interfaces::Time::ZERO)
+        .await;
+    let (status, _) = user.result(second).await;
+    assert_eq!(status, GoalStatusEnum::Canceled);
+    nav.shutdown().await;
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn bad_tree_files_abort_with_nav2s_code_and_located_errors() {
+    let d = 84;
+    let nav = navigator(d, "quick.xml", "quick_through.xml");
+    let user = User::new(d).await;
+    let id = user.send(pose(1.0, 0.0), "/nonexistent/tree.xml").await;
+    let (status, r) = user.result(id).await;
+    assert_eq!(status, GoalStatusEnum::Aborted);
+    assert_eq!(r.error_code, NavigateToPoseResult::FAILED_TO_LOAD_BEHAVIOR_TREE);
+    assert!(r.error_msg.contains("does not exist"), "{}", r.error_msg);
+
+    let id = user.send(pose(1.0, 0.0), &test_tree("bad.xml")).await;
+    let (status, r) = user.result(id).await;
+    assert_eq!(status, GoalStatusEnum::Aborted);
+    assert_eq!(r.error_code, NavigateToPoseResult::FAILED_TO_LOAD_BEHAVIOR_TREE);
+    assert!(
+        r.error_msg.contains("bad.xml:4:"),
+        "missing port located: {}",
+        r.error_msg
+    );
+    assert!(
+        r.error_msg.contains("bad.xml:5:"),
+        "unknown node located: {}",
+        r.error_msg
+    );
+    nav.shutdown().await;
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn navigate_through_poses_visits_each_pose_and_is_bounded() {
+    let d = 85;
+    let mut reach = fake_server::<ReachPose, _>(d, "controller", "reach_pose", |_| {
+        Script::Succeed(Duration::from_millis(30), ReachPoseResult::default())
+    });
+    let nav = navigator(d, "quick.xml", "quick_through.xml");
+    let user = User::new(d).await;
+    let poses: Vec<PoseStamped> = (1..=5).map(|i| pose(f64::from(i), 0.0)).collect();
+    let goal = NavigateThroughPosesGoal {
+        poses: Goals {
+            goals: poses.clone(),
+            ..Default::default()
+        },
+        behavior_tree: String::new(),
+    };
+    let (id, resp) = tokio::time::timeout(WAIT, user.through.async_send_goal(goal))
+        .await
+        .unwrap()
+        .unwrap();
+    assert!(resp.accepted);
+    let (status, r) = tokio::time::timeout(Duration::from_secs(20), user.through.async_request_result(id))
+        .await
+        .unwrap()
+        .unwrap();
+    assert_eq!(status, GoalStatusEnum::Succeeded);
+    assert_eq!(r.waypoint_statuses.len(), 5);
+    for p in &poses {
+        let (_, g) = next_goal(&mut reach).await;
+        assert_eq!(g.pose.pose.position.x, p.pose.position.x);
+    }
+    // six poses exceed max_poses = 5: rejected
+    let six: Vec<PoseStamped> = (1..=6).map(|i| pose(f64::from(i), 0.0)).collect();
+    let goal = NavigateThroughPosesGoal {
+        poses: Goals {
+            goals: six,
+            ..Default::default()
+        },
+        behavior_tree: String::new(),
+    };
+    let (_, resp) = tokio::time::timeout(WAIT, user.through.async_send_goal(goal))
+        .await
+        .unwrap()
+        .unwrap();
+    assert!(!resp.accepted);
+    nav.shutdown().await;
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn goal_pose_topic_starts_navigation() {
+    let d = 86;
+    let _planner = planner(d, 0);
+    let mut reach = fake_server::<ReachPose, _>(d, "controller", "reach_pose", |_| {
+        Script::Hold(ReachPoseResult::default())
+    });
+    let nav = navigator(d, "quick.xml", "quick_through.xml");
+    let (mut rt, _) = NodeRuntime::new::<NoParams>(NodeConfig::new("rviz", d)).unwrap();
+    let publisher = rt.publisher::<PoseStamped>("goal_pose", qos::default()).unwrap();
+    rt.wait_for_subscriber(&publisher, WAIT).await.unwrap();
+    publisher.publish(pose(4.0, -2.0)).unwrap();
+    let (_, g) = next_goal(&mut reach).await;
+    assert_eq!((g.pose.pose.position.x, g.pose.pose.position.y), (4.0, -2.0));
+    nav.shutdown().await;
+}
