@@ -1,5 +1,6 @@
 //! Nonlinear MPC of an omni-directional (mecanum) base: multiple shooting, SQP with Clarabel QPs
-//! (no ROS here; the node lives in `node/`, added later).
+//! (the core has no ROS; the node is in `node/`, feature `node`; scenario-file constructors need
+//! feature `scenario`).
 //!
 //! # The OCP (Bernardo et al. 2023, Eqs. 16-22)
 //!
@@ -25,8 +26,8 @@
 //!
 //! # The SQP
 //!
-//! Each SQP iteration linearises at the current plan (Gauss-Newton: the cost is already
-//! quadratic): the dynamics `x_{k+1} = A_k x_k + B_k u_k + c_k`, and for each predicted state
+//! Each SQP iteration linearises at the current plan: the dynamics
+//! `x_{k+1} = A_k x_k + B_k u_k + c_k`, and for each predicted state
 //! the `obstacle_slots_per_stage` (K) obstacles with the smallest gap at that state, each as its
 //! tangent half-plane `n . p_k >= d + n . c` with `n` the unit vector from the centre to the
 //! linearisation point. `|p - c|` is convex, so the half-plane lies inside the feasible set:
@@ -36,16 +37,22 @@
 //! `r * max|u| * N * dt + reach_margin_m` are dropped first (unreachable within the horizon).
 //! Unused slots get the row `0 <= 1`, so the QP's sparsity pattern never changes and one Clarabel
 //! solver is kept and updated in place (`update_A/b/q`, `update_P` on retuning).
+//! QP Hessian: the cost's own (2Q, 2R, 2P; Gauss-Newton for the dynamics) plus, with
+//! `obstacle_curvature` (default on), the curvature of the obstacle constraints weighted by the
+//! previous QP's multipliers, `-lambda (I - n n') / |p - c|`, kept positive definite and centred
+//! at the linearisation point (so it changes the iteration count, not the solution).
 //! Full steps, no line search. [`SqpMode::Converged`] (the default, used by the offline runner
-//! `omninav sim` and the CasADi comparison) iterates until max |change| <= `sqp_tolerance`;
+//! `omninav sim` and the CasADi comparison) iterates until max |change| <= `sqp_tolerance`
+//! (1e-2 by default) or `max_sqp_iterations` (20; then [`StepStatus::NotConverged`]);
 //! [`SqpMode::RealTimeIteration`] does one QP per control step.
 //!
 //! Settings can be changed live ([`Nmpc::set_settings`]): weights and limits are written into the
 //! kept solver; a new horizon, slot count or QP setting rebuilds it once. [`Nmpc`] is `Send`.
 //!
 //! Warm start: the previous plan shifted by one step (the last input repeated, the last state
-//! propagated with it); cold start: the measured state held with zero input. (Clarabel is an
-//! interior-point solver; it starts each QP from its own default point.)
+//! propagated with it; the obstacle multipliers shifted likewise); cold start: the measured state
+//! held with zero input. Call [`Nmpc::step`] once per `dt_s`. (Clarabel is an interior-point
+//! solver; it starts each QP from its own default point.)
 //!
 //! # Failures
 //!
