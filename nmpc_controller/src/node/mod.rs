@@ -1,5 +1,24 @@
 //! The `nmpc_controller` node: the goal logic of `reach_pose` and `compute_path_to_pose` as
 //! plain state machines and functions (no DDS, unit-tested), and the thin ROS 2 adapter around them.
+//!
+//! # On the wire (names relative to the node's namespace, remappable with `-r`)
+//!
+//! | kind | name | type | notes |
+//! | --- | --- | --- | --- |
+//! | sub | `odom` | nav_msgs/Odometry | best effort; NaN/inf samples rejected |
+//! | sub | `obstacles` | omninav_msgs/ObstacleArray | best effort; ignored after `obstacle_timeout` |
+//! | pub | `cmd_vel` | geometry_msgs/Twist | every `dt` while a goal runs; zero at every end |
+//! | pub | `local_plan` | nav_msgs/Path | the predicted horizon, every `dt` |
+//! | pub | `plan` | nav_msgs/Path | transient local; each compute_path_to_pose result |
+//! | action | `reach_pose` | omninav_msgs/action/ReachPose | one goal at a time, a new one preempts |
+//! | action | `compute_path_to_pose` | nav2_msgs/action/ComputePathToPose (Kilted) | `planner_id` "", "nmpc", "rollout", "horizon", "route" |
+//!
+//! ReachPose ends SUCCEEDED inside the tolerance; ABORTED with INFEASIBLE (9201), STALLED (9202),
+//! ODOM_STALE (9203), SOLVER_FAILED (9204), TF_ERROR (9205), INVALID_GOAL (9206), or UNKNOWN
+//! (9200, "preempted by a new goal"); CANCELED on cancel. ComputePathToPose uses Nav2's codes:
+//! UNKNOWN 200 (NaN input), INVALID_PLANNER 201, TF_ERROR 202 (foreign frame, no odometry yet),
+//! START_OCCUPIED 205, GOAL_OCCUPIED 206, TIMEOUT 207, NO_VALID_PATH 208. Parameters: see
+//! [`NmpcNodeParams`].
 
 pub mod config;
 pub mod controller;
