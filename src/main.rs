@@ -21,6 +21,10 @@ enum Command {
     Sim(cli::sim::SimArgs),
     /// Behavior-tree tools: check, list nodes, run.
     Bt(cli::bt::BtArgs),
+    /// The whole stack in one process over DDS; a client navigates to the scenario's goal.
+    Demo(cli::demo::DemoArgs),
+    /// The whole stack in one process, serving goals from outside (a ROS 2 user) until Ctrl-C.
+    Launch(cli::launch::LaunchArgs),
 }
 
 fn main() -> std::process::ExitCode {
@@ -28,6 +32,8 @@ fn main() -> std::process::ExitCode {
     let result = match cli.command {
         Command::Sim(args) => cli::sim::run(args),
         Command::Bt(args) => cli::bt::run(args),
+        Command::Demo(args) => cli::demo::run(args),
+        Command::Launch(args) => cli::launch::run(args),
     };
     match result {
         Ok(code) => std::process::ExitCode::from(code),

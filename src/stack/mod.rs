@@ -1,0 +1,518 @@
+//! The whole omninav stack in one process: the simulator, obstacle layer, base controller,
+//! nmpc_controller and bt_navigator, each a node with its own DDS participant (loopback only
+//! unless told otherwise), configured from one scenario file, on simulated time that may run
+//! faster than real time. Used by `omninav demo`, `omninav launch` and the integration tests.
+//!
+//! ```no_run
+//! # async fn demo() -> Result<(), omninav::stack::StackError> {
+//! use omninav::stack::{NodeKind, Stack, StackOptions};
+//! let mut stack = Stack::start(StackOptions::new("scenarios/paper_sim1.yaml", 90).real_time_factor(4.0))?;
+//! stack.stop_node(NodeKind::NmpcController).await; // a dead server
+//! stack.start_node(NodeKind::NmpcController)?; // back
+//! stack.shutdown().await;
+//! # Ok(()) }
+//! ```
+//!
+//! Wiring (all names relative, root namespace): `mecanum_sim` publishes `odom`, `/tf`,
+//! `/tf_static`, `scan_front`, `scan_rear` and `/clock`; `obstacle_layer` turns scans + odom into
+//! `obstacles` (the scenario's `obstacles` are its known circles, its walls are seen by the
+//! lasers only); `nmpc_controller` serves `compute_path_to_pose` and `reach_pose` and publishes
+//! `cmd_vel`; `base_controller` turns `cmd_vel` into `wheel_commands` (saturated at the
+//! scenario's wheel limit) for the simulator; `bt_navigator` serves `navigate_to_pose` and
+//! `navigate_through_poses`. Every node but the simulator runs with `use_sim_time`.
+
+pub mod client;
+pub mod procstat;
+pub mod recorder;
+
+use behavior_trees::{NavigatorError, NavigatorHandle};
+use mecanum_base::node::{BaseControllerParams, MecanumSimParams};
+use nmpc_controller::node::NmpcNodeParams;
+use obstacle_layer::node::ObstacleLayerParams;
+use params::scenario::{Scenario, ScenarioError};
+use params::{NodeConfig, NodeRuntime, ParameterValue, RuntimeError, Shutdown};
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+use std::time::Duration;
+use thiserror::Error;
+use tokio::task::JoinHandle;
+
+/// The nodes of the stack.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum NodeKind {
+    /// `mecanum_sim`: the plant, lasers and `/clock`.
+    Simulator,
+    /// `obstacle_layer`: scans -> obstacle circles.
+    ObstacleLayer,
+    /// `base_controller`: cmd_vel -> wheel commands.
+    BaseController,
+    /// `nmpc_controller`: compute_path_to_pose and reach_pose.
+    NmpcController,
+    /// `bt_navigator`: navigate_to_pose and navigate_through_poses.
+    BtNavigator,
+}
+
+impl NodeKind {
+    /// Every node, in start order.
+    pub const ALL: [NodeKind; 5] = [
+        NodeKind::Simulator,
+        NodeKind::ObstacleLayer,
+        NodeKind::BaseController,
+        NodeKind::NmpcController,
+        NodeKind::BtNavigator,
+    ];
+
+    /// The ROS node name (also the section name in a parameter file).
+    pub fn node_name(self) -> &'static str {
+        match self {
+            NodeKind::Simulator => "mecanum_sim",
+            NodeKind::ObstacleLayer => "obstacle_layer",
+            NodeKind::BaseController => "base_controller",
+            NodeKind::NmpcController => "nmpc_controller",
+            NodeKind::BtNavigator => "bt_navigator",
+        }
+    }
+}
+
+impl std::fmt::Display for NodeKind {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.node_name())
+    }
+}
+
+/// Why the stack could not start or a node failed.
+#[derive(Debug, Error)]
+pub enum StackError {
+    /// The scenario file is unusable.
+    #[error(transparent)]
+    Scenario(#[from] ScenarioError),
+    /// A node could not be created (DDS, names, a refused parameter).
+    #[error("{node}: {source}")]
+    Runtime {
+        /// The node.
+        node: NodeKind,
+        /// Why.
+        source: RuntimeError,
+    },
+    /// A node stopped with an error.
+    #[error("{node} stopped: {reason}")]
+    Node {
+        /// The node.
+        node: NodeKind,
+        /// Its error.
+        reason: String,
+    },
+    /// A bad option (names it).
+    #[error("{option}: {reason}")]
+    Option {
+        /// The option.
+        option: &'static str,
+        /// What is wrong and what is allowed.
+        reason: String,
+    },
+    /// Something did not become ready in time.
+    #[error("timed out after {after:?} waiting for {what}")]
+    Timeout {
+        /// What we waited for.
+        what: String,
+        /// How long.
+        after: Duration,
+    },
+    /// A client call failed.
+    #[error("{0}")]
+    Client(String),
+}
+
+/// How to start the stack. [`StackOptions::new`] gives loopback only, real time, the shipped trees.
+#[derive(Debug, Clone)]
+pub struct StackOptions {
+    /// The scenario file (robot, controller, start, known obstacles, walls, tolerance).
+    pub scenario: PathBuf,
+    /// DDS domain (ROS_DOMAIN_ID) of every node.
+    pub domain_id: u16,
+    /// Bind discovery and data to 127.0.0.1 only.
+    pub localhost_only: bool,
+    /// Simulated seconds per wall second, (0, 100]; 1 = real time.
+    pub real_time_factor: f64,
+    /// Tree for NavigateToPose goals without `behavior_tree` (None: the navigator's default, the paper's tree).
+    pub nav_to_pose_tree: Option<PathBuf>,
+    /// Tree for NavigateThroughPoses goals without `behavior_tree` (None: the navigator's default).
+    pub nav_through_poses_tree: Option<PathBuf>,
+    /// Nav2-style parameter files applied to every node (sections select nodes by name), after
+    /// the scenario's values and before `overrides`.
+    pub params_files: Vec<PathBuf>,
+    /// Per-node parameter overrides applied last.
+    pub overrides: Vec<(NodeKind, String, ParameterValue)>,
+}
+
+impl StackOptions {
+    /// Loopback only, real time, default trees, no overrides.
+    pub fn new(scenario: impl Into<PathBuf>, domain_id: u16) -> Self {
+        StackOptions {
+            scenario: scenario.into(),
+            domain_id,
+            localhost_only: true,
+            real_time_factor: 1.0,
+            nav_to_pose_tree: None,
+            nav_through_poses_tree: None,
+            params_files: Vec::new(),
+            overrides: Vec::new(),
+        }
+    }
+
+    /// Sets the simulated seconds per wall second.
+    pub fn real_time_factor(mut self, f: f64) -> Self {
+        self.real_time_factor = f;
+        self
+    }
+
+    /// Sets the NavigateToPose tree.
+    pub fn tree(mut self, path: impl Into<PathBuf>) -> Self {
+        self.nav_to_pose_tree = Some(path.into());
+        self
+    }
+
+    /// Adds a parameter override for one node.
+    pub fn param(mut self, node: NodeKind, name: &str, value: ParameterValue) -> Self {
+        self.overrides.push((node, name.to_string(), value));
+        self
+    }
+}
+
+/// The scenario's values as parameters of `node` (before files and overrides).
+pub fn scenario_params(node: NodeKind, sc: &Scenario, scenario_path: &Path, rtf: f64) -> Vec<(String, ParameterValue)> {
+    use ParameterValue::{Boolean, Double, DoubleArray, Integer};
+    let flat = |c: &[[f64; 3]]| DoubleArray(c.iter().flatten().copied().collect());
+    let r = &sc.robot;
+    let mut v: Vec<(&str, ParameterValue)> = match node {
+        NodeKind::Simulator => vec![
+            ("scenario", ParameterValue::String(scenario_path.display().to_string())),
+            ("publish_clock", Boolean(true)),
+            ("real_time_factor", Double(rtf)),
+        ],
+        NodeKind::ObstacleLayer => vec![
+            ("use_sim_time", Boolean(true)),
+            ("known_obstacles", flat(&sc.obstacles)),
+        ],
+        NodeKind::BaseController => vec![
+            ("use_sim_time", Boolean(true)),
+            ("wheel_radius_m", Double(r.r)),
+            ("half_wheelbase_m", Double(r.lx)),
+            ("half_track_m", Double(r.ly)),
+            ("max_wheel_speed_rad_s", Double(r.u_max.abs().min(r.u_min.abs()))),
+        ],
+        NodeKind::NmpcController => {
+            let c = &sc.controller;
+            vec![
+                ("use_sim_time", Boolean(true)),
+                ("Q", DoubleArray(c.q.to_vec())),
+                ("R", DoubleArray(c.r.to_vec())),
+                ("P", DoubleArray(c.p.to_vec())),
+                ("N", Integer(c.n as i64)),
+                ("dt", Double(c.dt)),
+                ("u_min", Double(r.u_min)),
+                ("u_max", Double(r.u_max)),
+                ("wheel_radius", Double(r.r)),
+                ("lx", Double(r.lx)),
+                ("ly", Double(r.ly)),
+                ("robot_radius", Double(r.radius)),
+                ("xy_goal_tolerance", Double(sc.tolerance.xy)),
+                ("yaw_goal_tolerance", Double(sc.tolerance.yaw)),
+            ]
+        }
+        NodeKind::BtNavigator => vec![("use_sim_time", Boolean(true))],
+    };
+    v.drain(..).map(|(k, p)| (k.to_string(), p)).collect()
+}
+
+/// What a node needs to be stopped.
+struct Running {
+    stop: Shutdown,
+    task: JoinHandle<Result<(), String>>,
+}
+
+/// The running stack.
+pub struct Stack {
+    options: StackOptions,
+    scenario: Scenario,
+    scenario_path: PathBuf,
+    nodes: BTreeMap<NodeKind, Running>,
+}
+
+impl std::fmt::Debug for Stack {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Stack")
+            .field("scenario", &self.scenario.name)
+            .field("domain", &self.options.domain_id)
+            .field("running", &self.nodes.keys().collect::<Vec<_>>())
+            .finish()
+    }
+}
+
+impl Stack {
+    /// Starts every node (inside a tokio runtime). Returns once every node's endpoints exist;
+    /// discovery between them takes a few tenths of a second more (see [`client::NavClient::wait_ready`]).
+    pub fn start(options: StackOptions) -> Result<Stack, StackError> {
+        if !(options.real_time_factor > 0.0 && options.real_time_factor <= 100.0) {
+            return Err(StackError::Option {
+                option: "real_time_factor",
+                reason: format!("must be in (0, 100] (got {})", options.real_time_factor),
+            });
+        }
+        if options.domain_id > 232 {
+            return Err(StackError::Option {
+                option: "domain_id",
+                reason: format!("must be in [0, 232] (got {})", options.domain_id),
+            });
+        }
+        for (opt, tree) in [
+            ("tree", &options.nav_to_pose_tree),
+            ("through-poses tree", &options.nav_through_poses_tree),
+        ] {
+            if let Some(t) = tree.as_ref().filter(|t| !t.is_file()) {
+                return Err(StackError::Option {
+                    option: opt,
+                    reason: format!("{}: no such file", t.display()),
+                });
+            }
+        }
+        let scenario_path = std::fs::canonicalize(&options.scenario).unwrap_or_else(|_| options.scenario.clone());
+        let scenario = Scenario::load(&scenario_path)?;
+        let mut stack = Stack {
+            options,
+            scenario,
+            scenario_path,
+            nodes: BTreeMap::new(),
+        };
+        for kind in NodeKind::ALL {
+            if let Err(e) = stack.start_node(kind) {
+                stack.abort_all();
+                return Err(e);
+            }
+        }
+        Ok(stack)
+    }
+
+    /// The scenario the stack runs.
+    pub fn scenario(&self) -> &Scenario {
+        &self.scenario
+    }
+
+    /// The options it was started with.
+    pub fn options(&self) -> &StackOptions {
+        &self.options
+    }
+
+    /// The DDS domain.
+    pub fn domain_id(&self) -> u16 {
+        self.options.domain_id
+    }
+
+    /// The configuration `kind` is started with: the scenario's values, the parameter files, the overrides.
+    pub fn node_config(&self, kind: NodeKind) -> NodeConfig {
+        let mut cfg = NodeConfig::new(kind.node_name(), self.options.domain_id);
+        cfg.localhost_only = self.options.localhost_only;
+        cfg.params = scenario_params(kind, &self.scenario, &self.scenario_path, self.options.real_time_factor);
+        if kind == NodeKind::BtNavigator {
+            if let Some(t) = &self.options.nav_to_pose_tree {
+                cfg.params
+                    .push(("default_nav_to_pose_bt_xml".into(), ParameterValue::String(abs(t))));
+            }
+            if let Some(t) = &self.options.nav_through_poses_tree {
+                cfg.params.push((
+                    "default_nav_through_poses_bt_xml".into(),
+                    ParameterValue::String(abs(t)),
+                ));
+            }
+            // The shipped trees name the clear service `obstacle_layer/clear_entirely`; the layer
+            // serves Nav2's `/obstacle_layer/clear_entirely_obstacle_layer`.
+            cfg = cfg.remap(
+                "/obstacle_layer/clear_entirely",
+                "/obstacle_layer/clear_entirely_obstacle_layer",
+            );
+        }
+        // Files come before the explicit overrides: NodeConfig applies `param_sources` first, then `params`.
+        for f in &self.options.params_files {
+            cfg = cfg.params_file(f.clone());
+        }
+        for (k, name, value) in &self.options.overrides {
+            if *k == kind {
+                cfg.params.push((name.clone(), value.clone()));
+            }
+        }
+        cfg
+    }
+
+    /// Starts one node (again, after [`Stack::stop_node`]); an already running node is left alone.
+    pub fn start_node(&mut self, kind: NodeKind) -> Result<(), StackError> {
+        if self.nodes.get(&kind).is_some_and(|r| !r.task.is_finished()) {
+            return Ok(());
+        }
+        let cfg = self.node_config(kind);
+        let rt_err = |source| StackError::Runtime { node: kind, source };
+        let running = match kind {
+            NodeKind::Simulator => {
+                let (rt, p) = NodeRuntime::new::<MecanumSimParams>(cfg).map_err(rt_err)?;
+                let stop = rt.shutdown();
+                let task = tokio::spawn(async move {
+                    mecanum_base::node::run_mecanum_sim(rt, p)
+                        .await
+                        .map_err(|e| e.to_string())
+                });
+                Running { stop, task }
+            }
+            NodeKind::BaseController => {
+                let (rt, p) = NodeRuntime::new::<BaseControllerParams>(cfg).map_err(rt_err)?;
+                let stop = rt.shutdown();
+                let task = tokio::spawn(async move {
+                    mecanum_base::node::run_base_controller(rt, p)
+                        .await
+                        .map_err(|e| e.to_string())
+                });
+                Running { stop, task }
+            }
+            NodeKind::ObstacleLayer => {
+                let (rt, p) = NodeRuntime::new::<ObstacleLayerParams>(cfg).map_err(rt_err)?;
+                let stop = rt.shutdown();
+                let task = tokio::spawn(async move {
+                    obstacle_layer::node::run_obstacle_layer(rt, p)
+                        .await
+                        .map_err(|e| e.to_string())
+                });
+                Running { stop, task }
+            }
+            NodeKind::NmpcController => {
+                let (rt, p) = NodeRuntime::new::<NmpcNodeParams>(cfg).map_err(rt_err)?;
+                let stop = Shutdown::new();
+                let sd = stop.clone();
+                let task =
+                    tokio::spawn(
+                        async move { nmpc_controller::node::serve(rt, p, sd).await.map_err(|e| e.to_string()) },
+                    );
+                Running { stop, task }
+            }
+            NodeKind::BtNavigator => {
+                let handle: NavigatorHandle = behavior_trees::spawn_bt_navigator(cfg).map_err(|e| match e {
+                    NavigatorError::Runtime(source) => StackError::Runtime { node: kind, source },
+                    other => StackError::Node {
+                        node: kind,
+                        reason: other.to_string(),
+                    },
+                })?;
+                let stop = Shutdown::new();
+                let sd = stop.clone();
+                let task = tokio::spawn(async move {
+                    sd.wait().await;
+                    handle.shutdown().await;
+                    Ok(())
+                });
+                Running { stop, task }
+            }
+        };
+        self.nodes.insert(kind, running);
+        Ok(())
+    }
+
+    /// Stops one node and waits (at most 5 s) until it has left (its participant is dropped).
+    pub async fn stop_node(&mut self, kind: NodeKind) {
+        if let Some(r) = self.nodes.remove(&kind) {
+            r.stop.trigger();
+            let mut task = r.task;
+            if tokio::time::timeout(Duration::from_secs(5), &mut task).await.is_err() {
+                tracing::warn!("{kind} did not stop within 5 s: aborted");
+                task.abort();
+            }
+        }
+    }
+
+    /// Whether `kind` is running.
+    pub fn is_running(&self, kind: NodeKind) -> bool {
+        self.nodes.get(&kind).is_some_and(|r| !r.task.is_finished())
+    }
+
+    /// The first node that stopped on its own (with its error, if it had one).
+    pub async fn check(&mut self) -> Result<(), StackError> {
+        let finished: Vec<NodeKind> = self
+            .nodes
+            .iter()
+            .filter(|(_, r)| r.task.is_finished())
+            .map(|(k, _)| *k)
+            .collect();
+        if let Some(kind) = finished.into_iter().next() {
+            let r = self.nodes.remove(&kind).expect("listed above");
+            let reason = match r.task.await {
+                Ok(Ok(())) => "ended".to_string(),
+                Ok(Err(e)) => e,
+                Err(e) => format!("panicked: {e}"),
+            };
+            return Err(StackError::Node { node: kind, reason });
+        }
+        Ok(())
+    }
+
+    /// Stops every node (navigator first, simulator last).
+    pub async fn shutdown(mut self) {
+        for kind in NodeKind::ALL.iter().rev() {
+            self.stop_node(*kind).await;
+        }
+    }
+
+    fn abort_all(&mut self) {
+        for (_, r) in std::mem::take(&mut self.nodes) {
+            r.stop.trigger();
+            r.task.abort();
+        }
+    }
+}
+
+impl Drop for Stack {
+    fn drop(&mut self) {
+        self.abort_all();
+    }
+}
+
+fn abs(p: &Path) -> String {
+    std::fs::canonicalize(p)
+        .unwrap_or_else(|_| p.to_path_buf())
+        .display()
+        .to_string()
+}
+
+/// A DDS domain id for a private run: `ROS_DOMAIN_ID` when set (and valid), else a random one in
+/// [140, 232] whose participant-0 unicast discovery port on 127.0.0.1 is free (nobody else there).
+pub fn pick_domain_id() -> Result<u16, StackError> {
+    if let Ok(v) = std::env::var("ROS_DOMAIN_ID") {
+        if !v.trim().is_empty() {
+            return match v.trim().parse::<u16>() {
+                Ok(d) if d <= 232 => Ok(d),
+                _ => Err(StackError::Option {
+                    option: "ROS_DOMAIN_ID",
+                    reason: format!("must be an integer in [0, 232] (got {v:?})"),
+                }),
+            };
+        }
+    }
+    let seed = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map_or(0, |d| d.subsec_nanos() as u64)
+        ^ u64::from(std::process::id());
+    for i in 0..93u64 {
+        let d = 140 + ((seed + i * 37) % 93) as u16;
+        if domain_looks_free(d) {
+            return Ok(d);
+        }
+    }
+    Err(StackError::Option {
+        option: "ROS_DOMAIN_ID",
+        reason: "no free domain in [140, 232]: set ROS_DOMAIN_ID".into(),
+    })
+}
+
+/// True when the RTPS unicast discovery port of participant 0 on `domain` (7400 + 250 d + 10)
+/// can be bound on 127.0.0.1, i.e. no participant of that domain runs on this host.
+pub fn domain_looks_free(domain: u16) -> bool {
+    let port = 7400 + 250 * u32::from(domain) + 10;
+    u16::try_from(port)
+        .ok()
+        .is_some_and(|p| std::net::UdpSocket::bind(("127.0.0.1", p)).is_ok())
+}
