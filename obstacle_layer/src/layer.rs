@@ -452,7 +452,11 @@ impl ObstacleLayer {
                 laser: li,
                 id: *next_id,
             });
-            *next_id = if *next_id == u32::MAX { FIRST_SCAN_ID } else { *next_id + 1 };
+            *next_id = if *next_id == u32::MAX {
+                FIRST_SCAN_ID
+            } else {
+                *next_id + 1
+            };
         };
         for (i, &(x, y)) in pts.iter().enumerate() {
             if i == start {

@@ -105,21 +105,33 @@ impl Default for ObstacleLayerParams {
 impl NodeParams for ObstacleLayerParams {
     fn specs() -> Vec<ParamSpec<Self>> {
         vec![
-            Self::param("d_max_m", "ignore scan points farther from the robot (m)", |p| &p.d_max_m, |p| {
-                &mut p.d_max_m
-            })
+            Self::param(
+                "d_max_m",
+                "ignore scan points farther from the robot (m)",
+                |p| &p.d_max_m,
+                |p| &mut p.d_max_m,
+            )
             .range(0.1, 100.0),
-            Self::param("safety_radius_m", "radius R of each scan circle (m)", |p| &p.safety_radius_m, |p| {
-                &mut p.safety_radius_m
-            })
+            Self::param(
+                "safety_radius_m",
+                "radius R of each scan circle (m)",
+                |p| &p.safety_radius_m,
+                |p| &mut p.safety_radius_m,
+            )
             .range(0.01, 10.0),
-            Self::param("max_circles", "at most this many scan circles, nearest first", |p| &p.max_circles, |p| {
-                &mut p.max_circles
-            })
+            Self::param(
+                "max_circles",
+                "at most this many scan circles, nearest first",
+                |p| &p.max_circles,
+                |p| &mut p.max_circles,
+            )
             .range(1.0, 10_000.0),
-            Self::param("decay_s", "forget detections not renewed for this long (s)", |p| &p.decay_s, |p| {
-                &mut p.decay_s
-            })
+            Self::param(
+                "decay_s",
+                "forget detections not renewed for this long (s)",
+                |p| &p.decay_s,
+                |p| &mut p.decay_s,
+            )
             .range(0.01, 3600.0),
             Self::param(
                 "min_points_per_circle",
@@ -135,8 +147,13 @@ impl NodeParams for ObstacleLayerParams {
                 |p| &mut p.merge_tolerance_m,
             )
             .range(0.0, 10.0),
-            Self::param("max_memory", "detections kept at most", |p| &p.max_memory, |p| &mut p.max_memory)
-                .range(1.0, 1e6),
+            Self::param(
+                "max_memory",
+                "detections kept at most",
+                |p| &p.max_memory,
+                |p| &mut p.max_memory,
+            )
+            .range(1.0, 1e6),
             Self::param(
                 "known_obstacles",
                 "previously known circles, flat [x m, y m, r m, ...] in global_frame",
@@ -144,19 +161,31 @@ impl NodeParams for ObstacleLayerParams {
                 |p| &mut p.known_obstacles,
             )
             .range(-1e6, 1e6),
-            Self::param("publish_rate_hz", "rate of obstacles and markers (Hz)", |p| &p.publish_rate_hz, |p| {
-                &mut p.publish_rate_hz
-            })
+            Self::param(
+                "publish_rate_hz",
+                "rate of obstacles and markers (Hz)",
+                |p| &p.publish_rate_hz,
+                |p| &mut p.publish_rate_hz,
+            )
             .range(0.5, 200.0),
-            Self::param("global_frame", "frame of the odometry pose and the output", |p| &p.global_frame, |p| {
-                &mut p.global_frame
-            }),
-            Self::param("base_frame", "robot frame of the laser mounts", |p| &p.base_frame, |p| {
-                &mut p.base_frame
-            }),
-            Self::param("laser_frames", "lasers with a mount known without tf", |p| &p.laser_frames, |p| {
-                &mut p.laser_frames
-            })
+            Self::param(
+                "global_frame",
+                "frame of the odometry pose and the output",
+                |p| &p.global_frame,
+                |p| &mut p.global_frame,
+            ),
+            Self::param(
+                "base_frame",
+                "robot frame of the laser mounts",
+                |p| &p.base_frame,
+                |p| &mut p.base_frame,
+            ),
+            Self::param(
+                "laser_frames",
+                "lasers with a mount known without tf",
+                |p| &p.laser_frames,
+                |p| &mut p.laser_frames,
+            )
             .read_only(),
             Self::param(
                 "laser_poses",
@@ -173,9 +202,12 @@ impl NodeParams for ObstacleLayerParams {
                 |p| &mut p.use_tf_static,
             )
             .read_only(),
-            Self::param("publish_markers", "publish obstacle_markers", |p| &p.publish_markers, |p| {
-                &mut p.publish_markers
-            }),
+            Self::param(
+                "publish_markers",
+                "publish obstacle_markers",
+                |p| &p.publish_markers,
+                |p| &mut p.publish_markers,
+            ),
         ]
     }
 
@@ -187,14 +219,20 @@ impl NodeParams for ObstacleLayerParams {
         if self.laser_poses.len() != 3 * self.laser_frames.len() {
             return Err(ParamError::invalid(
                 "laser_poses",
-                format!("must hold 3 values per laser_frames entry ({} frames)", self.laser_frames.len()),
+                format!(
+                    "must hold 3 values per laser_frames entry ({} frames)",
+                    self.laser_frames.len()
+                ),
             ));
         }
         if self.known_obstacles.len() % 3 != 0 {
             return Err(ParamError::invalid("known_obstacles", "must be triples [x, y, r]"));
         }
         if let Some(i) = self.known_obstacles.chunks(3).position(|c| c[2] < 0.0) {
-            return Err(ParamError::invalid("known_obstacles", format!("radius of circle {i} must be >= 0")));
+            return Err(ParamError::invalid(
+                "known_obstacles",
+                format!("radius of circle {i} must be >= 0"),
+            ));
         }
         Ok(())
     }
@@ -215,7 +253,10 @@ impl ObstacleLayerParams {
     }
 
     fn known(&self) -> Vec<[f64; 3]> {
-        self.known_obstacles.chunks_exact(3).map(|c| [c[0], c[1], c[2]]).collect()
+        self.known_obstacles
+            .chunks_exact(3)
+            .map(|c| [c[0], c[1], c[2]])
+            .collect()
     }
 }
 
@@ -265,9 +306,19 @@ pub fn to_markers(set: &ObstacleSet, frame: &str, stamp: Time) -> MarkerArray {
                 z: 0.05,
             },
             color: if known {
-                ColorRGBA { r: 0.2, g: 0.4, b: 1.0, a: 0.6 }
+                ColorRGBA {
+                    r: 0.2,
+                    g: 0.4,
+                    b: 1.0,
+                    a: 0.6,
+                }
             } else {
-                ColorRGBA { r: 1.0, g: 0.2, b: 0.1, a: 0.6 }
+                ColorRGBA {
+                    r: 1.0,
+                    g: 0.2,
+                    b: 0.1,
+                    a: 0.6,
+                }
             },
             lifetime: RosDuration::default(),
             ..Default::default()
@@ -483,13 +534,18 @@ pub async fn run_obstacle_layer(mut rt: NodeRuntime, params: Params<ObstacleLaye
             let Some(robot) = pose else { continue };
             let set = layer.obstacles(clock.now_s(), robot);
             let stamp = clock.now();
-            if let Err(e) = obstacles_pub.async_publish(to_obstacle_array(&set, &p.global_frame, stamp)).await {
+            if let Err(e) = obstacles_pub
+                .async_publish(to_obstacle_array(&set, &p.global_frame, stamp))
+                .await
+            {
                 if warn.ready("publish") {
                     tracing::warn!("obstacles: {e}");
                 }
             }
             if p.publish_markers {
-                let _ = markers_pub.async_publish(to_markers(&set, &p.global_frame, stamp)).await;
+                let _ = markers_pub
+                    .async_publish(to_markers(&set, &p.global_frame, stamp))
+                    .await;
             }
         }
     }

@@ -46,7 +46,10 @@ fn seg_dist(p: (f64, f64), w: &[f64; 4]) -> f64 {
 /// Distance from a point to the nearest surface of the scenario (walls and circles).
 fn surface_dist(sc: &Scenario, p: (f64, f64)) -> f64 {
     let walls = sc.walls.iter().map(|w| seg_dist(p, w));
-    let circles = sc.obstacles.iter().map(|c| ((p.0 - c[0]).hypot(p.1 - c[1]) - c[2]).abs());
+    let circles = sc
+        .obstacles
+        .iter()
+        .map(|c| ((p.0 - c[0]).hypot(p.1 - c[1]) - c[2]).abs());
     walls.chain(circles).fold(f64::INFINITY, f64::min)
 }
 
@@ -93,10 +96,18 @@ async fn circles_cover_the_corridor_scans() {
     let layer = tokio::spawn(run_obstacle_layer(layer_rt, layer_p));
 
     let (mut probe, _) = NodeRuntime::new::<NoParams>(NodeConfig::new("probe", D)).expect("probe");
-    let obstacles = probe.subscription::<ObstacleArray>("obstacles", qos::reliable(10)).expect("sub");
-    let markers = probe.subscription::<MarkerArray>("obstacle_markers", qos::reliable(10)).expect("sub");
-    let front = probe.subscription::<LaserScan>("scan_front", qos::sensor_data()).expect("sub");
-    let rear = probe.subscription::<LaserScan>("scan_rear", qos::sensor_data()).expect("sub");
+    let obstacles = probe
+        .subscription::<ObstacleArray>("obstacles", qos::reliable(10))
+        .expect("sub");
+    let markers = probe
+        .subscription::<MarkerArray>("obstacle_markers", qos::reliable(10))
+        .expect("sub");
+    let front = probe
+        .subscription::<LaserScan>("scan_front", qos::sensor_data())
+        .expect("sub");
+    let rear = probe
+        .subscription::<LaserScan>("scan_rear", qos::sensor_data())
+        .expect("sub");
     let odom = probe.subscription::<Odometry>("odom", qos::reliable(10)).expect("sub");
     let mut obstacles = Box::pin(obstacles.async_stream());
     let mut markers = Box::pin(markers.async_stream());
@@ -107,7 +118,12 @@ async fn circles_cover_the_corridor_scans() {
     let f = next(&mut Box::pin(front.async_stream()), "scan_front").await;
     let r = next(&mut Box::pin(rear.async_stream()), "scan_rear").await;
     let mut points = scan_points(&f, (0.35, 0.0, 0.0), robot, settings.d_max_m);
-    points.extend(scan_points(&r, (-0.35, 0.0, std::f64::consts::PI), robot, settings.d_max_m));
+    points.extend(scan_points(
+        &r,
+        (-0.35, 0.0, std::f64::consts::PI),
+        robot,
+        settings.d_max_m,
+    ));
     assert!(points.len() > 500, "{} points", points.len());
     for p in &points {
         assert!(surface_dist(&sc, *p) < TOL_M, "scan point {p:?} is on no surface");
@@ -126,10 +142,22 @@ async fn circles_cover_the_corridor_scans() {
     .await
     .expect("scan obstacles never published");
     assert_eq!(arr.header.frame_id, "odom");
-    let scan_circles: Vec<&Obstacle> = arr.obstacles.iter().filter(|o| o.source == Obstacle::SOURCE_SCAN).collect();
-    let known_circles: Vec<&Obstacle> = arr.obstacles.iter().filter(|o| o.source == Obstacle::SOURCE_KNOWN).collect();
+    let scan_circles: Vec<&Obstacle> = arr
+        .obstacles
+        .iter()
+        .filter(|o| o.source == Obstacle::SOURCE_SCAN)
+        .collect();
+    let known_circles: Vec<&Obstacle> = arr
+        .obstacles
+        .iter()
+        .filter(|o| o.source == Obstacle::SOURCE_KNOWN)
+        .collect();
     assert_eq!(known_circles.len(), 3);
-    assert!(scan_circles.len() < settings.max_circles, "bound not hit: {}", scan_circles.len());
+    assert!(
+        scan_circles.len() < settings.max_circles,
+        "bound not hit: {}",
+        scan_circles.len()
+    );
     assert!(
         scan_circles.len() * 10 < points.len(),
         "{} circles for {} points: not clustered",
@@ -182,8 +210,12 @@ async fn clear_service_empties_and_unknown_frames_add_nothing() {
     let layer = tokio::spawn(run_obstacle_layer(layer_rt, layer_p));
     let (mut probe, _) = NodeRuntime::new::<NoParams>(NodeConfig::new("probe", D)).expect("probe");
     let odom_pub = probe.publisher::<Odometry>("odom", qos::reliable(10)).expect("pub");
-    let scan_pub = probe.publisher::<LaserScan>("scan_front", qos::sensor_data()).expect("pub");
-    let obstacles = probe.subscription::<ObstacleArray>("obstacles", qos::reliable(10)).expect("sub");
+    let scan_pub = probe
+        .publisher::<LaserScan>("scan_front", qos::sensor_data())
+        .expect("pub");
+    let obstacles = probe
+        .subscription::<ObstacleArray>("obstacles", qos::reliable(10))
+        .expect("sub");
     let clear = probe
         .service_client::<ClearEntireCostmap>("/obstacle_layer/clear_entirely_obstacle_layer")
         .expect("client");
@@ -233,7 +265,9 @@ async fn clear_service_empties_and_unknown_frames_add_nothing() {
 
     // clear (decay is 60 s, so only the service can empty it now)
     probe.wait_for_service(&clear, T).await.expect("clear service");
-    call_service(&clear, ClearEntireCostmapRequest::default(), T).await.expect("clear");
+    call_service(&clear, ClearEntireCostmapRequest::default(), T)
+        .await
+        .expect("clear");
     tokio::time::timeout(T, async {
         loop {
             if n_scan(&next(&mut obstacles, "obstacles").await) == 0 {
