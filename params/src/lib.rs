@@ -16,6 +16,7 @@
 pub mod args;
 pub mod clock;
 pub mod names;
+pub mod param_client;
 pub mod param_server;
 pub mod qos;
 pub mod runtime;
@@ -27,6 +28,7 @@ pub mod yaml;
 pub use args::{ArgsError, LogLevel, ParamSource, RosArgs};
 pub use clock::{Rate, RosClock};
 pub use names::{NameError, NameResolver, RemapRule};
+pub use param_client::ParamClient;
 pub use ros2_client::ParameterValue;
 pub use runtime::{
     call_service, init_tracing, with_timeout, ActionClientOf, ActionServerOf, ClientOf, NodeConfig, NodeRuntime,

@@ -344,3 +344,32 @@ async fn action_server_and_client_through_the_runtime() {
     assert_eq!(result.final_pose.pose, goal.pose.pose);
     assert_eq!(tokio::time::timeout(T, serve).await.unwrap().unwrap(), goal);
 }
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn param_client_sets_gets_and_describes() {
+    let (_server, params) = NodeRuntime::new::<Demo>(NodeConfig::new("tuned", 18).namespace("/r2")).unwrap();
+    let (mut rt, _) = NodeRuntime::new::<NoParams>(NodeConfig::new("tuner", 18)).unwrap();
+    let pc = params::ParamClient::new(&mut rt, "/r2/tuned", T).unwrap();
+    pc.wait(&rt).await.unwrap();
+    assert_eq!(
+        pc.list().await.unwrap(),
+        ["gain", "frame", "limits.lo_m", "limits.hi_m", "use_sim_time"]
+    );
+    assert_eq!(
+        pc.set("limits.hi_m", ParameterValue::Double(4.0)).await.unwrap(),
+        Ok(())
+    );
+    let refused = pc
+        .set("limits.hi_m", ParameterValue::Double(-1.0))
+        .await
+        .unwrap()
+        .unwrap_err();
+    assert!(refused.contains("limits.lo_m"), "{refused}");
+    assert_eq!(
+        pc.get(&["limits.hi_m", "nope"]).await.unwrap(),
+        [ParameterValue::Double(4.0), ParameterValue::NotSet]
+    );
+    assert_eq!(params.get().hi_m, 4.0);
+    let d = pc.describe(&["limits.hi_m"]).await.unwrap();
+    assert_eq!(d[0].description, "upper limit (m)");
+}

@@ -75,10 +75,14 @@ impl Peer {
 
     /// Runs `param.py ARGS`, returning (exit code, stdout, stderr).
     fn param(&self, args: &[&str]) -> (i32, String, String) {
+        self.tool("param.py", args, &["--timeout", "20"])
+    }
+
+    fn tool(&self, tool: &str, args: &[&str], extra: &[&str]) -> (i32, String, String) {
         let out = Command::new(&self.python)
-            .arg(self.dir.join("param.py"))
+            .arg(self.dir.join(tool))
             .args(args)
-            .args(["--timeout", "20"])
+            .args(extra)
             .env("ROS_DOMAIN_ID", self.domain.to_string())
             .env("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
             .env("RMW_IMPLEMENTATION", "rmw_fastrtps_cpp")
@@ -91,7 +95,7 @@ impl Peer {
             String::from_utf8_lossy(&out.stderr).to_string(),
         );
         println!(
-            "param.py {args:?} -> {} {:?} {:?}",
+            "{tool} {args:?} -> {} {:?} {:?}",
             r.0,
             r.1.trim(),
             r.2.lines().last().unwrap_or("")
@@ -111,6 +115,18 @@ async fn rclpy_lists_gets_and_sets_our_parameters() {
         let peer = peer.clone();
         async move { tokio::task::spawn_blocking(move || peer.param(&args)).await.unwrap() }
     };
+
+    let graph = {
+        let peer = peer.clone();
+        tokio::task::spawn_blocking(move || peer.tool("graph.py", &["nodes"], &[]))
+            .await
+            .unwrap()
+    };
+    assert!(
+        graph.1.lines().any(|l| l.trim() == "/peer_demo"),
+        "rclpy does not list our node: {}",
+        graph.1
+    );
 
     let (code, out, _) = run(vec!["list", "/peer_demo"]).await;
     assert_eq!(code, 0);
