@@ -61,8 +61,10 @@ async fn next_goal(
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn compute_path_succeeds_and_writes_the_path() {
-    let mut path = Path::default();
-    path.poses = vec![pose(0.0, 0.0), pose(1.0, 0.5), pose(2.0, 1.0)];
+    let path = Path {
+        poses: vec![pose(0.0, 0.0), pose(1.0, 0.5), pose(2.0, 1.0)],
+        ..Default::default()
+    };
     let result = ComputePathToPoseResult {
         path,
         ..Default::default()
@@ -163,4 +165,29 @@ async fn a_changed_goal_port_resends_the_goal() {
     let (_, second) = next_goal(&mut server, &mut tree).await;
     assert_eq!(second.pose.pose.position.x, 3.0);
     assert_eq!(second.pose.pose.position.y, -1.0);
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_dead_server_fails_with_the_timeout_code_and_a_restarted_one_serves_the_next_goal() {
+    let mut server = fake_server::<ReachPose, _>(76, "controller", "reach_pose", |_| {
+        Script::Hold(ReachPoseResult::default())
+    });
+    let (_ros, mut tree) = client_tree(76, &reach_xml(r#"server_timeout="3000""#));
+    tree.set("goal", PosePort(pose(1.0, 0.0)));
+    next_goal(&mut server, &mut tree).await;
+    drop(server);
+    let start = std::time::Instant::now();
+    assert_eq!(
+        tick_until_done(&mut tree, Duration::from_secs(30)).await,
+        NodeStatus::Failure
+    );
+    eprintln!("server loss noticed after {:?}", start.elapsed());
+    assert_eq!(tree.get::<u16>("code"), Some(REACH_POSE_TIMEOUT));
+    assert!(tree.get::<String>("msg").unwrap_or_default().contains("lost"));
+
+    let _server = fake_server::<ReachPose, _>(76, "controller", "reach_pose", |_| {
+        Script::Succeed(Duration::from_millis(50), ReachPoseResult::default())
+    });
+    assert_eq!(tick_until_done(&mut tree, LIMIT).await, NodeStatus::Success);
+    assert_eq!(tree.get::<u16>("code"), Some(0));
 }

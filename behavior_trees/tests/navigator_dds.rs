@@ -93,8 +93,10 @@ fn navigator(domain: u16, tree: &str, through_tree: &str) -> NavigatorHandle {
 
 fn planner(domain: u16, code: u16) -> FakeServer<ComputePathToPose> {
     fake_server::<ComputePathToPose, _>(domain, "planner", "compute_path_to_pose", move |g| {
-        let mut path = Path::default();
-        path.poses = vec![pose(0.0, 0.0), g.goal.clone()];
+        let path = Path {
+            poses: vec![pose(0.0, 0.0), g.goal.clone()],
+            ..Default::default()
+        };
         let r = ComputePathToPoseResult {
             path,
             error_code: code,

@@ -34,11 +34,14 @@ pub const PORTS: &[PortSpec] = &[
         .describe("Time (ms) to wait for the service response, discovery included"),
 ];
 
+/// A call in flight: its outcome channel and its task.
+type Pending = (oneshot::Receiver<Result<(), String>>, tokio::task::JoinHandle<()>);
+
 /// The node.
 pub struct ClearEntireCostmap {
     ros: Option<RosLink>,
     client: Option<(String, Arc<ServiceClientOf<Service>>)>,
-    pending: Option<(oneshot::Receiver<Result<(), String>>, tokio::task::JoinHandle<()>)>,
+    pending: Option<Pending>,
 }
 
 impl ClearEntireCostmap {

@@ -1,0 +1,27 @@
+<?xml version="1.0"?>
+<?xml-model href="http://download.ros.org/schema/package_format3.xsd" schematypens="http://www.w3.org/2001/XMLSchema"?>
+<!-- ROS 2 manifest of the behavior_trees crate: colcon (colcon-ros-cargo + cargo-ament-build) builds it as an
+     ament_cargo package, installing its executables under lib/behavior_trees/ for `ros2 run behavior_trees ...`.
+     Rust crates of the omninav workspace it uses are path dependencies resolved by Cargo, not listed here;
+     the exec_depends are the interface packages whose types appear on its topics, services and actions,
+     so that ros2 topic/action/param tools can show them. -->
+<package format="3">
+  <name>behavior_trees</name>
+  <version>0.1.0</version>
+  <description>The bt_navigator node (Nav2's BT navigator in Rust: navigate_to_pose, navigate_through_poses, goal_pose), our BehaviorTree.CPP v4 node library and the shipped XML trees (share/behavior_trees/trees).</description>
+  <maintainer email="omninav@example.invalid">omninav</maintainer>
+  <license>Apache-2.0</license>
+
+  <exec_depend>builtin_interfaces</exec_depend>
+  <exec_depend>std_msgs</exec_depend>
+  <exec_depend>geometry_msgs</exec_depend>
+  <exec_depend>nav_msgs</exec_depend>
+  <exec_depend>nav2_msgs</exec_depend>
+  <exec_depend>action_msgs</exec_depend>
+  <exec_depend>rcl_interfaces</exec_depend>
+  <exec_depend>omninav_msgs</exec_depend>
+
+  <export>
+    <build_type>ament_cargo</build_type>
+  </export>
+</package>
