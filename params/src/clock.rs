@@ -205,4 +205,33 @@ mod tests {
         c.set_use_sim_time(false);
         assert!(c.now().sec > 1_600_000_000);
     }
+
+    #[tokio::test]
+    async fn rate_ticks_on_sim_time_periods() {
+        let c = RosClock::new(true);
+        c.set_sim_time(Time { sec: 5, nanosec: 0 });
+        let mut r = c.rate(Duration::from_millis(100));
+        r.tick().await; // first tick at once
+        let c2 = c.clone();
+        let ticker = tokio::spawn(async move {
+            r.tick().await;
+            c2.now_nanos()
+        });
+        tokio::task::yield_now().await;
+        c.set_sim_time(Time {
+            sec: 5,
+            nanosec: 50_000_000,
+        });
+        tokio::task::yield_now().await;
+        assert!(!ticker.is_finished(), "ticked before one period of sim time");
+        c.set_sim_time(Time {
+            sec: 5,
+            nanosec: 100_000_000,
+        });
+        let at = tokio::time::timeout(Duration::from_secs(5), ticker)
+            .await
+            .unwrap()
+            .unwrap();
+        assert_eq!(at, 5_100_000_000);
+    }
 }

@@ -40,6 +40,24 @@ impl NodeParams for Demo {
     }
 }
 
+/// Describes `/peer_demo`'s `gain` with rclpy's AsyncParameterClient; prints
+/// `name type 'description' read_only from to`.
+const DESCRIBE_PY: &str = r#"
+import rclpy
+from rclpy.parameter_client import AsyncParameterClient
+rclpy.init()
+node = rclpy.create_node('_describe_peer')
+client = AsyncParameterClient(node, '/peer_demo')
+assert client.wait_for_services(timeout_sec=20.0), 'no parameter services'
+future = client.describe_parameters(['gain'])
+rclpy.spin_until_future_complete(node, future, timeout_sec=20.0)
+d = future.result().descriptors[0]
+r = d.floating_point_range[0]
+print(d.name, d.type, repr(d.description), d.read_only, r.from_value, r.to_value)
+node.destroy_node()
+rclpy.shutdown()
+"#;
+
 struct Peer {
     python: PathBuf,
     dir: PathBuf,
@@ -79,8 +97,13 @@ impl Peer {
     }
 
     fn tool(&self, tool: &str, args: &[&str], extra: &[&str]) -> (i32, String, String) {
-        let out = Command::new(&self.python)
-            .arg(self.dir.join(tool))
+        let mut cmd = Command::new(&self.python);
+        if tool == "-c" {
+            cmd.arg("-c");
+        } else {
+            cmd.arg(self.dir.join(tool));
+        }
+        let out = cmd
             .args(args)
             .args(extra)
             .env("ROS_DOMAIN_ID", self.domain.to_string())
@@ -135,6 +158,16 @@ async fn rclpy_lists_gets_and_sets_our_parameters() {
 
     let (code, out, _) = run(vec!["get", "/peer_demo", "gain"]).await;
     assert_eq!((code, out.trim()), (0, "Double value is: 2.0"));
+
+    // `ros2 param describe` as rclpy's parameter client does it (param.py has no describe).
+    let described = {
+        let peer = peer.clone();
+        tokio::task::spawn_blocking(move || peer.tool("-c", &[DESCRIBE_PY], &[]))
+            .await
+            .unwrap()
+    };
+    assert_eq!(described.0, 0, "{}", described.2);
+    assert_eq!(described.1.trim(), "gain 3 'controller gain (1)' False 0.0 10.0");
 
     let (code, out, _) = run(vec!["set", "/peer_demo", "gain", "3.5"]).await;
     assert_eq!((code, out.trim()), (0, "Set parameter successful"));
