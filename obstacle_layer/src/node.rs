@@ -225,7 +225,7 @@ impl NodeParams for ObstacleLayerParams {
                 ),
             ));
         }
-        if self.known_obstacles.len() % 3 != 0 {
+        if !self.known_obstacles.len().is_multiple_of(3) {
             return Err(ParamError::invalid("known_obstacles", "must be triples [x, y, r]"));
         }
         if let Some(i) = self.known_obstacles.chunks(3).position(|c| c[2] < 0.0) {

@@ -327,7 +327,7 @@ impl NodeParams for MecanumSimParams {
                 "laser frames must be non-empty and different",
             ));
         }
-        if self.obstacles.len() % 3 != 0 {
+        if !self.obstacles.len().is_multiple_of(3) {
             return Err(ParamError::invalid(
                 "obstacles",
                 format!("must be triples [x, y, r] (got {} values)", self.obstacles.len()),
