@@ -5,7 +5,21 @@
 //! * [`register_nodes`] adds the library to a `bt_runtime::Factory` given a [`NavContext`]
 //!   (the ROS link and the navigator's shared state). Without a ROS link the factory still
 //!   knows every ID and port, which is enough to check trees.
-//! * [`trees_dir`]: the shipped trees (`navigate_paper.xml`, `navigate_w_global_route.xml`).
+//! * [`trees_dir`]: the shipped trees (`navigate_paper.xml`, `navigate_w_global_route.xml`,
+//!   `navigate_through_poses_paper.xml`).
+//! * `navigator` (feature `node`, default on): the `bt_navigator` node. In-process start:
+//!
+//! ```no_run
+//! # async fn demo() -> Result<(), behavior_trees::NavigatorError> {
+//! use params::{NodeConfig, ParameterValue};
+//! let nav = behavior_trees::spawn_bt_navigator(
+//!     NodeConfig::new("bt_navigator", 42) // own Context, loopback only, domain 42
+//!         .param("bt_loop_duration", ParameterValue::Integer(10)),
+//! )?;
+//! // ... send nav2_msgs/NavigateToPose goals to `navigate_to_pose` over DDS ...
+//! nav.shutdown().await;
+//! # Ok(()) }
+//! ```
 
 pub mod action_node;
 #[cfg(feature = "node")]

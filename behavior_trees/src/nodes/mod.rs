@@ -27,7 +27,7 @@ pub mod reach_pose;
 pub mod wait;
 pub mod wait_goal;
 
-use bt_runtime::{Factory, Stateful, TickContext};
+use bt_runtime::{Factory, TickContext};
 
 use crate::action_node::{ports_of, ActionLeaf, RosActionNode};
 use crate::NavContext;
@@ -61,7 +61,3 @@ pub fn increment_recoveries(ctx: &mut TickContext<'_>) {
     let now = ctx.now();
     ctx.blackboard_mut().set(0, NUMBER_RECOVERIES, n.saturating_add(1), now);
 }
-
-/// Lets `Stateful` appear in docs of builders.
-#[doc(hidden)]
-pub type StatefulNode<A> = Stateful<A>;
