@@ -4,7 +4,10 @@ use std::path::PathBuf;
 use std::process::Command;
 
 fn omninav(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_omninav")).args(args).output().expect("runs");
+    let out = Command::new(env!("CARGO_BIN_EXE_omninav"))
+        .args(args)
+        .output()
+        .expect("runs");
     (
         out.status.code().unwrap_or(-1),
         String::from_utf8_lossy(&out.stdout).into_owned(),
@@ -45,10 +48,16 @@ fn run_prints_status_ticks_and_sorted_blackboard() {
 
 #[test]
 fn run_stops_after_max_ticks() {
-    let f = write("sleep.xml", r#"<root BTCPP_format="4"><BehaviorTree ID="Main"><Sleep msec="100000"/></BehaviorTree></root>"#);
+    let f = write(
+        "sleep.xml",
+        r#"<root BTCPP_format="4"><BehaviorTree ID="Main"><Sleep msec="100000"/></BehaviorTree></root>"#,
+    );
     let (code, out, _) = omninav(&["bt", "run", f.to_str().unwrap(), "--max-ticks", "3"]);
     assert_eq!(code, 0);
-    assert_eq!(out.trim(), r#"{"status": "RUNNING", "ticks": ["RUNNING","RUNNING","RUNNING"], "blackboard": {}}"#);
+    assert_eq!(
+        out.trim(),
+        r#"{"status": "RUNNING", "ticks": ["RUNNING","RUNNING","RUNNING"], "blackboard": {}}"#
+    );
 }
 
 #[test]
@@ -62,19 +71,34 @@ fn run_selects_tree_and_reports_load_errors_as_json() {
     );
     let (code, out, _) = omninav(&["bt", "run", f.to_str().unwrap(), "--tree", "B"]);
     assert_eq!(code, 0);
-    assert_eq!(out.trim(), r#"{"status": "SUCCESS", "ticks": ["SUCCESS"], "blackboard": {"b":"2"}}"#);
-    let bad = write("bad.xml", r#"<root BTCPP_format="4"><BehaviorTree ID="M"><Nope/></BehaviorTree></root>"#);
+    assert_eq!(
+        out.trim(),
+        r#"{"status": "SUCCESS", "ticks": ["SUCCESS"], "blackboard": {"b":"2"}}"#
+    );
+    let bad = write(
+        "bad.xml",
+        r#"<root BTCPP_format="4"><BehaviorTree ID="M"><Nope/></BehaviorTree></root>"#,
+    );
     let (code, out, _) = omninav(&["bt", "run", bad.to_str().unwrap()]);
     assert_eq!(code, 1);
     assert!(out.starts_with(r#"{"status": "ERROR", "error": ""#), "{out}");
     let v: serde_json::Value = serde_json::from_str(out.trim()).unwrap();
     assert_eq!(v["status"], "ERROR");
-    assert!(v["error"].as_str().unwrap().contains("bad.xml:1:45: unknown node `Nope`"), "{out}");
+    assert!(
+        v["error"]
+            .as_str()
+            .unwrap()
+            .contains("bad.xml:1:45: unknown node `Nope`"),
+        "{out}"
+    );
 }
 
 #[test]
 fn check_lists_every_error_and_exits_1() {
-    let good = write("good.xml", r#"<root BTCPP_format="4"><BehaviorTree ID="M"><AlwaysSuccess/></BehaviorTree></root>"#);
+    let good = write(
+        "good.xml",
+        r#"<root BTCPP_format="4"><BehaviorTree ID="M"><AlwaysSuccess/></BehaviorTree></root>"#,
+    );
     let (code, out, _) = omninav(&["bt", "check", good.to_str().unwrap()]);
     assert_eq!((code, out.as_str()), (0, ""));
     let bad = write(
@@ -85,8 +109,14 @@ fn check_lists_every_error_and_exits_1() {
     assert_eq!(code, 1);
     let lines: Vec<&str> = out.lines().collect();
     assert_eq!(lines.len(), 2, "{out}");
-    assert!(lines[0].ends_with("bad2.xml:4:1: unknown node `Fallbak`; did you mean `Fallback`?"), "{out}");
-    assert!(lines[1].ends_with("bad2.xml:5:1: `Repeat` is missing its required port `num_cycles`"), "{out}");
+    assert!(
+        lines[0].ends_with("bad2.xml:4:1: unknown node `Fallbak`; did you mean `Fallback`?"),
+        "{out}"
+    );
+    assert!(
+        lines[1].ends_with("bad2.xml:5:1: `Repeat` is missing its required port `num_cycles`"),
+        "{out}"
+    );
 }
 
 #[test]
@@ -95,10 +125,19 @@ fn check_with_a_model_file_knows_foreign_nodes() {
         "model.xml",
         r#"<root BTCPP_format="4"><TreeNodesModel><Action ID="Dock"><input_port name="station" type="int"/></Action></TreeNodesModel></root>"#,
     );
-    let tree = write("dock.xml", r#"<root BTCPP_format="4"><BehaviorTree ID="M"><Dock station="3"/></BehaviorTree></root>"#);
+    let tree = write(
+        "dock.xml",
+        r#"<root BTCPP_format="4"><BehaviorTree ID="M"><Dock station="3"/></BehaviorTree></root>"#,
+    );
     let (code, out, _) = omninav(&["bt", "check", tree.to_str().unwrap()]);
     assert_eq!(code, 1, "{out}");
-    let (code, out, _) = omninav(&["bt", "check", tree.to_str().unwrap(), "--model", model.to_str().unwrap()]);
+    let (code, out, _) = omninav(&[
+        "bt",
+        "check",
+        tree.to_str().unwrap(),
+        "--model",
+        model.to_str().unwrap(),
+    ]);
     assert_eq!((code, out.as_str()), (0, ""));
 }
 

@@ -18,11 +18,19 @@ pub const PULSE_PORTS: &[PortSpec] = &[input_port::<u32>("ticks").default_value(
 impl StatefulAction for Pulse {
     fn on_start(&mut self, ctx: &mut TickContext<'_>) -> Result<NodeStatus, TickError> {
         self.left = ctx.get_input("ticks")?;
-        Ok(if self.left == 0 { NodeStatus::Success } else { NodeStatus::Running })
+        Ok(if self.left == 0 {
+            NodeStatus::Success
+        } else {
+            NodeStatus::Running
+        })
     }
     fn on_running(&mut self, _ctx: &mut TickContext<'_>) -> Result<NodeStatus, TickError> {
         self.left = self.left.saturating_sub(1);
-        Ok(if self.left == 0 { NodeStatus::Success } else { NodeStatus::Running })
+        Ok(if self.left == 0 {
+            NodeStatus::Success
+        } else {
+            NodeStatus::Running
+        })
     }
     fn on_halted(&mut self, _ctx: &mut TickContext<'_>) {
         self.left = 0;
@@ -45,7 +53,10 @@ struct Gen {
 
 impl Gen {
     fn next(&mut self, n: u64) -> u64 {
-        self.seed = self.seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        self.seed = self
+            .seed
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
         (self.seed >> 33) % n
     }
 
@@ -73,8 +84,14 @@ impl Gen {
         let kind = self.next(10);
         match kind {
             0..=5 => {
-                let tag = ["Sequence", "Fallback", "ReactiveSequence", "Sequence", "ParallelAll", "Parallel"]
-                    [kind as usize];
+                let tag = [
+                    "Sequence",
+                    "Fallback",
+                    "ReactiveSequence",
+                    "Sequence",
+                    "ParallelAll",
+                    "Parallel",
+                ][kind as usize];
                 let attrs = match tag {
                     "Parallel" => " success_count=\"-1\" failure_count=\"-1\"",
                     "ParallelAll" => " max_failures=\"-1\"",
@@ -90,7 +107,10 @@ impl Gen {
             6..=8 => {
                 let (open, close) = match kind {
                     6 => ("<ForceSuccess>".to_string(), "</ForceSuccess>"),
-                    7 => ("<RetryUntilSuccessful num_attempts=\"2\">".to_string(), "</RetryUntilSuccessful>"),
+                    7 => (
+                        "<RetryUntilSuccessful num_attempts=\"2\">".to_string(),
+                        "</RetryUntilSuccessful>",
+                    ),
                     _ => (format!("<Repeat num_cycles=\"{}\">", 1 + self.next(3)), "</Repeat>"),
                 };
                 self.out.push_str(&format!("{pad}{open}\n"));
@@ -113,19 +133,28 @@ impl Gen {
 /// `ForceSuccess`, so every branch is re-evaluated on every tick (a reactive workload).
 /// Returns the XML and the exact node count.
 pub fn mixed_tree_xml(target: usize) -> (String, usize) {
-    let mut g = Gen { seed: 42, nodes: 0, target, out: String::new() };
-    g.out.push_str("<root BTCPP_format=\"4\">\n  <BehaviorTree ID=\"Main\">\n    <Sequence>\n");
+    let mut g = Gen {
+        seed: 42,
+        nodes: 0,
+        target,
+        out: String::new(),
+    };
+    g.out
+        .push_str("<root BTCPP_format=\"4\">\n  <BehaviorTree ID=\"Main\">\n    <Sequence>\n");
     g.nodes += 1;
     g.out.push_str("      <Script code=\"counter := 0\"/>\n");
     g.nodes += 1;
     g.out.push_str("      <ParallelAll max_failures=\"-1\">\n");
     g.nodes += 1;
     while g.nodes < target {
-        g.out.push_str("        <KeepRunningUntilFailure>\n          <ForceSuccess>\n");
+        g.out
+            .push_str("        <KeepRunningUntilFailure>\n          <ForceSuccess>\n");
         g.nodes += 2;
         g.node(4, 12);
-        g.out.push_str("          </ForceSuccess>\n        </KeepRunningUntilFailure>\n");
+        g.out
+            .push_str("          </ForceSuccess>\n        </KeepRunningUntilFailure>\n");
     }
-    g.out.push_str("      </ParallelAll>\n    </Sequence>\n  </BehaviorTree>\n</root>\n");
+    g.out
+        .push_str("      </ParallelAll>\n    </Sequence>\n  </BehaviorTree>\n</root>\n");
     (g.out, g.nodes)
 }

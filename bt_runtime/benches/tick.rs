@@ -19,10 +19,15 @@ fn tick_mixed(c: &mut Criterion) {
     for _ in 0..1000 {
         tree.tick_once().expect("tick");
     }
-    println!("mixed tree: {nodes} nodes, {:.0} node ticks per tree tick", (tree.node_ticks() - before) as f64 / 1000.0);
+    println!(
+        "mixed tree: {nodes} nodes, {:.0} node ticks per tree tick",
+        (tree.node_ticks() - before) as f64 / 1000.0
+    );
     let mut g = c.benchmark_group("tick");
     g.throughput(Throughput::Elements(1));
-    g.bench_function(format!("mixed_{nodes}_nodes"), |b| b.iter(|| tree.tick_once().expect("tick")));
+    g.bench_function(format!("mixed_{nodes}_nodes"), |b| {
+        b.iter(|| tree.tick_once().expect("tick"))
+    });
     g.finish();
 }
 

@@ -63,12 +63,19 @@ impl Default for BlackboardStore {
 impl BlackboardStore {
     /// A store with the root scope only.
     pub fn new() -> Self {
-        BlackboardStore { scopes: vec![Scope::default()], entries: Vec::new() }
+        BlackboardStore {
+            scopes: vec![Scope::default()],
+            entries: Vec::new(),
+        }
     }
 
     /// Adds a child scope (a SubTree's blackboard).
     pub fn add_scope(&mut self, parent: ScopeId, path: String) -> ScopeId {
-        self.scopes.push(Scope { parent: Some(parent), path, ..Scope::default() });
+        self.scopes.push(Scope {
+            parent: Some(parent),
+            path,
+            ..Scope::default()
+        });
         self.scopes.len() - 1
     }
 
@@ -162,7 +169,8 @@ impl BlackboardStore {
 
     /// Reads `key` as `T`.
     pub fn get<T: PortValue>(&self, scope: ScopeId, key: &str) -> Option<T> {
-        self.resolve(scope, key).and_then(|id| T::from_value(&self.entries[id].value))
+        self.resolve(scope, key)
+            .and_then(|id| T::from_value(&self.entries[id].value))
     }
 
     /// Writes `key` (creating it with type `T` if needed).
@@ -282,7 +290,9 @@ pub struct ScopeEnv<'a> {
 
 impl ScriptEnv for ScopeEnv<'_> {
     fn get(&self, key: &str) -> Option<ScriptValue> {
-        self.store.resolve(self.scope, key).map(|id| value_to_script(&self.store.entries[id].value))
+        self.store
+            .resolve(self.scope, key)
+            .map(|id| value_to_script(&self.store.entries[id].value))
     }
 
     fn set(&mut self, key: &str, v: ScriptValue) -> Result<(), ScriptError> {

@@ -58,7 +58,8 @@ impl ManualClock {
     }
     /// Sets the absolute time.
     pub fn set(&self, t: Duration) {
-        self.nanos.store(u64::try_from(t.as_nanos()).unwrap_or(u64::MAX), Ordering::SeqCst);
+        self.nanos
+            .store(u64::try_from(t.as_nanos()).unwrap_or(u64::MAX), Ordering::SeqCst);
     }
 }
 

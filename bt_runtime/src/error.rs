@@ -32,7 +32,11 @@ impl fmt::Display for Diagnostic {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self.severity {
             Severity::Error => write!(f, "{}:{}:{}: {}", self.file, self.line, self.column, self.message),
-            Severity::Warning => write!(f, "{}:{}:{}: warning: {}", self.file, self.line, self.column, self.message),
+            Severity::Warning => write!(
+                f,
+                "{}:{}:{}: warning: {}",
+                self.file, self.line, self.column, self.message
+            ),
         }
     }
 }
@@ -64,7 +68,11 @@ pub enum TickError {
     MissingInput { node: String, port: String },
     /// A port value cannot be converted to the requested type.
     #[error("node `{node}`: port `{port}`: {message}")]
-    Port { node: String, port: String, message: String },
+    Port {
+        node: String,
+        port: String,
+        message: String,
+    },
     /// A node broke a rule of the engine (returned IDLE, a sync action returned RUNNING...).
     #[error("node `{node}`: {message}")]
     Logic { node: String, message: String },

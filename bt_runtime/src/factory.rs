@@ -58,7 +58,9 @@ impl Default for Factory {
 
 impl std::fmt::Debug for Factory {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("Factory").field("nodes", &self.regs.keys().collect::<Vec<_>>()).finish()
+        f.debug_struct("Factory")
+            .field("nodes", &self.regs.keys().collect::<Vec<_>>())
+            .finish()
     }
 }
 
@@ -72,7 +74,11 @@ impl Factory {
 
     /// A factory with no nodes at all.
     pub fn empty() -> Self {
-        Factory { regs: BTreeMap::new(), enums: HashMap::new(), clock: system_clock() }
+        Factory {
+            regs: BTreeMap::new(),
+            enums: HashMap::new(),
+            clock: system_clock(),
+        }
     }
 
     /// Uses `clock` for the trees created from now on (a [`crate::ManualClock`] in tests).
@@ -92,7 +98,14 @@ impl Factory {
         builder: impl Fn(&BuildInfo<'_>) -> Result<Box<dyn TreeNode>, String> + Send + Sync + 'static,
     ) {
         let sync_leaf = false;
-        self.regs.insert(model.id.clone(), Registration { model, builder: Arc::new(builder), sync_leaf });
+        self.regs.insert(
+            model.id.clone(),
+            Registration {
+                model,
+                builder: Arc::new(builder),
+                sync_leaf,
+            },
+        );
     }
 
     /// Registers a node type of `kind` with static ports and a builder.
@@ -129,7 +142,14 @@ impl Factory {
     {
         let model = NodeModel::from_specs(id, kind, ports);
         let builder: Builder = Arc::new(move |_: &BuildInfo<'_>| Ok(Box::new(FnNode(f.clone())) as Box<dyn TreeNode>));
-        self.regs.insert(id.to_string(), Registration { model, builder, sync_leaf: true });
+        self.regs.insert(
+            id.to_string(),
+            Registration {
+                model,
+                builder,
+                sync_leaf: true,
+            },
+        );
     }
 
     /// Registers a stateful action (on_start / on_running / on_halted); `make` builds one instance.
@@ -147,7 +167,9 @@ impl Factory {
         A: AsyncAction + 'static,
         M: Fn() -> A + Send + Sync + 'static,
     {
-        self.register_node(id, NodeKind::Action, ports, move |_| Ok(Box::new(Stateful(FutureAction::new(make())))));
+        self.register_node(id, NodeKind::Action, ports, move |_| {
+            Ok(Box::new(Stateful(FutureAction::new(make()))))
+        });
     }
 
     /// Registers a scripting enum value (BT.CPP's `registerScriptingEnum`): `RED` in scripts and in
@@ -204,7 +226,9 @@ impl Factory {
         let diags = crate::xml::check::check_all(&project, &models, None);
         project.diagnostics.extend(diags);
         if project.has_errors() {
-            return Err(LoadError { errors: project.errors() });
+            return Err(LoadError {
+                errors: project.errors(),
+            });
         }
         Ok(project)
     }
@@ -255,5 +279,9 @@ impl Factory {
 
 /// Only errors of a diagnostic list.
 pub fn errors_only(diags: &[Diagnostic]) -> Vec<Diagnostic> {
-    diags.iter().filter(|d| d.severity == Severity::Error).cloned().collect()
+    diags
+        .iter()
+        .filter(|d| d.severity == Severity::Error)
+        .cloned()
+        .collect()
 }

@@ -67,7 +67,14 @@ impl NodeModel {
             NodeKind::Control => (1, None),
             NodeKind::Decorator => (1, Some(1)),
         };
-        NodeModel { id: id.to_string(), kind, ports, min_children, max_children, builtin: false }
+        NodeModel {
+            id: id.to_string(),
+            kind,
+            ports,
+            min_children,
+            max_children,
+            builtin: false,
+        }
     }
 
     /// From static specs.
@@ -100,7 +107,9 @@ impl NodeModel {
     /// Reads one entry of a `<TreeNodesModel>` (`<Action ID="X"><input_port .../></Action>`).
     pub fn from_element(el: &Element) -> Result<Self, String> {
         let kind = NodeKind::parse(&el.name).ok_or_else(|| format!("unknown model tag <{}>", el.name))?;
-        let id = el.attr("ID").ok_or_else(|| format!("<{}> in <TreeNodesModel> has no ID", el.name))?;
+        let id = el
+            .attr("ID")
+            .ok_or_else(|| format!("<{}> in <TreeNodesModel> has no ID", el.name))?;
         let mut ports = Vec::new();
         for p in &el.children {
             let Some(direction) = PortDirection::from_xml_tag(&p.name) else {
@@ -139,7 +148,8 @@ fn escape(s: &str) -> String {
 /// Writes `<root BTCPP_format="4"><TreeNodesModel>...` for `models` (BT.CPP's
 /// `writeTreeNodesModelXML`).
 pub fn tree_nodes_model_xml<'a>(models: impl IntoIterator<Item = &'a NodeModel>) -> String {
-    let mut out = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<root BTCPP_format=\"4\">\n  <TreeNodesModel>\n");
+    let mut out =
+        String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<root BTCPP_format=\"4\">\n  <TreeNodesModel>\n");
     for m in models {
         if m.ports.is_empty() {
             out.push_str(&format!("    <{} ID=\"{}\"/>\n", m.kind.as_str(), escape(&m.id)));
@@ -147,7 +157,11 @@ pub fn tree_nodes_model_xml<'a>(models: impl IntoIterator<Item = &'a NodeModel>)
         }
         out.push_str(&format!("    <{} ID=\"{}\">\n", m.kind.as_str(), escape(&m.id)));
         for p in &m.ports {
-            out.push_str(&format!("      <{} name=\"{}\"", p.direction.xml_tag(), escape(&p.name)));
+            out.push_str(&format!(
+                "      <{} name=\"{}\"",
+                p.direction.xml_tag(),
+                escape(&p.name)
+            ));
             if !p.type_name.is_empty() {
                 out.push_str(&format!(" type=\"{}\"", escape(&p.type_name)));
             }

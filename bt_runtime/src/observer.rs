@@ -71,14 +71,23 @@ impl TransitionRecorder {
     }
     /// Takes the recorded transitions.
     pub fn take(&self) -> Vec<Transition> {
-        self.transitions.lock().map(|mut v| std::mem::take(&mut *v)).unwrap_or_default()
+        self.transitions
+            .lock()
+            .map(|mut v| std::mem::take(&mut *v))
+            .unwrap_or_default()
     }
 }
 
 impl TreeObserver for TransitionRecorder {
     fn on_transition(&mut self, timestamp: Duration, uid: u16, path: &str, prev: NodeStatus, new: NodeStatus) {
         if let Ok(mut v) = self.transitions.lock() {
-            v.push(Transition { timestamp, uid, path: path.to_string(), prev, new });
+            v.push(Transition {
+                timestamp,
+                uid,
+                path: path.to_string(),
+                prev,
+                new,
+            });
         }
     }
 }

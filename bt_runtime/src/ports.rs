@@ -57,7 +57,10 @@ pub struct PortType {
 impl PortType {
     /// The type `T`.
     pub const fn of<T: PortValue>() -> Self {
-        PortType { name: T::TYPE_NAME, parse: Some(parse_as::<T>) }
+        PortType {
+            name: T::TYPE_NAME,
+            parse: Some(parse_as::<T>),
+        }
     }
     /// An untyped port (any value; BT.CPP's `AnyTypeAllowed`).
     pub const ANY: PortType = PortType { name: "", parse: None };
@@ -104,11 +107,25 @@ pub struct PortSpec {
 impl PortSpec {
     /// A port of type `T`.
     pub const fn new<T: PortValue>(direction: PortDirection, name: &'static str) -> Self {
-        PortSpec { name, direction, ty: PortType::of::<T>(), default: None, description: "", required: false }
+        PortSpec {
+            name,
+            direction,
+            ty: PortType::of::<T>(),
+            default: None,
+            description: "",
+            required: false,
+        }
     }
     /// An untyped port.
     pub const fn untyped(direction: PortDirection, name: &'static str) -> Self {
-        PortSpec { name, direction, ty: PortType::ANY, default: None, description: "", required: false }
+        PortSpec {
+            name,
+            direction,
+            ty: PortType::ANY,
+            default: None,
+            description: "",
+            required: false,
+        }
     }
     /// Sets the default.
     pub const fn default_value(mut self, default: &'static str) -> Self {

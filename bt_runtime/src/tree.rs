@@ -95,7 +95,10 @@ pub struct Tree {
 
 impl std::fmt::Debug for Tree {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("Tree").field("main_tree_id", &self.main_tree_id).field("nodes", &self.core.slots.len()).finish()
+        f.debug_struct("Tree")
+            .field("main_tree_id", &self.main_tree_id)
+            .field("nodes", &self.core.slots.len())
+            .finish()
     }
 }
 
@@ -121,16 +124,30 @@ impl Core {
 
     fn run_script(&mut self, i: usize, program: &Program) -> Result<ScriptValue, TickError> {
         let now = self.clock.now();
-        let mut env = ScopeEnv { store: &mut self.store, scope: self.slots[i].scope, enums: &self.enums, now };
-        program.eval(&mut env).map_err(|e| TickError::Script { node: self.slots[i].path.clone(), message: e.to_string() })
+        let mut env = ScopeEnv {
+            store: &mut self.store,
+            scope: self.slots[i].scope,
+            enums: &self.enums,
+            now,
+        };
+        program.eval(&mut env).map_err(|e| TickError::Script {
+            node: self.slots[i].path.clone(),
+            message: e.to_string(),
+        })
     }
 
     fn run_condition(&mut self, i: usize, program: &Program) -> Result<bool, TickError> {
         let now = self.clock.now();
-        let mut env = ScopeEnv { store: &mut self.store, scope: self.slots[i].scope, enums: &self.enums, now };
-        program
-            .eval_condition(&mut env)
-            .map_err(|e| TickError::Script { node: self.slots[i].path.clone(), message: e.to_string() })
+        let mut env = ScopeEnv {
+            store: &mut self.store,
+            scope: self.slots[i].scope,
+            enums: &self.enums,
+            now,
+        };
+        program.eval_condition(&mut env).map_err(|e| TickError::Script {
+            node: self.slots[i].path.clone(),
+            message: e.to_string(),
+        })
     }
 
     /// Runs pre/post script `k` of node `i` (taken out and put back to satisfy the borrow checker
@@ -142,7 +159,11 @@ impl Core {
         k: usize,
         f: impl FnOnce(&mut Core, &Program) -> R,
     ) -> Option<R> {
-        let taken = if post { self.slots[i].post[k].take() } else { self.slots[i].pre[k].take() }?;
+        let taken = if post {
+            self.slots[i].post[k].take()
+        } else {
+            self.slots[i].pre[k].take()
+        }?;
         let r = f(self, &taken);
         if post {
             self.slots[i].post[k] = Some(taken);
@@ -159,7 +180,9 @@ impl Core {
             }
             let status = self.slots[i].status;
             if status == NodeStatus::Idle || status == NodeStatus::Skipped {
-                let cond = self.with_script(i, false, k, |c, p| c.run_condition(i, p)).unwrap_or(Ok(false))?;
+                let cond = self
+                    .with_script(i, false, k, |c, p| c.run_condition(i, p))
+                    .unwrap_or(Ok(false))?;
                 if cond {
                     match k {
                         0 => return Ok(Some(NodeStatus::Failure)),
@@ -171,7 +194,9 @@ impl Core {
                     return Ok(Some(NodeStatus::Skipped));
                 }
             } else if status == NodeStatus::Running && k == 3 {
-                let cond = self.with_script(i, false, k, |c, p| c.run_condition(i, p)).unwrap_or(Ok(true))?;
+                let cond = self
+                    .with_script(i, false, k, |c, p| c.run_condition(i, p))
+                    .unwrap_or(Ok(true))?;
                 if !cond {
                     self.halt_node(i);
                     return Ok(Some(NodeStatus::Skipped));
@@ -371,7 +396,9 @@ impl TickContext<'_> {
 
     /// Reads input `port` as `T`: `Ok(None)` when the port is not set or its entry is empty.
     pub fn try_input<T: PortValue>(&self, port: &str) -> Result<Option<T>, TickError> {
-        let Some(v) = self.input_value(port) else { return Ok(None) };
+        let Some(v) = self.input_value(port) else {
+            return Ok(None);
+        };
         if v.is_empty() {
             return Ok(None);
         }
@@ -387,8 +414,10 @@ impl TickContext<'_> {
 
     /// Reads input `port` as `T`; a missing value is an error (BT.CPP's `getInput` failing).
     pub fn get_input<T: PortValue>(&self, port: &str) -> Result<T, TickError> {
-        self.try_input(port)?
-            .ok_or_else(|| TickError::MissingInput { node: self.path().to_string(), port: port.to_string() })
+        self.try_input(port)?.ok_or_else(|| TickError::MissingInput {
+            node: self.path().to_string(),
+            port: port.to_string(),
+        })
     }
 
     /// Writes output `port` (which must be bound to `{key}`; a literal output port is an error).
@@ -419,7 +448,10 @@ impl TickContext<'_> {
 
     /// A [`TickError::Node`] for this node.
     pub fn error(&self, message: impl Into<String>) -> TickError {
-        TickError::Node { node: self.path().to_string(), message: message.into() }
+        TickError::Node {
+            node: self.path().to_string(),
+            message: message.into(),
+        }
     }
 }
 
@@ -427,7 +459,10 @@ impl Tree {
     /// Ticks the root once; a completed root is reset to IDLE afterwards, as BT.CPP's `tickOnce`.
     pub fn tick_once(&mut self) -> Result<NodeStatus, TickError> {
         if self.core.slots.is_empty() {
-            return Err(TickError::Logic { node: String::new(), message: "empty tree".into() });
+            return Err(TickError::Logic {
+                node: String::new(),
+                message: "empty tree".into(),
+            });
         }
         let status = self.core.execute_tick(0);
         match status {
@@ -518,7 +553,11 @@ impl Tree {
 
     /// The first node with instance name `name`.
     pub fn find(&self, name: &str) -> Option<NodeInfo<'_>> {
-        self.core.slots.iter().position(|s| s.name == name).map(|i| self.node_info(i))
+        self.core
+            .slots
+            .iter()
+            .position(|s| s.name == name)
+            .map(|i| self.node_info(i))
     }
 
     /// Blackboards of the tree (scope 0 is the root tree's).

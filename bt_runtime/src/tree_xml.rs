@@ -21,7 +21,8 @@ impl Tree {
             esc(&self.main_tree_id)
         );
         // (tree id, SubTree slot or None for the main tree, root slot)
-        let mut queue: Vec<(String, Option<usize>, Option<usize>)> = vec![(self.main_tree_id.clone(), None, slots.first().map(|_| 0))];
+        let mut queue: Vec<(String, Option<usize>, Option<usize>)> =
+            vec![(self.main_tree_id.clone(), None, slots.first().map(|_| 0))];
         let mut qi = 0;
         while qi < queue.len() {
             let (id, sub, root) = queue[qi].clone();
@@ -41,7 +42,11 @@ impl Tree {
                     let _ = writeln!(out, "{pad}</{}>", esc(&s.id));
                     continue;
                 }
-                let tag = if s.kind == NodeKind::SubTree { "SubTree" } else { s.id.as_str() };
+                let tag = if s.kind == NodeKind::SubTree {
+                    "SubTree"
+                } else {
+                    s.id.as_str()
+                };
                 let _ = write!(out, "{pad}<{tag}");
                 if s.kind == NodeKind::SubTree {
                     let sid = s.subtree_id.clone().unwrap_or_default();

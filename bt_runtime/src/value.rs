@@ -221,7 +221,9 @@ macro_rules! int_port_value {
         impl PortValue for $t {
             const TYPE_NAME: &'static str = $name;
             fn from_port_str(s: &str) -> Result<Self, String> {
-                s.trim().parse::<$t>().map_err(|e| format!("`{s}` is not a valid {}: {e}", $name))
+                s.trim()
+                    .parse::<$t>()
+                    .map_err(|e| format!("`{s}` is not a valid {}: {e}", $name))
             }
             fn into_value(self) -> Value {
                 Value::Int(self as i64)
@@ -259,7 +261,9 @@ fn double_from_value(v: &Value) -> Option<f64> {
 impl PortValue for f64 {
     const TYPE_NAME: &'static str = "double";
     fn from_port_str(s: &str) -> Result<Self, String> {
-        s.trim().parse::<f64>().map_err(|e| format!("`{s}` is not a valid double: {e}"))
+        s.trim()
+            .parse::<f64>()
+            .map_err(|e| format!("`{s}` is not a valid double: {e}"))
     }
     fn into_value(self) -> Value {
         Value::Double(self)
@@ -278,7 +282,9 @@ impl PortValue for f64 {
 impl PortValue for f32 {
     const TYPE_NAME: &'static str = "float";
     fn from_port_str(s: &str) -> Result<Self, String> {
-        s.trim().parse::<f32>().map_err(|e| format!("`{s}` is not a valid float: {e}"))
+        s.trim()
+            .parse::<f32>()
+            .map_err(|e| format!("`{s}` is not a valid float: {e}"))
     }
     fn into_value(self) -> Value {
         Value::Double(f64::from(self))
@@ -319,7 +325,8 @@ impl PortValue for String {
 impl PortValue for NodeStatus {
     const TYPE_NAME: &'static str = "BT::NodeStatus";
     fn from_port_str(s: &str) -> Result<Self, String> {
-        NodeStatus::parse(s).ok_or_else(|| format!("`{s}` is not a NodeStatus (SUCCESS, FAILURE, RUNNING, SKIPPED, IDLE)"))
+        NodeStatus::parse(s)
+            .ok_or_else(|| format!("`{s}` is not a NodeStatus (SUCCESS, FAILURE, RUNNING, SKIPPED, IDLE)"))
     }
     fn into_value(self) -> Value {
         Value::Str(self.as_str().to_string())
@@ -392,7 +399,10 @@ macro_rules! queue_port_value {
 queue_port_value!(i32, "std::shared_ptr<std::deque<int, std::allocator<int> > >");
 queue_port_value!(f64, "std::shared_ptr<std::deque<double, std::allocator<double> > >");
 queue_port_value!(bool, "std::shared_ptr<std::deque<bool, std::allocator<bool> > >");
-queue_port_value!(String, "std::shared_ptr<std::deque<std::string, std::allocator<std::string> > >");
+queue_port_value!(
+    String,
+    "std::shared_ptr<std::deque<std::string, std::allocator<std::string> > >"
+);
 
 /// The value of an untyped port (BT.CPP's `AnyTypeAllowed`/`BT::Any`): whatever is stored, read as a
 /// [`Value`]; literals stay strings.
@@ -428,7 +438,14 @@ mod tests {
 
     #[test]
     fn doubles_print_in_shortest_round_trip_form() {
-        for (d, s) in [(0.1, "0.1"), (2.5e-7, "2.5e-7"), (1e21, "1e21"), (3.0, "3"), (-0.5, "-0.5"), (123456.789, "123456.789")] {
+        for (d, s) in [
+            (0.1, "0.1"),
+            (2.5e-7, "2.5e-7"),
+            (1e21, "1e21"),
+            (3.0, "3"),
+            (-0.5, "-0.5"),
+            (123456.789, "123456.789"),
+        ] {
             assert_eq!(format_double(d), s);
             assert_eq!(format_double(d).parse::<f64>().unwrap(), d);
         }

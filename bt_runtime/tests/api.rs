@@ -73,11 +73,18 @@ const BATTERY_PORTS: &[PortSpec] = &[input_port::<f64>("min").default_value("0.2
 fn factory(result: &Slot, halted: &Arc<Mutex<u32>>) -> Factory {
     let mut f = Factory::new();
     let (r, h) = (result.clone(), halted.clone());
-    f.register_async_action("MoveTo", MOVE_PORTS, move || MoveTo { result: r.clone(), halted: h.clone() });
+    f.register_async_action("MoveTo", MOVE_PORTS, move || MoveTo {
+        result: r.clone(),
+        halted: h.clone(),
+    });
     f.register_condition("BatteryOk", BATTERY_PORTS, |ctx| {
         let min: f64 = ctx.get_input("min")?;
         let level = ctx.blackboard().get::<f64>(ctx.scope(), "battery").unwrap_or(1.0);
-        Ok(if level >= min { NodeStatus::Success } else { NodeStatus::Failure })
+        Ok(if level >= min {
+            NodeStatus::Success
+        } else {
+            NodeStatus::Failure
+        })
     });
     f
 }
@@ -120,9 +127,16 @@ fn async_action_is_halted_by_a_failing_condition() {
 fn user_type_literals_are_checked_at_load() {
     let (result, halted) = (Slot::default(), Arc::new(Mutex::new(0)));
     let f = factory(&result, &halted);
-    let err = f.create_tree_from_text(&TREE.replace("1.5;2", "1.5"), None).unwrap_err();
+    let err = f
+        .create_tree_from_text(&TREE.replace("1.5;2", "1.5"), None)
+        .unwrap_err();
     assert_eq!(err.errors.len(), 1);
-    assert!(err.errors[0].to_string().contains("<string>:5:21: bad value `1.5` for port `goal` of `MoveTo` (type Pose2D): expected `x;y`"), "{err}");
+    assert!(
+        err.errors[0]
+            .to_string()
+            .contains("<string>:5:21: bad value `1.5` for port `goal` of `MoveTo` (type Pose2D): expected `x;y`"),
+        "{err}"
+    );
 }
 
 struct Counter {
@@ -136,7 +150,11 @@ impl StatefulAction for Counter {
     }
     fn on_running(&mut self, _ctx: &mut TickContext<'_>) -> Result<NodeStatus, TickError> {
         self.left -= 1;
-        Ok(if self.left == 0 { NodeStatus::Success } else { NodeStatus::Running })
+        Ok(if self.left == 0 {
+            NodeStatus::Success
+        } else {
+            NodeStatus::Running
+        })
     }
     fn on_halted(&mut self, _ctx: &mut TickContext<'_>) {}
 }
@@ -151,8 +169,15 @@ fn observers_see_every_transition_in_order() {
     let rec = TransitionRecorder::new();
     tree.add_observer(Box::new(rec.clone()));
     let statuses = tree.tick_while_running(10).unwrap();
-    assert_eq!(statuses, [NodeStatus::Running, NodeStatus::Running, NodeStatus::Success]);
-    let t: Vec<String> = rec.take().iter().map(|t| format!("{}:{}:{}->{}", t.uid, t.path, t.prev, t.new)).collect();
+    assert_eq!(
+        statuses,
+        [NodeStatus::Running, NodeStatus::Running, NodeStatus::Success]
+    );
+    let t: Vec<String> = rec
+        .take()
+        .iter()
+        .map(|t| format!("{}:{}:{}->{}", t.uid, t.path, t.prev, t.new))
+        .collect();
     assert_eq!(
         t,
         [
@@ -166,8 +191,12 @@ fn observers_see_every_transition_in_order() {
             "1:Sequence::1:SUCCESS->IDLE",
         ]
     );
-    let nodes: Vec<(u16, Option<u16>, Vec<u16>)> = tree.nodes().map(|n| (n.uid, n.parent_uid, n.children_uids)).collect();
-    assert_eq!(nodes, [(1, None, vec![2, 3]), (2, Some(1), vec![]), (3, Some(1), vec![])]);
+    let nodes: Vec<(u16, Option<u16>, Vec<u16>)> =
+        tree.nodes().map(|n| (n.uid, n.parent_uid, n.children_uids)).collect();
+    assert_eq!(
+        nodes,
+        [(1, None, vec![2, 3]), (2, Some(1), vec![]), (3, Some(1), vec![])]
+    );
 }
 
 #[test]
@@ -179,9 +208,15 @@ fn tree_exports_xml_with_uids_and_subtrees() {
 </root>"#;
     let tree = f.create_tree_from_text(xml, None).unwrap();
     let out = tree.to_xml(true);
-    assert!(out.contains(r#"<SubTree ID="Sub" name="Sub" x="{y}" _uid="2" _fullpath="Sub::2"/>"#), "{out}");
+    assert!(
+        out.contains(r#"<SubTree ID="Sub" name="Sub" x="{y}" _uid="2" _fullpath="Sub::2"/>"#),
+        "{out}"
+    );
     assert!(out.contains(r#"<BehaviorTree ID="Sub" _fullpath="Sub::2">"#), "{out}");
-    assert!(out.contains(r#"<Script name="Script" code="x := 1" _uid="3" _fullpath="Sub::2/Script::3"/>"#), "{out}");
+    assert!(
+        out.contains(r#"<Script name="Script" code="x := 1" _uid="3" _fullpath="Sub::2/Script::3"/>"#),
+        "{out}"
+    );
     assert!(out.contains(r#"<Action ID="Script">"#), "{out}");
     // The export loads again.
     let again = f.create_tree_from_text(&tree.to_xml(false), None).unwrap();

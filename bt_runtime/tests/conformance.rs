@@ -72,7 +72,9 @@ fn run_case(path: &Path) -> Result<(), String> {
     }
     let clock = ManualClock::new();
     f.set_clock(Arc::new(clock.clone()));
-    let mut tree = f.create_tree_from_text(&case.tree, None).map_err(|e| format!("load failed:\n{e}"))?;
+    let mut tree = f
+        .create_tree_from_text(&case.tree, None)
+        .map_err(|e| format!("load failed:\n{e}"))?;
     for (i, step) in case.ticks.iter().enumerate() {
         let at = format!("tick {}", i + 1);
         clock.advance_ms(step.advance_ms);
@@ -106,7 +108,10 @@ fn run_case(path: &Path) -> Result<(), String> {
             }
         }
         for (name, want) in &step.status {
-            let got = tree.find(name).map(|n| n.status).ok_or_else(|| format!("{at}: no node named `{name}`"))?;
+            let got = tree
+                .find(name)
+                .map(|n| n.status)
+                .ok_or_else(|| format!("{at}: no node named `{name}`"))?;
             if got.as_str() != want {
                 return Err(format!("{at}: `{name}` is {got}, expected {want}"));
             }
@@ -157,5 +162,11 @@ fn conformance_suite() {
             failures.push(format!("{}: {e}", f.file_name().unwrap().to_string_lossy()));
         }
     }
-    assert!(failures.is_empty(), "{} of {} cases failed:\n{}", failures.len(), files.len(), failures.join("\n"));
+    assert!(
+        failures.is_empty(),
+        "{} of {} cases failed:\n{}",
+        failures.len(),
+        files.len(),
+        failures.join("\n")
+    );
 }

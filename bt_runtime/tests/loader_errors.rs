@@ -45,7 +45,7 @@ fn every_error_is_reported_with_its_position() {
         "t.xml:11:7: SubTree `Nope` does not exist",
         "t.xml:12:35: bad script in `_skipIf`",
         "t.xml:13:7: `Timeout` is missing its required port `msec`",
-        "SubTree `A` includes itself",
+        "SubTree `A` includes itself (A -> B -> A)",
     ];
     for want in expect {
         assert!(errs.iter().any(|e| e.contains(want)), "missing `{want}` in {errs:#?}");
@@ -54,10 +54,17 @@ fn every_error_is_reported_with_its_position() {
 
 #[test]
 fn malformed_xml_is_a_located_error() {
-    let errs = errors_of("<root BTCPP_format=\"4\">\n  <BehaviorTree ID=\"M\">\n    <Sequence>\n  </BehaviorTree>\n</root>");
+    let errs =
+        errors_of("<root BTCPP_format=\"4\">\n  <BehaviorTree ID=\"M\">\n    <Sequence>\n  </BehaviorTree>\n</root>");
     assert_eq!(errs.len(), 1, "{errs:?}");
     assert!(errs[0].starts_with("t.xml:"), "{errs:?}");
-    for bad in ["", "<", "<root", "<root><BehaviorTree>", "<root BTCPP_format=\"4\"><BehaviorTree ID=\"x\"><A/></BehaviorTree></root>"] {
+    for bad in [
+        "",
+        "<",
+        "<root",
+        "<root><BehaviorTree>",
+        "<root BTCPP_format=\"4\"><BehaviorTree ID=\"x\"><A/></BehaviorTree></root>",
+    ] {
         let _ = errors_of(bad);
     }
 }
@@ -94,6 +101,66 @@ fn blackboard_types_are_checked_across_subtrees() {
 </root>"#;
     let errs = errors_of(xml);
     assert_eq!(errs.len(), 1, "{errs:?}");
-    assert!(errs[0].contains("t.xml:9:21: blackboard entry `hz` has type `int`"), "{errs:?}");
+    assert!(
+        errs[0].contains("t.xml:9:21: blackboard entry `hz` has type `int`"),
+        "{errs:?}"
+    );
     assert!(errs[0].contains("expects `double`"), "{errs:?}");
+}
+
+#[test]
+fn exponential_subtree_expansion_is_refused() {
+    // Each tree uses the next one twice: 2^40 nodes if expanded.
+    let mut xml = String::from("<root BTCPP_format=\"4\" main_tree_to_execute=\"T0\">\n");
+    for i in 0..40 {
+        xml.push_str(&format!(
+            "<BehaviorTree ID=\"T{i}\"><Sequence><SubTree ID=\"T{n}\"/><SubTree ID=\"T{n}\"/></Sequence></BehaviorTree>\n",
+            n = i + 1
+        ));
+    }
+    xml.push_str("<BehaviorTree ID=\"T40\"><AlwaysSuccess/></BehaviorTree>\n</root>");
+    let errs = errors_of(&xml);
+    assert_eq!(errs.len(), 1, "{errs:?}");
+    assert!(errs[0].contains("more than 65534 nodes"), "{errs:?}");
+}
+
+#[test]
+fn deep_subtree_chains_are_refused_not_overflowed() {
+    let mut xml = String::from("<root BTCPP_format=\"4\" main_tree_to_execute=\"T0\">\n");
+    for i in 0..300 {
+        let open: String = "<Sequence>".repeat(10);
+        let close: String = "</Sequence>".repeat(10);
+        xml.push_str(&format!(
+            "<BehaviorTree ID=\"T{i}\">{open}<SubTree ID=\"T{}\"/>{close}</BehaviorTree>\n",
+            i + 1
+        ));
+    }
+    xml.push_str("<BehaviorTree ID=\"T300\"><AlwaysSuccess/></BehaviorTree>\n</root>");
+    let errs = errors_of(&xml);
+    assert_eq!(errs.len(), 1, "{errs:?}");
+    assert!(errs[0].contains("nested deeper than 256"), "{errs:?}");
+}
+
+#[test]
+fn trees_are_send() {
+    fn is_send<T: Send>() {}
+    is_send::<bt_runtime::Tree>();
+    is_send::<bt_runtime::Factory>();
+}
+
+#[test]
+fn a_single_document_at_the_depth_limit_checks_without_overflow() {
+    let depth = 250;
+    let xml = format!(
+        "<root BTCPP_format=\"4\"><BehaviorTree ID=\"M\">{}<AlwaysSuccess/>{}</BehaviorTree></root>",
+        "<Sequence>".repeat(depth),
+        "</Sequence>".repeat(depth)
+    );
+    let f = Factory::new();
+    let mut t = f.create_tree_from_text(&xml, None).unwrap();
+    assert_eq!(t.tick_once().unwrap(), NodeStatus::Success);
+    let too_deep = xml
+        .replace("<AlwaysSuccess/>", &"<Inverter>".repeat(10))
+        .replace("</BehaviorTree>", "</BehaviorTree>");
+    let _ = errors_of(&too_deep);
 }

@@ -26,8 +26,14 @@ fn nav2_style_trees_validate_against_the_model() {
         let diags = check(&dir().join(t));
         let errors: Vec<_> = diags.iter().filter(|d| d.severity == Severity::Error).collect();
         assert!(errors.is_empty(), "{t}: {errors:#?}");
-        let v3 = diags.iter().any(|d| d.severity == Severity::Warning && d.message.contains("v3"));
-        assert_eq!(v3, t.starts_with("humble"), "{t}: v3 warning expected only for Humble files: {diags:?}");
+        let v3 = diags
+            .iter()
+            .any(|d| d.severity == Severity::Warning && d.message.contains("v3"));
+        assert_eq!(
+            v3,
+            t.starts_with("humble"),
+            "{t}: v3 warning expected only for Humble files: {diags:?}"
+        );
     }
 }
 
@@ -35,7 +41,12 @@ fn nav2_style_trees_validate_against_the_model() {
 fn without_the_model_nav2_nodes_are_unknown() {
     let f = dir().join("jazzy_navigate_to_pose_w_replanning_and_recovery.xml");
     let diags = Factory::new().check_files(&[&f], None);
-    assert!(diags.iter().any(|d| d.message.starts_with("unknown node `ComputePathToPose`")), "{diags:#?}");
+    assert!(
+        diags
+            .iter()
+            .any(|d| d.message.starts_with("unknown node `ComputePathToPose`")),
+        "{diags:#?}"
+    );
 }
 
 #[test]
@@ -57,7 +68,10 @@ fn model_catches_typos_and_type_errors() {
     .unwrap();
     let diags = check(&tmp);
     let _ = std::fs::remove_file(&tmp);
-    let msgs: Vec<String> = diags.iter().map(|d| format!("{}:{}: {}", d.line, d.column, d.message)).collect();
+    let msgs: Vec<String> = diags
+        .iter()
+        .map(|d| format!("{}:{}: {}", d.line, d.column, d.message))
+        .collect();
     let want = [
         "4:54: `ComputePathToPose` has no port `planer_id`; did you mean `planner_id`?",
         "6:24: bad value `a lot` for port `spin_dist` of `Spin` (type double)",
@@ -86,6 +100,11 @@ fn type_mismatch_through_the_model() {
     let diags = check(&tmp);
     let _ = std::fs::remove_file(&tmp);
     assert_eq!(diags.len(), 1, "{diags:#?}");
-    assert!(diags[0].message.contains("blackboard entry `goal` has type `geometry_msgs::msg::PoseStamped`"), "{diags:#?}");
+    assert!(
+        diags[0]
+            .message
+            .contains("blackboard entry `goal` has type `geometry_msgs::msg::PoseStamped`"),
+        "{diags:#?}"
+    );
     assert_eq!((diags[0].line, diags[0].column), (5, 19));
 }

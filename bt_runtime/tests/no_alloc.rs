@@ -56,10 +56,17 @@ fn steady_state_tick_allocates_nothing() {
         let _ = tree.tick_once();
     }
     COUNTING.store(false, Ordering::SeqCst);
-    assert_eq!(ALLOCS.load(Ordering::SeqCst), 0, "allocations during 200 steady-state ticks");
+    assert_eq!(
+        ALLOCS.load(Ordering::SeqCst),
+        0,
+        "allocations during 200 steady-state ticks"
+    );
     let per_tick = (tree.node_ticks() - before) / 200;
     println!("{per_tick} node ticks per tree tick");
-    assert!(per_tick >= 150, "the tree does real work each tick ({per_tick} node ticks)");
+    assert!(
+        per_tick >= 150,
+        "the tree does real work each tick ({per_tick} node ticks)"
+    );
     let counter: i64 = tree.get("counter").unwrap();
     assert!(counter > 0, "the scripts ran");
     assert!(statuses.contains(&bt_runtime::NodeStatus::Running));

@@ -72,7 +72,10 @@ fn check(files: &[PathBuf], model: Option<&std::path::Path>) -> u8 {
 }
 
 fn error_json(message: &str) -> String {
-    format!("{{\"status\": \"ERROR\", \"error\": {}}}", serde_json::Value::String(message.to_string()))
+    format!(
+        "{{\"status\": \"ERROR\", \"error\": {}}}",
+        serde_json::Value::String(message.to_string())
+    )
 }
 
 /// Builds and runs the tree; returns the JSON line and the exit code.

@@ -40,7 +40,12 @@ pub(crate) fn roots_to_check(project: &Project, tree_id: Option<&str>) -> Vec<St
     for t in &project.trees {
         refs(&t.element, &mut used);
     }
-    let roots: Vec<String> = project.trees.iter().filter(|t| !used.contains(&t.id)).map(|t| t.id.clone()).collect();
+    let roots: Vec<String> = project
+        .trees
+        .iter()
+        .filter(|t| !used.contains(&t.id))
+        .map(|t| t.id.clone())
+        .collect();
     if roots.is_empty() {
         project.trees.iter().map(|t| t.id.clone()).collect()
     } else {
@@ -63,7 +68,14 @@ struct Walker<'a> {
     origins: HashMap<EntryId, Origin>,
     diags: Vec<Diagnostic>,
     ancestors: Vec<String>,
+    depth: usize,
+    too_big: bool,
 }
+
+/// Most nodes of an instantiated tree (uids are `u16`).
+pub const MAX_NODES: usize = 65_534;
+/// Deepest nesting of an instantiated tree, SubTrees included.
+pub const MAX_TOTAL_DEPTH: usize = 256;
 
 /// Literal SubTree remapping values keep a number type, as BT.CPP 4.7+ does.
 fn infer_literal(s: &str) -> Value {
@@ -81,7 +93,15 @@ fn infer_literal(s: &str) -> Value {
 }
 
 impl Walker<'_> {
-    fn bind_entry(&mut self, scope: ScopeId, key: &str, port: &crate::model::PortModel, node_id: &str, file: usize, offset: usize) -> EntryId {
+    fn bind_entry(
+        &mut self,
+        scope: ScopeId,
+        key: &str,
+        port: &crate::model::PortModel,
+        node_id: &str,
+        file: usize,
+        offset: usize,
+    ) -> EntryId {
         let id = self.store.get_or_create(scope, key, &port.type_name, port.parse);
         let entry_type = self.store.entry(id).type_name.clone();
         if let Some(origin) = self.origins.get(&id) {
@@ -100,7 +120,14 @@ impl Walker<'_> {
                 let e = self.store.entry_mut(id);
                 e.type_name = port.type_name.clone();
                 e.parse = port.parse;
-                self.origins.insert(id, Origin { file, offset, node: node_id.to_string() });
+                self.origins.insert(
+                    id,
+                    Origin {
+                        file,
+                        offset,
+                        node: node_id.to_string(),
+                    },
+                );
             }
         } else if is_strongly_typed(&port.type_name) || entry_type.is_empty() {
             if !is_strongly_typed(&entry_type) && is_strongly_typed(&port.type_name) {
@@ -109,7 +136,14 @@ impl Walker<'_> {
                 e.parse = port.parse;
             }
             if is_strongly_typed(&port.type_name) {
-                self.origins.insert(id, Origin { file, offset, node: node_id.to_string() });
+                self.origins.insert(
+                    id,
+                    Origin {
+                        file,
+                        offset,
+                        node: node_id.to_string(),
+                    },
+                );
             }
         }
         id
@@ -121,7 +155,11 @@ impl Walker<'_> {
     }
 
     fn attributes(el: &Element) -> Vec<(String, String)> {
-        el.attrs.iter().filter(|a| a.name != "ID").map(|a| (a.name.clone(), a.value.clone())).collect()
+        el.attrs
+            .iter()
+            .filter(|a| a.name != "ID")
+            .map(|a| (a.name.clone(), a.value.clone()))
+            .collect()
     }
 
     fn scripts(el: &Element) -> ([Option<crate::script::Program>; 4], [Option<crate::script::Program>; 4]) {
@@ -139,6 +177,28 @@ impl Walker<'_> {
     }
 
     fn walk(&mut self, el: &Element, scope: ScopeId, prefix: &str, parent: Option<usize>) -> Option<usize> {
+        // SubTrees nest documents: bound the total depth and size so a hostile file cannot
+        // overflow the stack or expand exponentially.
+        if self.slots.len() >= MAX_NODES || self.depth >= MAX_TOTAL_DEPTH {
+            if !self.too_big {
+                self.too_big = true;
+                let what = if self.depth >= MAX_TOTAL_DEPTH {
+                    format!("the tree is nested deeper than {MAX_TOTAL_DEPTH} levels (counting SubTrees)")
+                } else {
+                    format!("the tree has more than {MAX_NODES} nodes once SubTrees are expanded")
+                };
+                let d = self.project.error(el.file, el.offset, what);
+                self.diags.push(d);
+            }
+            return None;
+        }
+        self.depth += 1;
+        let r = self.walk_inner(el, scope, prefix, parent);
+        self.depth -= 1;
+        r
+    }
+
+    fn walk_inner(&mut self, el: &Element, scope: ScopeId, prefix: &str, parent: Option<usize>) -> Option<usize> {
         let id = element_id(el)?.to_string();
         let name = el.attr("name").map_or_else(|| id.clone(), str::to_string);
         let index = self.slots.len();
@@ -173,7 +233,11 @@ impl Walker<'_> {
                     _ => PortSource::Literal(Value::Str(raw.clone())),
                 }
             };
-            ports.push(PortBinding { name: p.name.clone(), direction: p.direction, source });
+            ports.push(PortBinding {
+                name: p.name.clone(),
+                direction: p.direction,
+                source,
+            });
         }
         let attributes = Self::attributes(el);
         let mut behavior = None;
@@ -181,11 +245,18 @@ impl Walker<'_> {
         if let Some(f) = self.factory {
             if let Some(reg) = f.regs.get(&id) {
                 sync_leaf = reg.sync_leaf;
-                let info = BuildInfo { name: &name, id: &id, path: &path, attributes: &attributes };
+                let info = BuildInfo {
+                    name: &name,
+                    id: &id,
+                    path: &path,
+                    attributes: &attributes,
+                };
                 match (reg.builder)(&info) {
                     Ok(b) => behavior = Some(b),
                     Err(msg) => {
-                        let d = self.project.error(el.file, el.offset, format!("cannot create `{id}`: {msg}"));
+                        let d = self
+                            .project
+                            .error(el.file, el.offset, format!("cannot create `{id}`: {msg}"));
                         self.diags.push(d);
                     }
                 }
@@ -246,7 +317,11 @@ impl Walker<'_> {
             if !is_port_name(&a.name) {
                 continue;
             }
-            let v = if a.value.trim() == "{=}" { format!("{{{}}}", a.name) } else { a.value.clone() };
+            let v = if a.value.trim() == "{=}" {
+                format!("{{{}}}", a.name)
+            } else {
+                a.value.clone()
+            };
             remaps.push((a.name.clone(), v, a.offset));
         }
         if let Some(model) = self.project.subtree_model(id) {
@@ -262,7 +337,10 @@ impl Walker<'_> {
         let now = self.factory.map_or(std::time::Duration::ZERO, |f| f.clock.now());
         for (port, value, _) in &remaps {
             if let Some(key) = blackboard_key(value) {
-                self.store.scope_mut(new_scope).remap.insert(port.clone(), key.to_string());
+                self.store
+                    .scope_mut(new_scope)
+                    .remap
+                    .insert(port.clone(), key.to_string());
             }
         }
         for (port, value, _) in &remaps {
@@ -272,8 +350,9 @@ impl Walker<'_> {
             }
         }
         let attributes = Self::attributes(el);
-        let behavior: Option<Box<dyn crate::tree::TreeNode>> =
-            self.factory.map(|_| Box::new(crate::nodes::decorators::subtree::SubTreeNode) as Box<dyn crate::tree::TreeNode>);
+        let behavior: Option<Box<dyn crate::tree::TreeNode>> = self
+            .factory
+            .map(|_| Box::new(crate::nodes::decorators::subtree::SubTreeNode) as Box<dyn crate::tree::TreeNode>);
         let slot = Slot {
             uid: u16::try_from(self.slots.len() + 1).unwrap_or(u16::MAX),
             name,
@@ -320,6 +399,8 @@ fn run_walk<'a>(
         origins: HashMap::new(),
         diags: Vec::new(),
         ancestors: vec![tree_id.to_string()],
+        depth: 0,
+        too_big: false,
     };
     if let Some(t) = project.tree(tree_id) {
         if let Some(root) = t.element.children.first() {
@@ -345,7 +426,10 @@ pub(crate) fn instantiate(factory: &Factory, project: &Project, tree_id: Option<
                 errors: vec![project.error(
                     0,
                     0,
-                    format!("several trees ({}) and no main_tree_to_execute: choose one", names.join(", ")),
+                    format!(
+                        "several trees ({}) and no main_tree_to_execute: choose one",
+                        names.join(", ")
+                    ),
                 )],
             });
         }
@@ -368,7 +452,9 @@ pub(crate) fn instantiate(factory: &Factory, project: &Project, tree_id: Option<
         return Err(LoadError { errors: w.diags });
     }
     if w.slots.len() > usize::from(u16::MAX) - 1 {
-        return Err(LoadError { errors: vec![project.error(0, 0, "tree has more than 65534 nodes")] });
+        return Err(LoadError {
+            errors: vec![project.error(0, 0, "tree has more than 65534 nodes")],
+        });
     }
     let mut used: Vec<&str> = w.slots.iter().map(|s| s.id.as_str()).collect();
     used.sort_unstable();

@@ -2,7 +2,7 @@
 //! reported with its position (unknown IDs with the closest known name, ports, children counts,
 //! literals, scripts, missing or recursive SubTrees), then the blackboard type check.
 
-use std::collections::{BTreeMap, HashSet};
+use std::collections::BTreeMap;
 
 use crate::error::Diagnostic;
 use crate::model::NodeModel;
@@ -101,7 +101,11 @@ impl Checker<'_> {
             }
         } else {
             if let Some(a) = el.attr_full("ID") {
-                self.err(el.file, a.offset, format!("attribute ID is not allowed in <{}> (compact form)", el.name));
+                self.err(
+                    el.file,
+                    a.offset,
+                    format!("attribute ID is not allowed in <{}> (compact form)", el.name),
+                );
             }
             el.name.clone()
         };
@@ -133,7 +137,11 @@ impl Checker<'_> {
                 (a, Some(b)) => format!("{a} to {b} children"),
                 (a, None) => format!("at least {a} child{}", if a == 1 { "" } else { "ren" }),
             };
-            self.err(el.file, el.offset, format!("`{id}` ({}) takes {want}, found {n}", model.kind));
+            self.err(
+                el.file,
+                el.offset,
+                format!("`{id}` ({}) takes {want}, found {n}", model.kind),
+            );
         }
         let port_names: Vec<&str> = model.ports.iter().map(|p| p.name.as_str()).collect();
         for a in &el.attrs {
@@ -147,7 +155,11 @@ impl Checker<'_> {
                     format!("known ports: {}", port_names.join(", "))
                 };
                 let hint = suggestion(&a.name, &port_names);
-                self.err(el.file, a.offset, format!("`{id}` has no port `{}`{hint} ({known})", a.name));
+                self.err(
+                    el.file,
+                    a.offset,
+                    format!("`{id}` has no port `{}`{hint} ({known})", a.name),
+                );
                 continue;
             };
             if a.value.trim() == "{=}" {
@@ -163,7 +175,10 @@ impl Checker<'_> {
                 self.err(
                     el.file,
                     a.offset,
-                    format!("output port `{}` of `{id}` must be a blackboard entry `{{key}}`, not `{}`", a.name, a.value),
+                    format!(
+                        "output port `{}` of `{id}` must be a blackboard entry `{{key}}`, not `{}`",
+                        a.name, a.value
+                    ),
                 );
                 continue;
             }
@@ -175,14 +190,21 @@ impl Checker<'_> {
                     self.err(
                         el.file,
                         a.value_offset,
-                        format!("bad value `{}` for port `{}` of `{id}` (type {}): {msg}", a.value, a.name, port.type_name),
+                        format!(
+                            "bad value `{}` for port `{}` of `{id}` (type {}): {msg}",
+                            a.value, a.name, port.type_name
+                        ),
                     );
                 }
             }
         }
         for p in &model.ports {
             if p.required && p.default.is_none() && el.attr(&p.name).is_none() {
-                self.err(el.file, el.offset, format!("`{id}` is missing its required port `{}`", p.name));
+                self.err(
+                    el.file,
+                    el.offset,
+                    format!("`{id}` is missing its required port `{}`", p.name),
+                );
             }
         }
         for c in &el.children {
@@ -196,7 +218,11 @@ impl Checker<'_> {
             self.err(el.file, el.offset, format!("SubTree `{id}` does not exist{hint}"));
         }
         if !el.children.is_empty() {
-            self.err(el.file, el.offset, format!("<SubTree ID=\"{id}\"> must not have children"));
+            self.err(
+                el.file,
+                el.offset,
+                format!("<SubTree ID=\"{id}\"> must not have children"),
+            );
         }
         let mut autoremap = false;
         for a in &el.attrs {
@@ -216,7 +242,10 @@ impl Checker<'_> {
                     self.err(
                         el.file,
                         el.offset,
-                        format!("SubTree `{id}` is missing its port `{}` (declared in <TreeNodesModel> without a default)", p.name),
+                        format!(
+                            "SubTree `{id}` is missing its port `{}` (declared in <TreeNodesModel> without a default)",
+                            p.name
+                        ),
                     );
                 }
             }
@@ -236,42 +265,52 @@ fn subtree_refs(el: &Element, out: &mut Vec<(String, usize, usize)>) {
 }
 
 fn check_recursion(project: &Project, out: &mut Vec<Diagnostic>) {
-    let refs: BTreeMap<&str, Vec<(String, usize, usize)>> = project
+    let ids: Vec<&str> = project.trees.iter().map(|t| t.id.as_str()).collect();
+    let index = |id: &str| ids.iter().position(|t| *t == id);
+    let edges: Vec<Vec<(usize, usize, usize)>> = project
         .trees
         .iter()
         .map(|t| {
             let mut r = Vec::new();
             subtree_refs(&t.element, &mut r);
-            (t.id.as_str(), r)
+            r.into_iter()
+                .filter_map(|(id, file, offset)| index(&id).map(|j| (j, file, offset)))
+                .collect()
         })
         .collect();
-    let mut reported: HashSet<(usize, usize)> = HashSet::new();
-    // Iterative DFS keeping the path, so long chains cannot overflow the stack.
-    for start in refs.keys() {
-        let mut path: Vec<(&str, usize)> = vec![(start, 0)];
-        while let Some(&mut (node, ref mut next)) = path.last_mut() {
-            let edges = refs.get(node).map_or(&[][..], |v| v.as_slice());
-            if *next >= edges.len() {
+    // Iterative three-colour DFS: linear in trees + references, reports each back edge once.
+    let mut colour = vec![0u8; ids.len()]; // 0 new, 1 on the path, 2 done
+    for start in 0..ids.len() {
+        if colour[start] != 0 {
+            continue;
+        }
+        let mut path: Vec<(usize, usize)> = vec![(start, 0)];
+        colour[start] = 1;
+        while let Some(top) = path.last_mut() {
+            let (node, next) = (top.0, top.1);
+            if next >= edges[node].len() {
+                colour[node] = 2;
                 path.pop();
                 continue;
             }
-            let (target, file, offset) = &edges[*next];
-            *next += 1;
-            if let Some(pos) = path.iter().position(|(n, _)| n == target) {
-                if reported.insert((*file, *offset)) && pos == 0 {
-                    let mut chain: Vec<&str> = path[pos..].iter().map(|(n, _)| *n).collect();
-                    chain.push(target);
+            top.1 += 1;
+            let (target, file, offset) = edges[node][next];
+            match colour[target] {
+                0 => {
+                    colour[target] = 1;
+                    path.push((target, 0));
+                }
+                1 => {
+                    let pos = path.iter().position(|(n, _)| *n == target).unwrap_or(0);
+                    let mut chain: Vec<&str> = path[pos..].iter().map(|(n, _)| ids[*n]).collect();
+                    chain.push(ids[target]);
                     out.push(project.error(
-                        *file,
-                        *offset,
-                        format!("SubTree `{target}` includes itself ({})", chain.join(" -> ")),
+                        file,
+                        offset,
+                        format!("SubTree `{}` includes itself ({})", ids[target], chain.join(" -> ")),
                     ));
                 }
-                continue;
-            }
-            if refs.contains_key(target.as_str()) && path.len() < 512 {
-                let t: &str = refs.get_key_value(target.as_str()).map_or("", |(k, _)| k);
-                path.push((t, 0));
+                _ => {}
             }
         }
     }
@@ -290,10 +329,22 @@ pub fn check_all(project: &Project, models: &BTreeMap<String, NodeModel>, tree_i
     for t in &project.trees {
         let el = &t.element;
         if el.children.len() != 1 {
-            c.err(el.file, el.offset, format!("<BehaviorTree ID=\"{}\"> must have exactly 1 child, found {}", t.id, el.children.len()));
+            c.err(
+                el.file,
+                el.offset,
+                format!(
+                    "<BehaviorTree ID=\"{}\"> must have exactly 1 child, found {}",
+                    t.id,
+                    el.children.len()
+                ),
+            );
         }
         if models.contains_key(&t.id) {
-            c.err(el.file, el.offset, format!("BehaviorTree ID `{}` is the name of a registered node", t.id));
+            c.err(
+                el.file,
+                el.offset,
+                format!("BehaviorTree ID `{}` is the name of a registered node", t.id),
+            );
         }
         for ch in &el.children {
             c.element(ch);

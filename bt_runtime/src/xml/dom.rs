@@ -66,8 +66,18 @@ impl SourceFile {
     /// Indexes `text`.
     pub fn new(display: String, path: Option<std::path::PathBuf>, text: String) -> Self {
         let mut line_starts = vec![0];
-        line_starts.extend(text.bytes().enumerate().filter(|(_, b)| *b == b'\n').map(|(i, _)| i + 1));
-        SourceFile { display, path, text, line_starts }
+        line_starts.extend(
+            text.bytes()
+                .enumerate()
+                .filter(|(_, b)| *b == b'\n')
+                .map(|(i, _)| i + 1),
+        );
+        SourceFile {
+            display,
+            path,
+            text,
+            line_starts,
+        }
     }
 
     /// 1-based line and column (in characters) of byte `offset`.
@@ -120,13 +130,19 @@ fn make_element(text: &str, file: usize, start: usize, end: usize, e: &BytesStar
     let mut attrs = Vec::new();
     let mut cursor = start + 1 + name.len();
     for a in e.attributes().with_checks(true) {
-        let a = a.map_err(|err| XmlError { offset: start, message: format!("bad attribute in <{name}>: {err}") })?;
+        let a = a.map_err(|err| XmlError {
+            offset: start,
+            message: format!("bad attribute in <{name}>: {err}"),
+        })?;
         let aname = String::from_utf8_lossy(a.key.as_ref()).into_owned();
         let raw = String::from_utf8_lossy(&a.value).into_owned();
         let value = match a.unescape_value() {
             Ok(v) => v.into_owned(),
             Err(err) => {
-                return Err(XmlError { offset: start, message: format!("bad value of attribute `{aname}`: {err}") })
+                return Err(XmlError {
+                    offset: start,
+                    message: format!("bad value of attribute `{aname}`: {err}"),
+                })
             }
         };
         let offset = find_attr_offset(text, cursor, end, &aname).unwrap_or(start);
@@ -137,9 +153,22 @@ fn make_element(text: &str, file: usize, start: usize, end: usize, e: &BytesStar
             .map_or(offset, |q| offset + q + 1);
         cursor = (value_offset + raw.len()).max(cursor);
         let value_is_verbatim = !raw.contains('&') && !raw.contains('\n');
-        attrs.push(Attr { name: aname, value, offset, value_offset, value_is_verbatim });
+        attrs.push(Attr {
+            name: aname,
+            value,
+            offset,
+            value_offset,
+            value_is_verbatim,
+        });
     }
-    Ok(Element { name, attrs, children: Vec::new(), text: String::new(), file, offset: start })
+    Ok(Element {
+        name,
+        attrs,
+        children: Vec::new(),
+        text: String::new(),
+        file,
+        offset: start,
+    })
 }
 
 /// Parses `text` (file index `file`) into its root element.
@@ -153,21 +182,33 @@ pub fn parse(text: &str, file: usize) -> Result<Element, XmlError> {
         let ev = match reader.read_event() {
             Ok(ev) => ev,
             Err(err) => {
-                return Err(XmlError { offset: to_usize(reader.error_position()), message: format!("malformed XML: {err}") })
+                return Err(XmlError {
+                    offset: to_usize(reader.error_position()),
+                    message: format!("malformed XML: {err}"),
+                })
             }
         };
         let after = to_usize(reader.buffer_position());
         // `before` may point at whitespace skipped by the reader; move to the `<`.
-        let start = text.get(before..after).and_then(|s| s.find('<')).map_or(before, |p| before + p);
+        let start = text
+            .get(before..after)
+            .and_then(|s| s.find('<'))
+            .map_or(before, |p| before + p);
         match ev {
             Event::Start(e) | Event::Empty(e) => {
                 let is_empty = after > 1 && text.as_bytes().get(after - 2) == Some(&b'/');
                 let el = make_element(text, file, start, after, &e)?;
                 if root.is_some() && stack.is_empty() {
-                    return Err(XmlError { offset: start, message: "more than one root element".into() });
+                    return Err(XmlError {
+                        offset: start,
+                        message: "more than one root element".into(),
+                    });
                 }
                 if stack.len() >= MAX_DEPTH {
-                    return Err(XmlError { offset: start, message: format!("elements nested deeper than {MAX_DEPTH}") });
+                    return Err(XmlError {
+                        offset: start,
+                        message: format!("elements nested deeper than {MAX_DEPTH}"),
+                    });
                 }
                 if is_empty {
                     match stack.last_mut() {
@@ -180,7 +221,10 @@ pub fn parse(text: &str, file: usize) -> Result<Element, XmlError> {
             }
             Event::End(_) => {
                 let Some(el) = stack.pop() else {
-                    return Err(XmlError { offset: start, message: "closing tag without an opening tag".into() });
+                    return Err(XmlError {
+                        offset: start,
+                        message: "closing tag without an opening tag".into(),
+                    });
                 };
                 match stack.last_mut() {
                     Some(parent) => parent.children.push(el),
@@ -198,7 +242,10 @@ pub fn parse(text: &str, file: usize) -> Result<Element, XmlError> {
                         top.text.push_str(s);
                     }
                 } else if !String::from_utf8_lossy(t.as_ref()).trim().is_empty() {
-                    return Err(XmlError { offset: start, message: "text outside the root element".into() });
+                    return Err(XmlError {
+                        offset: start,
+                        message: "text outside the root element".into(),
+                    });
                 }
             }
             Event::CData(t) => {
@@ -230,7 +277,10 @@ pub fn parse(text: &str, file: usize) -> Result<Element, XmlError> {
             message: format!("element <{}> is not closed before the end of the file", open.name),
         });
     }
-    root.ok_or(XmlError { offset: 0, message: "no root element".into() })
+    root.ok_or(XmlError {
+        offset: 0,
+        message: "no root element".into(),
+    })
 }
 
 #[cfg(test)]
@@ -252,7 +302,17 @@ mod tests {
 
     #[test]
     fn malformed_never_panics() {
-        for bad in ["", "<", "<a>", "<a></b>", "</a>", "<a x=></a>", "<a/><b/>", "<a x=\"&bogus;\"/>", "<a>\u{0}</a>"] {
+        for bad in [
+            "",
+            "<",
+            "<a>",
+            "<a></b>",
+            "</a>",
+            "<a x=></a>",
+            "<a/><b/>",
+            "<a x=\"&bogus;\"/>",
+            "<a>\u{0}</a>",
+        ] {
             let _ = parse(bad, 0);
         }
         assert!(parse("<a></b>", 0).is_err());

@@ -68,12 +68,20 @@ impl Project {
 
     /// The errors.
     pub fn errors(&self) -> Vec<Diagnostic> {
-        self.diagnostics.iter().filter(|d| d.severity == Severity::Error).cloned().collect()
+        self.diagnostics
+            .iter()
+            .filter(|d| d.severity == Severity::Error)
+            .cloned()
+            .collect()
     }
 
     /// The warnings.
     pub fn warnings(&self) -> Vec<Diagnostic> {
-        self.diagnostics.iter().filter(|d| d.severity == Severity::Warning).cloned().collect()
+        self.diagnostics
+            .iter()
+            .filter(|d| d.severity == Severity::Warning)
+            .cloned()
+            .collect()
     }
 
     /// The tree `id`.
@@ -83,7 +91,9 @@ impl Project {
 
     /// The model declared for SubTree `id` in a `<TreeNodesModel>`.
     pub fn subtree_model(&self, id: &str) -> Option<&NodeModel> {
-        self.declared_models.iter().find(|m| m.kind == NodeKind::SubTree && m.id == id)
+        self.declared_models
+            .iter()
+            .find(|m| m.kind == NodeKind::SubTree && m.id == id)
     }
 
     /// A located diagnostic.
@@ -92,7 +102,13 @@ impl Project {
             Some(f) => (f.display.clone(), f.line_col(offset)),
             None => ("<unknown>".to_string(), (1, 1)),
         };
-        Diagnostic { file: display, line, column, message: message.into(), severity }
+        Diagnostic {
+            file: display,
+            line,
+            column,
+            message: message.into(),
+            severity,
+        }
     }
 
     /// A located error.
@@ -158,7 +174,11 @@ impl Project {
             }
         };
         if root.name != "root" {
-            let d = self.error(file, root.offset, format!("the root element must be <root>, found <{}>", root.name));
+            let d = self.error(
+                file,
+                root.offset,
+                format!("the root element must be <root>, found <{}>", root.name),
+            );
             self.diagnostics.push(d);
             return;
         }
@@ -219,14 +239,22 @@ impl Project {
                         Some(id) => id.to_string(),
                         None if tree_count == 1 => "MainTree".to_string(),
                         None => {
-                            let d = self.error(file, child.offset, "<BehaviorTree> needs an ID when a file has several trees");
+                            let d = self.error(
+                                file,
+                                child.offset,
+                                "<BehaviorTree> needs an ID when a file has several trees",
+                            );
                             self.diagnostics.push(d);
                             continue;
                         }
                     };
                     if let Some(prev) = self.tree(&id) {
                         let at = self.location(prev.element.file, prev.element.offset);
-                        let d = self.error(file, child.offset, format!("BehaviorTree `{id}` is defined twice (first at {at})"));
+                        let d = self.error(
+                            file,
+                            child.offset,
+                            format!("BehaviorTree `{id}` is defined twice (first at {at})"),
+                        );
                         self.diagnostics.push(d);
                         continue;
                     }
@@ -244,7 +272,13 @@ impl Project {
                     }
                 }
                 other => {
-                    let d = self.error(file, child.offset, format!("unexpected <{other}> in <root> (expected <BehaviorTree>, <include> or <TreeNodesModel>)"));
+                    let d = self.error(
+                        file,
+                        child.offset,
+                        format!(
+                            "unexpected <{other}> in <root> (expected <BehaviorTree>, <include> or <TreeNodesModel>)"
+                        ),
+                    );
                     self.diagnostics.push(d);
                 }
             }
@@ -254,10 +288,16 @@ impl Project {
 
 /// Rewrites v3 names into v4 ones, collecting a warning per rewrite.
 fn migrate_v3(el: &mut Element, warns: &mut Vec<(usize, String)>) {
-    let explicit = matches!(el.name.as_str(), "Action" | "Condition" | "Control" | "Decorator" | "SubTree" | "SubTreePlus");
+    let explicit = matches!(
+        el.name.as_str(),
+        "Action" | "Condition" | "Control" | "Decorator" | "SubTree" | "SubTreePlus"
+    );
     for (old, new) in V3_ALIASES {
         if el.name == *old {
-            warns.push((el.offset, format!("`{old}` is a BehaviorTree.CPP v3 name; loaded as `{new}`")));
+            warns.push((
+                el.offset,
+                format!("`{old}` is a BehaviorTree.CPP v3 name; loaded as `{new}`"),
+            ));
             el.name = new.to_string();
             if *old == "SubTreePlus" {
                 // v3 SubTreePlus already remapped with `{}`; only `__autoremap` changes.
@@ -277,7 +317,10 @@ fn migrate_v3(el: &mut Element, warns: &mut Vec<(usize, String)>) {
         if let Some(a) = el.attrs.iter_mut().find(|a| a.name == "ID") {
             for (old, new) in V3_ALIASES {
                 if a.value == *old {
-                    warns.push((a.offset, format!("`{old}` is a BehaviorTree.CPP v3 name; loaded as `{new}`")));
+                    warns.push((
+                        a.offset,
+                        format!("`{old}` is a BehaviorTree.CPP v3 name; loaded as `{new}`"),
+                    ));
                     a.value = new.to_string();
                 }
             }

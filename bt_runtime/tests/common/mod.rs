@@ -65,7 +65,13 @@ impl StatefulAction for TestAction {
         self.0.step(ctx)
     }
     fn on_halted(&mut self, _ctx: &mut TickContext<'_>) {
-        self.0.shared.lock().unwrap().entry(self.0.name.clone()).or_default().halts += 1;
+        self.0
+            .shared
+            .lock()
+            .unwrap()
+            .entry(self.0.name.clone())
+            .or_default()
+            .halts += 1;
     }
 }
 
@@ -81,13 +87,23 @@ impl TreeNode for TestCondition {
 pub fn register(f: &mut Factory, shared: &Shared) {
     let s1 = shared.clone();
     f.register_node("TestAction", NodeKind::Action, PORTS, move |info| {
-        let script = Script { name: info.name.to_string(), results: None, next: 0, shared: s1.clone() };
+        let script = Script {
+            name: info.name.to_string(),
+            results: None,
+            next: 0,
+            shared: s1.clone(),
+        };
         Ok(Box::new(Stateful(TestAction(script))))
     });
     f.register_sync_action("ReturnRunning", &[], |_| Ok(NodeStatus::Running));
     let s2 = shared.clone();
     f.register_node("TestCondition", NodeKind::Condition, PORTS, move |info| {
-        let script = Script { name: info.name.to_string(), results: None, next: 0, shared: s2.clone() };
+        let script = Script {
+            name: info.name.to_string(),
+            results: None,
+            next: 0,
+            shared: s2.clone(),
+        };
         Ok(Box::new(TestCondition(script)))
     });
 }

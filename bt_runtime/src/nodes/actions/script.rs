@@ -8,7 +8,9 @@ use crate::value::Value;
 use crate::{Factory, NodeKind, NodeStatus, TickContext, TickError, TreeNode};
 
 /// Ports of `Script`.
-pub const PORTS: &[PortSpec] = &[input_port::<String>("code").required().describe("Piece of code that can be parsed")];
+pub const PORTS: &[PortSpec] = &[input_port::<String>("code")
+    .required()
+    .describe("Piece of code that can be parsed")];
 
 /// A script read from a port, parsed once and re-parsed only when the port's text changes.
 #[derive(Debug, Default)]
@@ -22,12 +24,19 @@ impl CachedScript {
         let text: std::borrow::Cow<'_, str> = match ctx.input_value(port) {
             Some(Value::Str(s)) => std::borrow::Cow::Borrowed(s.as_str()),
             Some(v) if !v.is_empty() => std::borrow::Cow::Owned(v.to_text().unwrap_or_default()),
-            _ => return Err(TickError::MissingInput { node: ctx.path().to_string(), port: port.to_string() }),
+            _ => {
+                return Err(TickError::MissingInput {
+                    node: ctx.path().to_string(),
+                    port: port.to_string(),
+                })
+            }
         };
         let stale = self.program.as_ref().is_none_or(|p| p.source() != text.as_ref());
         if stale {
-            let p = crate::script::parse(&text)
-                .map_err(|e| TickError::Script { node: ctx.path().to_string(), message: e.to_string() })?;
+            let p = crate::script::parse(&text).map_err(|e| TickError::Script {
+                node: ctx.path().to_string(),
+                message: e.to_string(),
+            })?;
             self.program = Some(p);
         }
         self.program.as_ref().ok_or_else(|| ctx.error("no script"))

@@ -19,7 +19,11 @@ pub struct ScriptCondition {
 impl TreeNode for ScriptCondition {
     fn tick(&mut self, ctx: &mut TickContext<'_>) -> Result<NodeStatus, TickError> {
         let p = self.script.get(ctx, "code")?;
-        Ok(if ctx.eval_condition(p)? { NodeStatus::Success } else { NodeStatus::Failure })
+        Ok(if ctx.eval_condition(p)? {
+            NodeStatus::Success
+        } else {
+            NodeStatus::Failure
+        })
     }
 }
 

@@ -7,7 +7,9 @@ use crate::{Factory, NodeKind, NodeStatus, TickContext, TickError, TreeNode};
 
 /// Ports of `SetBlackboard`.
 pub const PORTS: &[PortSpec] = &[
-    PortSpec::untyped(PortDirection::Input, "value").required().describe("Value to be written into the output_key"),
+    PortSpec::untyped(PortDirection::Input, "value")
+        .required()
+        .describe("Value to be written into the output_key"),
     PortSpec::untyped(PortDirection::InOut, "output_key")
         .required()
         .describe("Name of the blackboard entry where the value should be written"),
@@ -22,7 +24,10 @@ pub struct SetBlackboard {
 impl TreeNode for SetBlackboard {
     fn tick(&mut self, ctx: &mut TickContext<'_>) -> Result<NodeStatus, TickError> {
         let Some(v) = ctx.input_value("value").filter(|v| !v.is_empty()) else {
-            return Err(TickError::MissingInput { node: ctx.path().to_string(), port: "value".into() });
+            return Err(TickError::MissingInput {
+                node: ctx.path().to_string(),
+                port: "value".into(),
+            });
         };
         self.value.assign_from(v);
         let now = ctx.now();
@@ -33,7 +38,12 @@ impl TreeNode for SetBlackboard {
             None => {
                 let key = match ctx.input_value("output_key") {
                     Some(Value::Str(s)) => s.clone(),
-                    _ => return Err(TickError::MissingInput { node: ctx.path().to_string(), port: "output_key".into() }),
+                    _ => {
+                        return Err(TickError::MissingInput {
+                            node: ctx.path().to_string(),
+                            port: "output_key".into(),
+                        })
+                    }
                 };
                 let bb = ctx.blackboard_mut();
                 match bb.resolve(scope, &key) {
@@ -44,9 +54,12 @@ impl TreeNode for SetBlackboard {
         };
         let bb = ctx.blackboard_mut();
         let converted = match (&self.value, bb.entry(target).parse) {
-            (Value::Str(s), Some(parse)) if crate::ports::is_strongly_typed(&bb.entry(target).type_name) => {
-                parse(s).map_err(|m| TickError::Port { node: String::new(), port: "value".into(), message: m })?
-            }
+            (Value::Str(s), Some(parse)) if crate::ports::is_strongly_typed(&bb.entry(target).type_name) => parse(s)
+                .map_err(|m| TickError::Port {
+                    node: String::new(),
+                    port: "value".into(),
+                    message: m,
+                })?,
             _ => std::mem::take(&mut self.value),
         };
         bb.write_value(target, &converted, now);
@@ -57,6 +70,8 @@ impl TreeNode for SetBlackboard {
 
 /// Registers `SetBlackboard`.
 pub fn register(f: &mut Factory) {
-    f.register_node("SetBlackboard", NodeKind::Action, PORTS, |_| Ok(Box::new(SetBlackboard::default())));
+    f.register_node("SetBlackboard", NodeKind::Action, PORTS, |_| {
+        Ok(Box::new(SetBlackboard::default()))
+    });
     crate::nodes::actions::script::mark_sync(f, "SetBlackboard");
 }

@@ -41,5 +41,7 @@ impl StatefulAction for Sleep {
 
 /// Registers `Sleep`.
 pub fn register(f: &mut Factory) {
-    f.register_node("Sleep", NodeKind::Action, PORTS, |_| Ok(Box::new(Stateful(Sleep::default()))));
+    f.register_node("Sleep", NodeKind::Action, PORTS, |_| {
+        Ok(Box::new(Stateful(Sleep::default())))
+    });
 }

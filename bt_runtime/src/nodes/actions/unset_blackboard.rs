@@ -4,7 +4,9 @@ use crate::ports::{input_port, PortSpec};
 use crate::{Factory, NodeKind, NodeStatus, TickContext, TickError, TreeNode};
 
 /// Ports of `UnsetBlackboard`.
-pub const PORTS: &[PortSpec] = &[input_port::<String>("key").required().describe("Key of the entry to remove")];
+pub const PORTS: &[PortSpec] = &[input_port::<String>("key")
+    .required()
+    .describe("Key of the entry to remove")];
 
 /// `UnsetBlackboard`.
 #[derive(Debug, Default)]
@@ -21,6 +23,8 @@ impl TreeNode for UnsetBlackboard {
 
 /// Registers `UnsetBlackboard`.
 pub fn register(f: &mut Factory) {
-    f.register_node("UnsetBlackboard", NodeKind::Action, PORTS, |_| Ok(Box::new(UnsetBlackboard)));
+    f.register_node("UnsetBlackboard", NodeKind::Action, PORTS, |_| {
+        Ok(Box::new(UnsetBlackboard))
+    });
     crate::nodes::actions::script::mark_sync(f, "UnsetBlackboard");
 }

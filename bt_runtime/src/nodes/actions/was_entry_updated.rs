@@ -5,8 +5,9 @@ use crate::ports::{PortDirection, PortSpec};
 use crate::{Factory, NodeKind, NodeStatus, TickContext, TickError, TreeNode};
 
 /// Ports of `WasEntryUpdated` (also used by `SkipUnlessUpdated` and `WaitValueUpdate`).
-pub const PORTS: &[PortSpec] =
-    &[PortSpec::untyped(PortDirection::Input, "entry").required().describe("Entry to check")];
+pub const PORTS: &[PortSpec] = &[PortSpec::untyped(PortDirection::Input, "entry")
+    .required()
+    .describe("Entry to check")];
 
 /// Compares the sequence id of the entry behind port `entry` with the last one seen. `None`: no
 /// such entry.
@@ -48,6 +49,8 @@ impl TreeNode for WasEntryUpdated {
 
 /// Registers `WasEntryUpdated`.
 pub fn register(f: &mut Factory) {
-    f.register_node("WasEntryUpdated", NodeKind::Action, PORTS, |_| Ok(Box::new(WasEntryUpdated::default())));
+    f.register_node("WasEntryUpdated", NodeKind::Action, PORTS, |_| {
+        Ok(Box::new(WasEntryUpdated::default()))
+    });
     crate::nodes::actions::script::mark_sync(f, "WasEntryUpdated");
 }

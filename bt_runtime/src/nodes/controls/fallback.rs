@@ -37,7 +37,11 @@ impl TreeNode for Fallback {
         ctx.halt_children();
         self.current = 0;
         self.skipped = 0;
-        Ok(if all_skipped { NodeStatus::Skipped } else { NodeStatus::Failure })
+        Ok(if all_skipped {
+            NodeStatus::Skipped
+        } else {
+            NodeStatus::Failure
+        })
     }
 
     fn halt(&mut self, _ctx: &mut TickContext<'_>) {
@@ -48,5 +52,7 @@ impl TreeNode for Fallback {
 
 /// Registers `Fallback`.
 pub fn register(f: &mut Factory) {
-    f.register_node("Fallback", NodeKind::Control, &[], |_| Ok(Box::new(Fallback::default())));
+    f.register_node("Fallback", NodeKind::Control, &[], |_| {
+        Ok(Box::new(Fallback::default()))
+    });
 }

@@ -90,7 +90,11 @@ impl TreeNode for Parallel {
                 return Ok(NodeStatus::Failure);
             }
         }
-        Ok(if skipped == n { NodeStatus::Skipped } else { NodeStatus::Running })
+        Ok(if skipped == n {
+            NodeStatus::Skipped
+        } else {
+            NodeStatus::Running
+        })
     }
 
     fn halt(&mut self, _ctx: &mut TickContext<'_>) {
@@ -100,5 +104,7 @@ impl TreeNode for Parallel {
 
 /// Registers `Parallel`.
 pub fn register(f: &mut Factory) {
-    f.register_node("Parallel", NodeKind::Control, PORTS, |_| Ok(Box::new(Parallel::default())));
+    f.register_node("Parallel", NodeKind::Control, PORTS, |_| {
+        Ok(Box::new(Parallel::default()))
+    });
 }

@@ -43,11 +43,11 @@ impl TreeNode for ParallelAll {
             match ctx.tick_child(i)? {
                 NodeStatus::Success => {
                     self.completed[i] = true;
-                        self.completed_count += 1;
+                    self.completed_count += 1;
                 }
                 NodeStatus::Failure => {
                     self.completed[i] = true;
-                        self.completed_count += 1;
+                    self.completed_count += 1;
                     self.failures += 1;
                 }
                 NodeStatus::Running => {}
@@ -61,8 +61,12 @@ impl TreeNode for ParallelAll {
         if skipped + self.completed_count >= n {
             ctx.halt_children();
             self.completed.iter_mut().for_each(|c| *c = false);
-        self.completed_count = 0;
-            let s = if self.failures >= threshold { NodeStatus::Failure } else { NodeStatus::Success };
+            self.completed_count = 0;
+            let s = if self.failures >= threshold {
+                NodeStatus::Failure
+            } else {
+                NodeStatus::Success
+            };
             self.failures = 0;
             return Ok(s);
         }
@@ -78,5 +82,7 @@ impl TreeNode for ParallelAll {
 
 /// Registers `ParallelAll`.
 pub fn register(f: &mut Factory) {
-    f.register_node("ParallelAll", NodeKind::Control, PORTS, |_| Ok(Box::new(ParallelAll::default())));
+    f.register_node("ParallelAll", NodeKind::Control, PORTS, |_| {
+        Ok(Box::new(ParallelAll::default()))
+    });
 }

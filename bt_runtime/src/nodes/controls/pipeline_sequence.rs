@@ -42,5 +42,7 @@ impl TreeNode for PipelineSequence {
 
 /// Registers `PipelineSequence`.
 pub fn register(f: &mut Factory) {
-    f.register_node("PipelineSequence", NodeKind::Control, &[], |_| Ok(Box::new(PipelineSequence::default())));
+    f.register_node("PipelineSequence", NodeKind::Control, &[], |_| {
+        Ok(Box::new(PipelineSequence::default()))
+    });
 }

@@ -32,11 +32,17 @@ impl TreeNode for ReactiveFallback {
             }
         }
         ctx.halt_children();
-        Ok(if all_skipped { NodeStatus::Skipped } else { NodeStatus::Failure })
+        Ok(if all_skipped {
+            NodeStatus::Skipped
+        } else {
+            NodeStatus::Failure
+        })
     }
 }
 
 /// Registers `ReactiveFallback`.
 pub fn register(f: &mut Factory) {
-    f.register_node("ReactiveFallback", NodeKind::Control, &[], |_| Ok(Box::new(ReactiveFallback)));
+    f.register_node("ReactiveFallback", NodeKind::Control, &[], |_| {
+        Ok(Box::new(ReactiveFallback))
+    });
 }

@@ -32,11 +32,17 @@ impl TreeNode for ReactiveSequence {
             }
         }
         ctx.halt_children();
-        Ok(if all_skipped { NodeStatus::Skipped } else { NodeStatus::Success })
+        Ok(if all_skipped {
+            NodeStatus::Skipped
+        } else {
+            NodeStatus::Success
+        })
     }
 }
 
 /// Registers `ReactiveSequence`.
 pub fn register(f: &mut Factory) {
-    f.register_node("ReactiveSequence", NodeKind::Control, &[], |_| Ok(Box::new(ReactiveSequence)));
+    f.register_node("ReactiveSequence", NodeKind::Control, &[], |_| {
+        Ok(Box::new(ReactiveSequence))
+    });
 }

@@ -36,7 +36,11 @@ impl TreeNode for RoundRobin {
         ctx.halt_children();
         self.current = 0;
         self.failed = 0;
-        Ok(if all_skipped { NodeStatus::Skipped } else { NodeStatus::Failure })
+        Ok(if all_skipped {
+            NodeStatus::Skipped
+        } else {
+            NodeStatus::Failure
+        })
     }
 
     fn halt(&mut self, _ctx: &mut TickContext<'_>) {
@@ -47,5 +51,7 @@ impl TreeNode for RoundRobin {
 
 /// Registers `RoundRobin`.
 pub fn register(f: &mut Factory) {
-    f.register_node("RoundRobin", NodeKind::Control, &[], |_| Ok(Box::new(RoundRobin::default())));
+    f.register_node("RoundRobin", NodeKind::Control, &[], |_| {
+        Ok(Box::new(RoundRobin::default()))
+    });
 }

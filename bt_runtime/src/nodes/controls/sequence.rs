@@ -37,7 +37,11 @@ impl TreeNode for Sequence {
         ctx.halt_children();
         self.current = 0;
         self.skipped = 0;
-        Ok(if all_skipped { NodeStatus::Skipped } else { NodeStatus::Success })
+        Ok(if all_skipped {
+            NodeStatus::Skipped
+        } else {
+            NodeStatus::Success
+        })
     }
 
     fn halt(&mut self, _ctx: &mut TickContext<'_>) {
@@ -48,5 +52,7 @@ impl TreeNode for Sequence {
 
 /// Registers `Sequence`.
 pub fn register(f: &mut Factory) {
-    f.register_node("Sequence", NodeKind::Control, &[], |_| Ok(Box::new(Sequence::default())));
+    f.register_node("Sequence", NodeKind::Control, &[], |_| {
+        Ok(Box::new(Sequence::default()))
+    });
 }

@@ -36,12 +36,18 @@ impl TreeNode for SequenceWithMemory {
         ctx.halt_children();
         self.current = 0;
         self.skipped = 0;
-        Ok(if all_skipped { NodeStatus::Skipped } else { NodeStatus::Success })
+        Ok(if all_skipped {
+            NodeStatus::Skipped
+        } else {
+            NodeStatus::Success
+        })
     }
     // BT.CPP 4 keeps the index when halted (its halt() only resets the children).
 }
 
 /// Registers `SequenceWithMemory`.
 pub fn register(f: &mut Factory) {
-    f.register_node("SequenceWithMemory", NodeKind::Control, &[], |_| Ok(Box::new(SequenceWithMemory::default())));
+    f.register_node("SequenceWithMemory", NodeKind::Control, &[], |_| {
+        Ok(Box::new(SequenceWithMemory::default()))
+    });
 }

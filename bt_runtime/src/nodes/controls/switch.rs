@@ -36,7 +36,11 @@ fn as_number(v: &Value, enums: &HashMap<String, i64>) -> Option<f64> {
             if let Some(e) = enums.get(s.trim()) {
                 return Some(*e as f64);
             }
-            s.trim().parse::<i64>().map(|i| i as f64).ok().or_else(|| s.trim().parse::<f64>().ok())
+            s.trim()
+                .parse::<i64>()
+                .map(|i| i as f64)
+                .ok()
+                .or_else(|| s.trim().parse::<f64>().ok())
         }
         _ => None,
     }
@@ -97,7 +101,8 @@ impl TreeNode for Switch {
 pub fn register(f: &mut Factory) {
     for cases in 2..=6usize {
         let id = format!("Switch{cases}");
-        let m = NodeModel::from_specs(&id, NodeKind::Control, &PORTS[..=cases]).with_children(cases + 1, Some(cases + 1));
+        let m =
+            NodeModel::from_specs(&id, NodeKind::Control, &PORTS[..=cases]).with_children(cases + 1, Some(cases + 1));
         f.register_model(m, move |_| Ok(Box::new(Switch { cases, running: None })));
     }
 }

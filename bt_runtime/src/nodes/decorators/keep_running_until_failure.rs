@@ -27,5 +27,7 @@ impl TreeNode for KeepRunningUntilFailure {
 
 /// Registers `KeepRunningUntilFailure`.
 pub fn register(f: &mut Factory) {
-    f.register_node("KeepRunningUntilFailure", NodeKind::Decorator, &[], |_| Ok(Box::new(KeepRunningUntilFailure)));
+    f.register_node("KeepRunningUntilFailure", NodeKind::Decorator, &[], |_| {
+        Ok(Box::new(KeepRunningUntilFailure))
+    });
 }

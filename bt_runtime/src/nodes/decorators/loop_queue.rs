@@ -36,7 +36,10 @@ pub struct LoopQueue<T> {
 
 impl<T> Default for LoopQueue<T> {
     fn default() -> Self {
-        LoopQueue { child_running: false, current: None }
+        LoopQueue {
+            child_running: false,
+            current: None,
+        }
     }
 }
 
@@ -53,7 +56,11 @@ where
                 Some(Value::Str(s)) => Some(SharedQueue::<T>::from_port_str(s).map_err(|m| ctx.error(m))?),
                 Some(v @ Value::Any(_)) => SharedQueue::<T>::from_value(v).map(|q| match ctx.port_entry("queue") {
                     Some(_) => q,
-                    None => SharedQueue::new(q.0.lock().map(|g| g.iter().cloned().collect::<Vec<_>>()).unwrap_or_default()),
+                    None => SharedQueue::new(
+                        q.0.lock()
+                            .map(|g| g.iter().cloned().collect::<Vec<_>>())
+                            .unwrap_or_default(),
+                    ),
                 }),
                 _ => None,
             };
@@ -89,8 +96,16 @@ where
 
 /// Registers the four loops.
 pub fn register(f: &mut Factory) {
-    f.register_node("LoopInt", NodeKind::Decorator, PORTS_INT, |_| Ok(Box::new(LoopQueue::<i32>::default())));
-    f.register_node("LoopDouble", NodeKind::Decorator, PORTS_DOUBLE, |_| Ok(Box::new(LoopQueue::<f64>::default())));
-    f.register_node("LoopString", NodeKind::Decorator, PORTS_STRING, |_| Ok(Box::new(LoopQueue::<String>::default())));
-    f.register_node("LoopBool", NodeKind::Decorator, PORTS_BOOL, |_| Ok(Box::new(LoopQueue::<bool>::default())));
+    f.register_node("LoopInt", NodeKind::Decorator, PORTS_INT, |_| {
+        Ok(Box::new(LoopQueue::<i32>::default()))
+    });
+    f.register_node("LoopDouble", NodeKind::Decorator, PORTS_DOUBLE, |_| {
+        Ok(Box::new(LoopQueue::<f64>::default()))
+    });
+    f.register_node("LoopString", NodeKind::Decorator, PORTS_STRING, |_| {
+        Ok(Box::new(LoopQueue::<String>::default()))
+    });
+    f.register_node("LoopBool", NodeKind::Decorator, PORTS_BOOL, |_| {
+        Ok(Box::new(LoopQueue::<bool>::default()))
+    });
 }

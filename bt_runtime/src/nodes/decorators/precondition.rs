@@ -8,7 +8,9 @@ use crate::{Factory, NodeKind, NodeStatus, TickContext, TickError, TreeNode};
 /// Ports of `Precondition`.
 pub const PORTS: &[PortSpec] = &[
     input_port::<String>("if").required(),
-    input_port::<NodeStatus>("else").default_value("FAILURE").describe("Return status if condition is false"),
+    input_port::<NodeStatus>("else")
+        .default_value("FAILURE")
+        .describe("Return status if condition is false"),
 ];
 
 /// `Precondition` state.

@@ -51,5 +51,7 @@ impl TreeNode for RateController {
 
 /// Registers `RateController`.
 pub fn register(f: &mut Factory) {
-    f.register_node("RateController", NodeKind::Decorator, PORTS, |_| Ok(Box::new(RateController::default())));
+    f.register_node("RateController", NodeKind::Decorator, PORTS, |_| {
+        Ok(Box::new(RateController::default()))
+    });
 }

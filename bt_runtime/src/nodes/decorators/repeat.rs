@@ -51,5 +51,7 @@ impl TreeNode for Repeat {
 
 /// Registers `Repeat`.
 pub fn register(f: &mut Factory) {
-    f.register_node("Repeat", NodeKind::Decorator, PORTS, |_| Ok(Box::new(Repeat::default())));
+    f.register_node("Repeat", NodeKind::Decorator, PORTS, |_| {
+        Ok(Box::new(Repeat::default()))
+    });
 }

@@ -52,5 +52,7 @@ impl TreeNode for RetryUntilSuccessful {
 
 /// Registers `RetryUntilSuccessful`.
 pub fn register(f: &mut Factory) {
-    f.register_node("RetryUntilSuccessful", NodeKind::Decorator, PORTS, |_| Ok(Box::new(RetryUntilSuccessful::default())));
+    f.register_node("RetryUntilSuccessful", NodeKind::Decorator, PORTS, |_| {
+        Ok(Box::new(RetryUntilSuccessful::default()))
+    });
 }

@@ -33,5 +33,7 @@ impl TreeNode for RunOnce {
 
 /// Registers `RunOnce`.
 pub fn register(f: &mut Factory) {
-    f.register_node("RunOnce", NodeKind::Decorator, PORTS, |_| Ok(Box::new(RunOnce::default())));
+    f.register_node("RunOnce", NodeKind::Decorator, PORTS, |_| {
+        Ok(Box::new(RunOnce::default()))
+    });
 }

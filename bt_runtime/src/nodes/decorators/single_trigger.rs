@@ -34,5 +34,7 @@ impl TreeNode for SingleTrigger {
 
 /// Registers `SingleTrigger`.
 pub fn register(f: &mut Factory) {
-    f.register_node("SingleTrigger", NodeKind::Decorator, &[], |_| Ok(Box::new(SingleTrigger::default())));
+    f.register_node("SingleTrigger", NodeKind::Decorator, &[], |_| {
+        Ok(Box::new(SingleTrigger::default()))
+    });
 }

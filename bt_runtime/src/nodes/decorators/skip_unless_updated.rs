@@ -15,7 +15,11 @@ pub struct EntryUpdatedDecorator {
 impl EntryUpdatedDecorator {
     /// Returns `if_not_updated` when the entry did not change.
     pub fn new(if_not_updated: NodeStatus) -> Self {
-        EntryUpdatedDecorator { seen: 0, running: false, if_not_updated }
+        EntryUpdatedDecorator {
+            seen: 0,
+            running: false,
+            if_not_updated,
+        }
     }
 }
 

@@ -29,7 +29,10 @@ impl TreeNode for Timeout {
                 now
             }
         };
-        if msec > 0 && now.saturating_sub(start) >= Duration::from_millis(u64::from(msec)) && ctx.child_status(0) == NodeStatus::Running {
+        if msec > 0
+            && now.saturating_sub(start) >= Duration::from_millis(u64::from(msec))
+            && ctx.child_status(0) == NodeStatus::Running
+        {
             ctx.halt_child(0);
             self.started = None;
             return Ok(NodeStatus::Failure);
@@ -49,5 +52,7 @@ impl TreeNode for Timeout {
 
 /// Registers `Timeout`.
 pub fn register(f: &mut Factory) {
-    f.register_node("Timeout", NodeKind::Decorator, PORTS, |_| Ok(Box::new(Timeout::default())));
+    f.register_node("Timeout", NodeKind::Decorator, PORTS, |_| {
+        Ok(Box::new(Timeout::default()))
+    });
 }
