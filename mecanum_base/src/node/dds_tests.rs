@@ -179,6 +179,19 @@ async fn sim_scans_and_odometry_match_the_geometry() {
         vec![("base_link", "laser_front", 0.35), ("base_link", "laser_rear", -0.35)]
     );
 
+    // /tf carries odom -> base_link at the pose (the origin, standing)
+    let tf = probe.subscription::<TFMessage>("/tf", qos::tf()).expect("sub");
+    let t = until(&mut Box::pin(tf.async_stream()), "/tf", |_: &TFMessage| true).await;
+    assert_eq!(t.transforms.len(), 1);
+    assert_eq!(
+        (
+            t.transforms[0].header.frame_id.as_str(),
+            t.transforms[0].child_frame_id.as_str()
+        ),
+        ("odom", "base_link")
+    );
+    assert_eq!(t.transforms[0].transform.translation.x, 0.0);
+
     // standing at the origin: the middle beam hits the circle at x = 2.5, 2.15 m from the laser
     let beam = |s: &LaserScan, k: usize| s.angle_min as f64 + s.angle_increment as f64 * k as f64;
     let s = until(&mut scans, "a front scan", |_: &LaserScan| true).await;
