@@ -10,7 +10,7 @@ use interfaces::nav2_msgs::{
     NavigateThroughPoses, NavigateThroughPosesFeedback, NavigateThroughPosesGoal, NavigateToPose,
     NavigateToPoseFeedback, NavigateToPoseGoal,
 };
-use interfaces::nav_msgs::{Goals, Odometry};
+use interfaces::nav_msgs::{Goals, Odometry, Path};
 use interfaces::omninav_msgs::{Obstacle, ObstacleArray, ReachPose};
 use interfaces::sensor_msgs::{JointState, LaserScan};
 use interfaces::std_msgs::Header;
@@ -162,7 +162,7 @@ fn call_err(what: &str) -> impl Fn(ros2_client::service::CallServiceError<()>) -
 
 impl NavClient {
     /// A client node `name` on `domain` (inside a tokio runtime), following `/clock`, recording
-    /// odom, wheel_commands, cmd_vel, scan_front, obstacles and the NMPC's ReachPose feedback.
+    /// odom, wheel_commands, cmd_vel, scan_front, obstacles, plan and the NMPC's ReachPose feedback.
     pub fn new(name: &str, domain: u16, localhost_only: bool) -> Result<NavClient, StackError> {
         let mut cfg = NodeConfig::new(name, domain).param("use_sim_time", ParameterValue::Boolean(true));
         cfg.localhost_only = localhost_only;
@@ -187,6 +187,7 @@ impl NavClient {
         let obstacles = rt
             .subscription::<ObstacleArray>("obstacles", qos::reliable(10))
             .map_err(rt_err)?;
+        let plan = rt.subscription::<Path>("plan", qos::latched()).map_err(rt_err)?;
         // Only the feedback topic of this client is used (every goal's feedback, the NMPC's solve times).
         let reach = rt.action_client::<ReachPose>("reach_pose").map_err(rt_err)?;
         let clock = rt.clock();
@@ -255,6 +256,17 @@ impl NavClient {
                 while let Some(m) = s.next().await {
                     if m.is_ok() {
                         lock(&log).obstacles.push(Instant::now());
+                    }
+                }
+            }));
+        }
+        {
+            let (log, clock) = (log.clone(), clock.clone());
+            tasks.push(tokio::spawn(async move {
+                let mut s = std::pin::pin!(plan.async_stream());
+                while let Some(m) = s.next().await {
+                    if let Ok((p, _)) = m {
+                        lock(&log).plans.push((clock.now_s(), p.poses.len()));
                     }
                 }
             }));

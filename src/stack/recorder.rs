@@ -65,6 +65,9 @@ pub struct RunLog {
     pub scans: Vec<Instant>,
     /// Wall arrival times of `obstacles` messages.
     pub obstacles: Vec<Instant>,
+    /// Paths the NMPC published on `plan` (one per successful ComputePathToPose): arrival sim
+    /// time (s) and pose count.
+    pub plans: Vec<(f64, usize)>,
 }
 
 impl RunLog {
