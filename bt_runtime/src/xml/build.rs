@@ -442,10 +442,12 @@ pub(crate) fn instantiate(factory: &Factory, project: &Project, tree_id: Option<
         });
     }
     let models = factory.model_map();
-    let mut errors = crate::xml::check::check_all(project, &models, Some(&id));
-    errors.retain(|d| d.severity == crate::error::Severity::Error);
-    if !errors.is_empty() {
-        return Err(LoadError { errors });
+    if !project.checked_roots.contains(&id) {
+        let mut errors = crate::xml::check::check_all(project, &models, Some(&id));
+        errors.retain(|d| d.severity == crate::error::Severity::Error);
+        if !errors.is_empty() {
+            return Err(LoadError { errors });
+        }
     }
     let w = run_walk(project, &models, Some(factory), &id);
     if !w.diags.is_empty() {

@@ -32,6 +32,9 @@ pub struct Project {
     pub declared_models: Vec<NodeModel>,
     /// Errors and warnings so far.
     pub diagnostics: Vec<Diagnostic>,
+    /// Trees already fully checked (type check included) by [`crate::Factory::load_file`] /
+    /// `load_str`, so `create_tree` does not check them twice.
+    pub checked_roots: Vec<String>,
 }
 
 /// v3 element names and their v4 equivalents (BT.CPP's migration guide / Nav2 Humble trees).
