@@ -66,6 +66,11 @@ pub struct NmpcNodeParams {
     pub planner_max_sim_time_s: f64,
     /// `route_margin`: the route planner's margin beyond the footprint (m).
     pub route_margin_m: f64,
+    /// `result_max_poses`: at most this many poses in a ComputePathToPose result, evenly
+    /// decimated, first and last kept (0 = all). The `plan` topic always carries all of them.
+    /// Workaround: rustdds 0.15.1 service replies above ~1.4 KB (about 15 poses) do not reach
+    /// Fast DDS clients (and trip a rustdds debug assertion).
+    pub result_max_poses: usize,
 }
 
 impl Default for NmpcNodeParams {
@@ -101,6 +106,7 @@ impl Default for NmpcNodeParams {
             planner_time_budget_s: pl.time_budget_s,
             planner_max_sim_time_s: pl.max_sim_time_s,
             route_margin_m: pl.route_margin_m,
+            result_max_poses: 0,
         }
     }
 }
@@ -197,6 +203,21 @@ impl NmpcNodeParams {
             route_margin_m: self.route_margin_m,
             ..PlanSettings::default()
         }
+    }
+
+    /// `poses` cut to at most `result_max_poses` (evenly spaced indices, first and last kept).
+    pub fn decimate<T: Clone>(&self, poses: &[T]) -> Vec<T> {
+        let m = self.result_max_poses;
+        if m == 0 || poses.len() <= m {
+            return poses.to_vec();
+        }
+        if m == 1 {
+            return poses.last().cloned().into_iter().collect();
+        }
+        let last = poses.len() - 1;
+        (0..m)
+            .map(|k| poses[(k * last + (m - 1) / 2) / (m - 1)].clone())
+            .collect()
     }
 
     /// `known_obstacles` as circles `[x, y, radius]`.
@@ -380,6 +401,13 @@ impl NodeParams for NmpcNodeParams {
                 |p| &mut p.route_margin_m,
             )
             .range(0.0, 10.0),
+            Self::param(
+                "result_max_poses",
+                "at most this many poses in a compute_path_to_pose result, 0 = all (the plan topic has all)",
+                |p| &p.result_max_poses,
+                |p| &mut p.result_max_poses,
+            )
+            .range(0.0, 1e6),
         ]
     }
 
@@ -465,5 +493,21 @@ mod tests {
         p.set("known_obstacles", &ParameterValue::DoubleArray(vec![1.0, 0.0, 0.5]))
             .expect("one circle");
         assert_eq!(p.get().known_circles(), vec![[1.0, 0.0, 0.5]]);
+    }
+
+    #[test]
+    fn decimation_keeps_the_ends() {
+        let mut p = NmpcNodeParams::default();
+        let poses: Vec<usize> = (0..100).collect();
+        assert_eq!(p.decimate(&poses), poses);
+        p.result_max_poses = 15;
+        let d = p.decimate(&poses);
+        assert_eq!(d.len(), 15);
+        assert_eq!((d[0], d[14]), (0, 99));
+        assert!(d.windows(2).all(|w| w[1] > w[0]));
+        p.result_max_poses = 2;
+        assert_eq!(p.decimate(&poses), vec![0, 99]);
+        p.result_max_poses = 1;
+        assert_eq!(p.decimate(&poses), vec![99]);
     }
 }

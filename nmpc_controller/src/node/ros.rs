@@ -640,8 +640,12 @@ async fn plan_goal_loop(shared: &Arc<Shared>, server: &Arc<PlanServer>) {
             let planning_time = RosDuration::from_secs_f64(t0.elapsed().as_secs_f64());
             let (status, result) = match outcome {
                 Ok(poses) => {
-                    let path = shared.path_msg(&poses);
-                    if let Err(e) = shared.plan.publish(path.clone()) {
+                    let full = shared.path_msg(&poses);
+                    let path = Path {
+                        header: full.header.clone(),
+                        poses: shared.core().params.decimate(&full.poses),
+                    };
+                    if let Err(e) = shared.plan.publish(full) {
                         tracing::debug!("plan not published: {e}");
                     }
                     (
