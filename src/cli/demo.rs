@@ -333,7 +333,9 @@ fn summarize(scenario: &Scenario, log: &RunLog, outcome: &NavOutcome) -> (Summar
         stalled_now = stall.update(p, y);
     }
     let times: Vec<f64> = steps.iter().map(|s| s.solve_ms).collect();
-    let cost = steps.iter().map(|s| stage_cost(&settings, &s.state, &goal, &s.u)).sum();
+    let cost = steps
+        .iter()
+        .fold(0.0, |acc, s| acc + stage_cost(&settings, &s.state, &goal, &s.u));
     let summary = Summary {
         reached,
         stalled: !reached && stalled_now,
