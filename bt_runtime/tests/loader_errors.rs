@@ -159,8 +159,12 @@ fn a_single_document_at_the_depth_limit_checks_without_overflow() {
     let f = Factory::new();
     let mut t = f.create_tree_from_text(&xml, None).unwrap();
     assert_eq!(t.tick_once().unwrap(), NodeStatus::Success);
-    let too_deep = xml
-        .replace("<AlwaysSuccess/>", &"<Inverter>".repeat(10))
-        .replace("</BehaviorTree>", "</BehaviorTree>");
-    let _ = errors_of(&too_deep);
+    let too_deep = format!(
+        "<root BTCPP_format=\"4\"><BehaviorTree ID=\"M\">{}<AlwaysSuccess/>{}</BehaviorTree></root>",
+        "<Sequence>".repeat(300),
+        "</Sequence>".repeat(300)
+    );
+    let errs = errors_of(&too_deep);
+    assert_eq!(errs.len(), 1, "{errs:?}");
+    assert!(errs[0].contains("nested deeper than 256"), "{errs:?}");
 }
