@@ -157,12 +157,19 @@ def main():
             if not check(client.wait_for_service(timeout_sec=10.0), 'service %s/get_parameters' % fqn):
                 continue
             names = sorted(expected)
-            future = client.call_async(GetParameters.Request(names=names))
-            rclpy.spin_until_future_complete(node, future, timeout_sec=10.0)
-            res = future.result()
-            if not check(res is not None and len(res.values) == len(names), '%s answers get_parameters' % fqn):
+            # A few names per request: rustdds 0.15.1 service replies above ~1.4 KB do not reach
+            # Fast DDS clients (see nmpc_controller's result_max_poses).
+            values = []
+            for i in range(0, len(names), 3):
+                future = client.call_async(GetParameters.Request(names=names[i:i + 3]))
+                rclpy.spin_until_future_complete(node, future, timeout_sec=10.0)
+                res = future.result()
+                if res is None or len(res.values) != len(names[i:i + 3]):
+                    break
+                values += list(res.values)
+            if not check(len(values) == len(names), '%s answers get_parameters for %d names' % (fqn, len(names))):
                 continue
-            bad = [(n, expected[n], value_of(v)) for n, v in zip(names, res.values) if not same(expected[n], value_of(v))]
+            bad = [(n, expected[n], value_of(v)) for n, v in zip(names, values) if not same(expected[n], value_of(v))]
             check(not bad, '%s has the %d parameter values of the files%s' % (
                 fqn, len(names), '' if not bad else ': differ ' + repr(bad[:5])))
             check(key in from_installed and not same(from_installed[key], value),

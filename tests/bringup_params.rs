@@ -32,9 +32,17 @@ fn names<P: NodeParams>() -> Vec<&'static str> {
 
 fn nodes() -> Vec<(&'static str, Vec<&'static str>, Loader)> {
     vec![
-        ("base_controller", names::<BaseControllerParams>(), load::<BaseControllerParams>),
+        (
+            "base_controller",
+            names::<BaseControllerParams>(),
+            load::<BaseControllerParams>,
+        ),
         ("mecanum_sim", names::<MecanumSimParams>(), load::<MecanumSimParams>),
-        ("obstacle_layer", names::<ObstacleLayerParams>(), load::<ObstacleLayerParams>),
+        (
+            "obstacle_layer",
+            names::<ObstacleLayerParams>(),
+            load::<ObstacleLayerParams>,
+        ),
         ("nmpc_controller", names::<NmpcNodeParams>(), load::<NmpcNodeParams>),
         ("bt_navigator", names::<NavigatorParams>(), load::<NavigatorParams>),
     ]
@@ -71,10 +79,13 @@ fn every_section_is_one_of_our_nodes_and_loads_in_any_namespace() {
     let text = std::fs::read_to_string(&path).expect("read omninav.yaml");
     let known: Vec<&str> = nodes().iter().map(|n| n.0).collect();
     for (header, _) in sections(&text) {
-        let node = header.strip_prefix("/**/").unwrap_or_else(|| {
-            panic!("section `{header}`: expected `/**/<node>` so it applies in every namespace")
-        });
-        assert!(known.contains(&node), "section `{header}` is for no node of ours ({known:?})");
+        let node = header
+            .strip_prefix("/**/")
+            .unwrap_or_else(|| panic!("section `{header}`: expected `/**/<node>` so it applies in every namespace"));
+        assert!(
+            known.contains(&node),
+            "section `{header}` is for no node of ours ({known:?})"
+        );
     }
     for ns in ["/", "/robot1", "/fleet/robot7"] {
         for (name, _, loader) in nodes() {
