@@ -353,8 +353,8 @@ pub fn start(mut rt: NodeRuntime, params: Params<NavigatorParams>) -> Result<Nav
     let to_pose: Arc<ToPoseServer> = Arc::new(rt.action_server::<NavigateToPose>("navigate_to_pose")?);
     let through: Arc<ThroughServer> = Arc::new(rt.action_server::<NavigateThroughPoses>("navigate_through_poses")?);
     let goal_sub = rt.subscription::<PoseStamped>("goal_pose", qos::default())?;
-    let odom_sub = rt.subscription::<Odometry>(&p.odom_topic, qos::reliable(10))?;
-    let obstacles_sub = rt.subscription::<ObstacleArray>(&p.obstacles_topic, qos::reliable(10))?;
+    let odom_sub = rt.subscription::<Odometry>(&p.odom_topic, qos::sensor_data())?;
+    let obstacles_sub = rt.subscription::<ObstacleArray>(&p.obstacles_topic, qos::sensor_data())?;
     let cmd_vel: Arc<Publisher<Twist>> = Arc::new(rt.publisher::<Twist>(&p.cmd_vel_topic, qos::default())?);
     let clock = rt.clock();
     let shutdown = rt.shutdown();

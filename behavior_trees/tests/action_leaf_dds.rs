@@ -191,3 +191,41 @@ async fn a_dead_server_fails_with_the_timeout_code_and_a_restarted_one_serves_th
     assert_eq!(tick_until_done(&mut tree, LIMIT).await, NodeStatus::Success);
     assert_eq!(tree.get::<u16>("code"), Some(0));
 }
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn clear_entire_costmap_calls_the_service_and_times_out_without_it() {
+    use interfaces::nav2_msgs::{ClearEntireCostmap, ClearEntireCostmapResponse};
+    let xml = r#"<root BTCPP_format="4"><BehaviorTree ID="T">
+        <ClearEntireCostmap service_name="obstacle_layer/clear_entirely_obstacle_layer" server_timeout="{t}"/>
+      </BehaviorTree></root>"#;
+    // absent: FAILURE after server_timeout
+    let (_ros, mut tree) = client_tree(77, xml);
+    tree.set("t", behavior_trees::Millis::from_ms(400));
+    let start = std::time::Instant::now();
+    assert_eq!(tick_until_done(&mut tree, LIMIT).await, NodeStatus::Failure);
+    assert!(start.elapsed() >= Duration::from_millis(400));
+    assert_eq!(
+        tree.get::<i32>("number_recoveries"),
+        Some(1),
+        "counted as a recovery, as Nav2's"
+    );
+
+    // present: the request arrives and the node succeeds
+    let (mut srv_rt, _) = NodeRuntime::new::<NoParams>(NodeConfig::new("obstacle_layer", 77)).unwrap();
+    let server = srv_rt
+        .service_server::<ClearEntireCostmap>("~/clear_entirely_obstacle_layer")
+        .unwrap();
+    let (seen_tx, mut seen) = tokio::sync::mpsc::unbounded_channel();
+    let task = tokio::spawn(async move {
+        while let Ok((id, _)) = server.async_receive_request().await {
+            let _ = seen_tx.send(());
+            let _ = server
+                .async_send_response(id, ClearEntireCostmapResponse::default())
+                .await;
+        }
+    });
+    tree.set("t", behavior_trees::Millis::from_ms(3000));
+    assert_eq!(tick_until_done(&mut tree, LIMIT).await, NodeStatus::Success);
+    assert!(seen.try_recv().is_ok(), "the server saw the request");
+    task.abort();
+}

@@ -20,7 +20,7 @@
         <Sequence name="GlobalRecoveryActions">
           <GlobalRecoveryAction path="{path}"/>
           <ForceSuccess>
-            <ClearEntireCostmap name="ClearObstacles-Global" service_name="obstacle_layer/clear_entirely"/>
+            <ClearEntireCostmap name="ClearObstacles-Global" service_name="obstacle_layer/clear_entirely_obstacle_layer"/>
           </ForceSuccess>
           <Wait wait_duration="2.0"/>
         </Sequence>

@@ -20,7 +20,7 @@
         <Sequence name="GlobalRecoveryActions">
           <GlobalRecoveryAction path="{path}"/>
           <ForceSuccess>
-            <ClearEntireCostmap name="ClearObstacles-Global" service_name="obstacle_layer/clear_entirely"/>
+            <ClearEntireCostmap name="ClearObstacles-Global" service_name="obstacle_layer/clear_entirely_obstacle_layer"/>
           </ForceSuccess>
           <Wait wait_duration="2.0"/>
         </Sequence>
@@ -70,14 +70,14 @@
         <Sequence name="PlanningFailed">
           <ScriptCondition code="compute_path_error_code == 208 || compute_path_error_code == 206 || compute_path_error_code == 205"/>
           <ForceSuccess>
-            <ClearEntireCostmap name="ClearObstacles-Plan" service_name="obstacle_layer/clear_entirely"/>
+            <ClearEntireCostmap name="ClearObstacles-Plan" service_name="obstacle_layer/clear_entirely_obstacle_layer"/>
           </ForceSuccess>
           <Wait wait_duration="0.5"/>
         </Sequence>
         <Sequence name="ReachFailed">
           <ScriptCondition code="reach_pose_error_code == 9202 || reach_pose_error_code == 9201"/>
           <ForceSuccess>
-            <ClearEntireCostmap name="ClearObstacles-Reach" service_name="obstacle_layer/clear_entirely"/>
+            <ClearEntireCostmap name="ClearObstacles-Reach" service_name="obstacle_layer/clear_entirely_obstacle_layer"/>
           </ForceSuccess>
           <Wait wait_duration="1.0"/>
         </Sequence>

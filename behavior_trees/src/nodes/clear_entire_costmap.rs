@@ -22,7 +22,7 @@ use crate::NavContext;
 pub const ID: &str = "ClearEntireCostmap";
 
 /// Default `service_name`: the obstacle layer's clear service.
-pub const DEFAULT_SERVICE: &str = "obstacle_layer/clear_entirely";
+pub const DEFAULT_SERVICE: &str = "obstacle_layer/clear_entirely_obstacle_layer";
 
 /// Ports (Nav2's).
 pub const PORTS: &[PortSpec] = &[

@@ -101,7 +101,9 @@ where
                             (GoalEndStatus::Aborted, r)
                         }
                         Script::Hold(r) => {
-                            let _ = crx.await;
+                            if crx.await.is_err() {
+                                return; // the server went away: never answer
+                            }
                             (GoalEndStatus::Canceled, r)
                         }
                     };
