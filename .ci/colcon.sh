@@ -92,7 +92,7 @@ for p in $pkgs; do
   [ -f "$inst/$p/share/$p/package.xml" ] && ok "share/$p/package.xml" || fail "no share/$p/package.xml"
 done
 for e in mecanum_base/base_controller mecanum_base/mecanum_sim obstacle_layer/obstacle_layer \
-  nmpc_controller/nmpc_controller behavior_trees/bt_navigator; do
+  nmpc_controller/nmpc_controller behavior_trees/bt_navigator behavior_trees/tree_nodes_model; do
   [ -x "$inst/${e%%/*}/lib/$e" ] && ok "lib/$e" || fail "no executable lib/$e"
 done
 for f in launch/omninav.launch.py params/omninav.yaml rviz/omninav.rviz scenarios/paper_sim1.yaml trees/navigate_paper.xml; do
@@ -102,6 +102,13 @@ if [ -d "$inst/behavior_trees/share/behavior_trees/trees" ]; then
   ok "share/behavior_trees/trees"
 else
   echo "note share/behavior_trees/trees is not installed (behavior_trees/Cargo.toml has no [package.metadata.ros] install_to_share); the launch file uses share/omninav_bringup/trees"
+fi
+
+model=$("$inst/behavior_trees/lib/behavior_trees/tree_nodes_model" 2>&1) || true
+if grep -q '<TreeNodesModel>' <<<"$model" && grep -q 'ID="ReachPose"' <<<"$model" && grep -q 'ID="PoseIsFeasible"' <<<"$model"; then
+  ok "tree_nodes_model writes the TreeNodesModel of our nodes for Groot2 ($(grep -c ' ID=' <<<"$model") nodes)"
+else
+  fail "tree_nodes_model: $(head -3 <<<"$model")"
 fi
 
 # The peer's environment, then the install space on top (what a user's shell has).
