@@ -8,7 +8,7 @@
 //! passes, unless `OMNINAV_REQUIRE_PEER` is set (CI), where a missing peer fails it.
 
 use std::io::{BufRead, BufReader};
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
 use std::sync::mpsc;
 use std::time::Duration;
@@ -97,7 +97,7 @@ fn launch() -> Launch {
 }
 
 /// Runs send_goal.py with `args`; returns (exit code, stdout).
-fn send_goal(dir: &PathBuf, python: &PathBuf, args: &[&str]) -> (i32, String) {
+fn send_goal(dir: &Path, python: &Path, args: &[&str]) -> (i32, String) {
     let out = Command::new(python)
         .arg(dir.join("send_goal.py"))
         .args(args)

@@ -184,7 +184,7 @@ pub fn scenario_params(node: NodeKind, sc: &Scenario, scenario_path: &Path, rtf:
     use ParameterValue::{Boolean, Double, DoubleArray, Integer};
     let flat = |c: &[[f64; 3]]| DoubleArray(c.iter().flatten().copied().collect());
     let r = &sc.robot;
-    let mut v: Vec<(&str, ParameterValue)> = match node {
+    let v: Vec<(&str, ParameterValue)> = match node {
         NodeKind::Simulator => vec![
             ("scenario", ParameterValue::String(scenario_path.display().to_string())),
             ("publish_clock", Boolean(true)),
@@ -222,7 +222,7 @@ pub fn scenario_params(node: NodeKind, sc: &Scenario, scenario_path: &Path, rtf:
         }
         NodeKind::BtNavigator => vec![("use_sim_time", Boolean(true))],
     };
-    v.drain(..).map(|(k, p)| (k.to_string(), p)).collect()
+    v.into_iter().map(|(k, p)| (k.to_string(), p)).collect()
 }
 
 /// What a node needs to be stopped.

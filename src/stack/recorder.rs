@@ -85,9 +85,14 @@ impl RunLog {
             .fold(0.0, |m: f64, v| m.max(v.abs()))
     }
 
-    /// Wall latency (s) from each scan to the first cmd_vel after it (scans with no later cmd_vel skipped).
+    /// Wall latency (s) from each scan to the first cmd_vel after it, for the scans from the
+    /// first cmd_vel on (while the controller drives; scans with no later cmd_vel skipped).
     pub fn scan_to_cmd_vel_latencies_s(&self) -> Vec<f64> {
-        next_after(&self.scans, self.cmd_vel.iter().map(|c| c.wall))
+        let Some(first) = self.cmd_vel.iter().map(|c| c.wall).min() else {
+            return Vec::new();
+        };
+        let driving: Vec<Instant> = self.scans.iter().copied().filter(|s| *s >= first).collect();
+        next_after(&driving, self.cmd_vel.iter().map(|c| c.wall))
     }
 
     /// Wall latency (s) from each scan to the first `obstacles` message after it.
@@ -134,7 +139,7 @@ mod tests {
         let ms = |m| t0 + Duration::from_millis(m);
         let log = RunLog {
             scans: vec![ms(0), ms(10), ms(50)],
-            cmd_vel: [5, 30]
+            cmd_vel: [3, 30]
                 .iter()
                 .map(|m| CmdSample {
                     t_s: 0.0,
@@ -145,8 +150,9 @@ mod tests {
             ..Default::default()
         };
         let l = log.scan_to_cmd_vel_latencies_s();
-        assert_eq!(l.len(), 2, "the scan at 50 ms has no later command");
-        assert!((l[0] - 0.005).abs() < 1e-9 && (l[1] - 0.020).abs() < 1e-9, "{l:?}");
+        // The scan at 0 ms is before any command (not driving yet); the one at 50 ms has none after it.
+        assert_eq!(l.len(), 1, "{l:?}");
+        assert!((l[0] - 0.020).abs() < 1e-9, "{l:?}");
         assert_eq!(percentile(&[3.0, 1.0, 2.0, 4.0], 0.5), Some(2.0));
         assert_eq!(percentile(&[], 0.5), None);
     }
