@@ -51,10 +51,11 @@ impl User {
         let through = rt
             .action_client::<NavigateThroughPoses>("navigate_through_poses")
             .unwrap();
-        rt.wait_for_service(to_pose.goal_client(), WAIT).await.unwrap();
-        rt.wait_for_service(through.goal_client(), WAIT).await.unwrap();
-        rt.wait_for_service(to_pose.result_client(), WAIT).await.unwrap();
-        rt.wait_for_service(through.result_client(), WAIT).await.unwrap();
+        common::wait_service(&rt, to_pose.goal_client(), WAIT).await;
+        common::wait_service(&rt, through.goal_client(), WAIT).await;
+        common::wait_service(&rt, to_pose.result_client(), WAIT).await;
+        common::wait_service(&rt, through.result_client(), WAIT).await;
+        common::wait_service(&rt, to_pose.cancel_client(), WAIT).await;
         User { rt, to_pose, through }
     }
 
@@ -181,7 +182,17 @@ async fn cancel_halts_the_tree_zeroes_cmd_vel_and_ends_canceled() {
     let nav = navigator(d, "quick.xml", "quick_through.xml");
     let mut user = User::new(d).await;
     let cmd_vel = user.rt.subscription::<Twist>("cmd_vel", qos::default()).unwrap();
-    user.rt.wait_for_publisher(&cmd_vel, WAIT).await.unwrap();
+    // polled in slices: see common::wait_service
+    for _ in 0..40 {
+        if user
+            .rt
+            .wait_for_publisher(&cmd_vel, Duration::from_millis(200))
+            .await
+            .is_ok()
+        {
+            break;
+        }
+    }
     let id = user.send(pose(2.0, 1.0), "").await;
     let (reach_id, _) = next_goal(&mut reach).await;
     let resp = tokio::time::timeout(
@@ -321,9 +332,67 @@ async fn goal_pose_topic_starts_navigation() {
     let nav = navigator(d, "quick.xml", "quick_through.xml");
     let (mut rt, _) = NodeRuntime::new::<NoParams>(NodeConfig::new("rviz", d)).unwrap();
     let publisher = rt.publisher::<PoseStamped>("goal_pose", qos::default()).unwrap();
-    rt.wait_for_subscriber(&publisher, WAIT).await.unwrap();
+    let mut matched = false;
+    for _ in 0..40 {
+        if rt
+            .wait_for_subscriber(&publisher, Duration::from_millis(200))
+            .await
+            .is_ok()
+        {
+            matched = true;
+            break;
+        }
+    }
+    assert!(matched, "goal_pose subscriber not matched");
     publisher.publish(pose(4.0, -2.0)).unwrap();
     let (_, g) = next_goal(&mut reach).await;
     assert_eq!((g.pose.pose.position.x, g.pose.pose.position.y), (4.0, -2.0));
+    nav.shutdown().await;
+}
+
+/// The shipped global-route tree: the direct plan is refused (NO_VALID_PATH), the recovery
+/// switches to route mode, and the route's poses are reached one by one (the start skipped).
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn route_tree_switches_to_the_global_route_and_reaches_its_poses() {
+    let d = 87;
+    let _planner = fake_server::<ComputePathToPose, _>(d, "planner", "compute_path_to_pose", |g| {
+        if g.planner_id == "route" {
+            let poses = vec![pose(0.0, 0.0), pose(1.0, 1.0), pose(2.0, 1.0), g.goal.clone()];
+            Script::Succeed(
+                Duration::from_millis(20),
+                ComputePathToPoseResult {
+                    path: Path {
+                        poses,
+                        ..Default::default()
+                    },
+                    ..Default::default()
+                },
+            )
+        } else {
+            let r = ComputePathToPoseResult {
+                error_code: ComputePathToPoseResult::NO_VALID_PATH,
+                ..Default::default()
+            };
+            Script::Abort(Duration::from_millis(20), r)
+        }
+    });
+    let mut reach = fake_server::<ReachPose, _>(d, "controller", "reach_pose", |_| {
+        Script::Succeed(Duration::from_millis(30), ReachPoseResult::default())
+    });
+    let nav = navigator(d, "quick.xml", "quick_through.xml");
+    let user = User::new(d).await;
+    let shipped = behavior_trees::trees_dir()
+        .join("navigate_w_global_route.xml")
+        .display()
+        .to_string();
+    let id = user.send(pose(3.0, 0.0), &shipped).await;
+    let (status, r) = user.result(id).await;
+    assert_eq!(status, GoalStatusEnum::Succeeded, "{r:?}");
+    let mut reached = Vec::new();
+    while let Some(Seen::Goal(_, g)) = reach.next(Duration::from_millis(200)).await {
+        reached.push((g.pose.pose.position.x, g.pose.pose.position.y));
+    }
+    // No odometry in this test, so nothing is skipped by distance: every route pose is visited.
+    assert_eq!(reached, vec![(0.0, 0.0), (1.0, 1.0), (2.0, 1.0), (3.0, 0.0)]);
     nav.shutdown().await;
 }

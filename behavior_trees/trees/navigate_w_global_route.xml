@@ -2,8 +2,9 @@
 <!--
   Beyond the paper (its future work): the paper's tree (navigate_paper.xml) plus a global route
   for local minima. When ReachPose stalls (STALLED 9202: the corridor's local minimum, where
-  the NMPC alone cannot get around the obstacle circles), the recovery switches the task to
-  route mode ({use_route}): ComputePathToPose with planner_id="route" asks nmpc_controller for a
+  the NMPC alone cannot get around the obstacle circles) or the NMPC's feasibility check already
+  refuses the direct path (ComputePathToPose NO_VALID_PATH 208, as in paper_corridor), the
+  recovery switches the task to route mode ({use_route}): ComputePathToPose with planner_id="route" asks nmpc_controller for a
   global route around the (inflated) obstacle circles, and LoopPoses hands its poses one by one
   to ReachPose, so the robot reaches the goal through intermediate poses. Each waypoint is
   still guarded by GoalUpdated and PoseIsFeasible (checked on every tick); a new obstacle or
@@ -63,8 +64,8 @@
       </IfThenElse>
       <Fallback name="ContextualRecoveries">
         <ScriptCondition name="Replan" code="replan == true" _onSuccess="replan := false"/>
-        <Sequence name="Stalled-SwitchToRoute">
-          <ScriptCondition code="reach_pose_error_code == 9202 &amp;&amp; use_route == false"/>
+        <Sequence name="LocalMinimum-SwitchToRoute">
+          <ScriptCondition code="(reach_pose_error_code == 9202 || compute_path_error_code == 208) &amp;&amp; use_route == false"/>
           <Script code="use_route := true"/>
         </Sequence>
         <Sequence name="PlanningFailed">

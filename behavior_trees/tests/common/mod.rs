@@ -162,3 +162,20 @@ pub async fn tick_n(tree: &mut Tree, n: usize) -> NodeStatus {
     }
     s
 }
+
+/// Polls `rt.wait_for_service` in 200 ms slices until `timeout`. ros2-client's waits only re-check
+/// the match map when a graph event arrives, and events are dropped when its bounded(8) channel
+/// is full (start-up bursts under load), so one long wait can hang although the server matched.
+pub async fn wait_service<Req, Resp>(rt: &NodeRuntime, client: &ros2_client::Client<Req, Resp>, timeout: Duration)
+where
+    Req: ros2_client::Message + Clone + 'static,
+    Resp: ros2_client::Message + 'static,
+{
+    let deadline = std::time::Instant::now() + timeout;
+    while rt.wait_for_service(client, Duration::from_millis(200)).await.is_err() {
+        assert!(
+            std::time::Instant::now() < deadline,
+            "service not matched within {timeout:?}"
+        );
+    }
+}
