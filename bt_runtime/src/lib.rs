@@ -81,8 +81,9 @@
 //!
 //! [`TreeObserver::on_transition`] is called for every status change `(timestamp, uid, path,
 //! prev, new)`; [`Tree::nodes`] lists the nodes in depth-first order with uids, parents, children,
-//! IDs, kinds and XML attributes (what BT.CPP's FileLogger2 header needs). [`ConsoleLogger`] prints
-//! transitions; `loggers` writes `.btlog` files.
+//! IDs, kinds and XML attributes (what BT.CPP's FileLogger2 header needs). [`loggers::TextLogger`]
+//! prints transitions; [`loggers::FileLogger2`] writes `.btlog` files; [`Tree::to_xml`] and
+//! [`loggers::tree_xml`] write the built tree back as XML.
 //!
 //! # Differences from BT.CPP
 //!
@@ -115,7 +116,7 @@ pub use clock::{Clock, ManualClock, SystemClock};
 pub use error::{Diagnostic, LoadError, Severity, TickError};
 pub use factory::{BuildInfo, Factory};
 pub use model::{NodeModel, PortModel};
-pub use observer::{ConsoleLogger, NodeInfo, Transition, TransitionRecorder, TreeObserver};
+pub use observer::{NodeInfo, Transition, TransitionRecorder, TreeObserver};
 pub use ports::{PortDirection, PortSpec, PortType};
 pub use status::{NodeKind, NodeStatus};
 pub use tree::{ObserverId, TickContext, Tree, TreeNode};

@@ -141,8 +141,44 @@ impl NodeModel {
     }
 }
 
-fn escape(s: &str) -> String {
-    quick_xml::escape::escape(s).into_owned()
+fn escape(s: &str) -> std::borrow::Cow<'_, str> {
+    quick_xml::escape::escape(s)
+}
+
+fn pad(out: &mut String, indent: &str, level: usize) {
+    for _ in 0..level {
+        out.push_str(indent);
+    }
+}
+
+/// Writes one `<TreeNodesModel>` entry (`<Action ID="X">` with its ports) at `level` steps of
+/// `indent`; the one writer behind [`tree_nodes_model_xml`] and the tree exports.
+pub(crate) fn write_model(out: &mut String, m: &NodeModel, indent: &str, level: usize) {
+    use std::fmt::Write;
+    pad(out, indent, level);
+    let _ = write!(out, "<{} ID=\"{}\"", m.kind.as_str(), escape(&m.id));
+    if m.ports.is_empty() {
+        out.push_str("/>\n");
+        return;
+    }
+    out.push_str(">\n");
+    for p in &m.ports {
+        pad(out, indent, level + 1);
+        let _ = write!(out, "<{} name=\"{}\"", p.direction.xml_tag(), escape(&p.name));
+        if !p.type_name.is_empty() {
+            let _ = write!(out, " type=\"{}\"", escape(&p.type_name));
+        }
+        if let Some(d) = &p.default {
+            let _ = write!(out, " default=\"{}\"", escape(d));
+        }
+        if p.description.is_empty() {
+            out.push_str("/>\n");
+        } else {
+            let _ = writeln!(out, ">{}</{}>", escape(&p.description), p.direction.xml_tag());
+        }
+    }
+    pad(out, indent, level);
+    let _ = writeln!(out, "</{}>", m.kind.as_str());
 }
 
 /// Writes `<root BTCPP_format="4"><TreeNodesModel>...` for `models` (BT.CPP's
@@ -151,30 +187,7 @@ pub fn tree_nodes_model_xml<'a>(models: impl IntoIterator<Item = &'a NodeModel>)
     let mut out =
         String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<root BTCPP_format=\"4\">\n  <TreeNodesModel>\n");
     for m in models {
-        if m.ports.is_empty() {
-            out.push_str(&format!("    <{} ID=\"{}\"/>\n", m.kind.as_str(), escape(&m.id)));
-            continue;
-        }
-        out.push_str(&format!("    <{} ID=\"{}\">\n", m.kind.as_str(), escape(&m.id)));
-        for p in &m.ports {
-            out.push_str(&format!(
-                "      <{} name=\"{}\"",
-                p.direction.xml_tag(),
-                escape(&p.name)
-            ));
-            if !p.type_name.is_empty() {
-                out.push_str(&format!(" type=\"{}\"", escape(&p.type_name)));
-            }
-            if let Some(d) = &p.default {
-                out.push_str(&format!(" default=\"{}\"", escape(d)));
-            }
-            if p.description.is_empty() {
-                out.push_str("/>\n");
-            } else {
-                out.push_str(&format!(">{}</{}>\n", escape(&p.description), p.direction.xml_tag()));
-            }
-        }
-        out.push_str(&format!("    </{}>\n", m.kind.as_str()));
+        write_model(&mut out, m, "  ", 2);
     }
     out.push_str("  </TreeNodesModel>\n</root>\n");
     out

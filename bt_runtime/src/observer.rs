@@ -1,5 +1,5 @@
-//! Observers of status transitions (for loggers such as the console logger here and the
-//! `.btlog` FileLogger2 writer in `loggers/`) and the description of a tree's nodes.
+//! Observers of status transitions (for the loggers in `loggers/`: the text logger and the
+//! `.btlog` FileLogger2 writer) and the description of a tree's nodes.
 
 use std::sync::{Arc, Mutex};
 use std::time::Duration;
@@ -89,21 +89,5 @@ impl TreeObserver for TransitionRecorder {
                 new,
             });
         }
-    }
-}
-
-/// Prints transitions to stdout like BT.CPP's `StdCoutLogger`: `[0.012]: Main/Seq   IDLE -> RUNNING`.
-#[derive(Debug, Default)]
-pub struct ConsoleLogger {
-    /// Also print transitions to IDLE (BT.CPP hides them by default).
-    pub show_idle: bool,
-}
-
-impl TreeObserver for ConsoleLogger {
-    fn on_transition(&mut self, timestamp: Duration, _uid: u16, path: &str, prev: NodeStatus, new: NodeStatus) {
-        if new == NodeStatus::Idle && !self.show_idle {
-            return;
-        }
-        println!("[{:.3}]: {:<25} {} -> {}", timestamp.as_secs_f64(), path, prev, new);
     }
 }

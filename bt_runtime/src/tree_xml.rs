@@ -1,85 +1,192 @@
-//! Writes an instantiated tree back as BT.CPP XML (BT.CPP's `WriteTreeToXML`): every SubTree
-//! instance becomes its own `<BehaviorTree>`, nodes carry `_uid` and `_fullpath` when asked (what
-//! Groot2 and the `.btlog` header expect), followed by the `<TreeNodesModel>` of the IDs used.
+//! Writes an instantiated tree back as BT.CPP XML (BT.CPP's `WriteTreeToXML`): the one writer
+//! behind [`Tree::to_xml`] and [`tree_xml`] (the `.btlog` header, re-exported as
+//! `loggers::tree_xml`).
+//!
+//! One `<BehaviorTree ID=".." _fullpath="..">` per tree instance, in instantiation order (the main
+//! tree first, `_fullpath=""`; then each SubTree instance in depth-first order, `_fullpath` = the
+//! SubTree node's path). SubTree nodes are written without children (their tree follows as its own
+//! `<BehaviorTree>`). Then `<TreeNodesModel>` with the model of every node ID used, sorted by ID.
 
+use std::collections::{BTreeMap, BTreeSet};
 use std::fmt::Write;
 
-use crate::model::tree_nodes_model_xml;
+use crate::factory::Factory;
+use crate::model::{write_model, NodeModel};
 use crate::status::NodeKind;
-use crate::tree::Tree;
+use crate::tree::{Slot, Tree};
 
-fn esc(s: &str) -> String {
-    quick_xml::escape::escape(s).into_owned()
+fn esc(s: &str) -> std::borrow::Cow<'_, str> {
+    quick_xml::escape::escape(s)
+}
+
+/// Attributes the writer sets itself (a copy in the node's attribute list is skipped).
+fn reserved(name: &str) -> bool {
+    matches!(name, "ID" | "name" | "_uid" | "_fullpath")
+}
+
+/// The three layouts the writer produces.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Style {
+    /// BT.CPP's `WriteTreeToXML(tree, add_metadata=true, add_builtin_models=true)`, what Groot2
+    /// and the `.btlog` header expect: `<root BTCPP_format="4">`, 4-space indent (tinyxml2),
+    /// `<ID name=".." _uid=".." attrs...>`, `<SubTree ID=".." _fullpath=".." _uid=".." attrs.../>`.
+    Btcpp,
+    /// [`Tree::to_xml`]: an XML declaration and `main_tree_to_execute`, 2-space indent, every node
+    /// with `name` (SubTrees too) and its attributes; with `metadata`, then `_uid` and `_fullpath`
+    /// on every node and `_fullpath` on every `<BehaviorTree>`. Without `metadata` each tree ID is
+    /// written once so the document loads again.
+    Export { metadata: bool },
+}
+
+impl Style {
+    fn indent(self) -> &'static str {
+        match self {
+            Style::Btcpp => "    ",
+            Style::Export { .. } => "  ",
+        }
+    }
+}
+
+struct Writer<'t> {
+    slots: &'t [Slot],
+    style: Style,
+    out: String,
+}
+
+impl Writer<'_> {
+    fn pad(&mut self, level: usize) {
+        for _ in 0..level {
+            self.out.push_str(self.style.indent());
+        }
+    }
+
+    fn node(&mut self, i: usize, level: usize) {
+        let slots = self.slots;
+        let s = &slots[i];
+        let is_subtree = s.kind == NodeKind::SubTree;
+        self.pad(level);
+        let _ = write!(self.out, "<{}", esc(&s.id));
+        let subtree_id = s.subtree_id.as_deref().unwrap_or(&s.name);
+        match (self.style, is_subtree) {
+            (Style::Btcpp, true) => {
+                let _ = write!(
+                    self.out,
+                    " ID=\"{}\" _fullpath=\"{}\" _uid=\"{}\"",
+                    esc(subtree_id),
+                    esc(&s.path),
+                    s.uid
+                );
+            }
+            (Style::Btcpp, false) => {
+                let _ = write!(self.out, " name=\"{}\" _uid=\"{}\"", esc(&s.name), s.uid);
+            }
+            (Style::Export { .. }, true) => {
+                let _ = write!(self.out, " ID=\"{}\" name=\"{}\"", esc(subtree_id), esc(&s.name));
+            }
+            (Style::Export { .. }, false) => {
+                let _ = write!(self.out, " name=\"{}\"", esc(&s.name));
+            }
+        }
+        for (k, v) in s.attributes.iter().filter(|(k, _)| !reserved(k)) {
+            let _ = write!(self.out, " {}=\"{}\"", esc(k), esc(v));
+        }
+        if self.style == (Style::Export { metadata: true }) {
+            let _ = write!(self.out, " _uid=\"{}\" _fullpath=\"{}\"", s.uid, esc(&s.path));
+        }
+        if is_subtree || s.children.is_empty() {
+            self.out.push_str("/>\n");
+            return;
+        }
+        self.out.push_str(">\n");
+        for &c in &s.children {
+            self.node(c, level + 1);
+        }
+        self.pad(level);
+        let _ = writeln!(self.out, "</{}>", esc(&s.id));
+    }
+
+    fn behavior_tree(&mut self, id: &str, fullpath: &str, root: Option<usize>) {
+        self.pad(1);
+        let _ = write!(self.out, "<BehaviorTree ID=\"{}\"", esc(id));
+        if self.style != (Style::Export { metadata: false }) {
+            let _ = write!(self.out, " _fullpath=\"{}\"", esc(fullpath));
+        }
+        match root {
+            Some(r) => {
+                self.out.push_str(">\n");
+                self.node(r, 2);
+                self.pad(1);
+                self.out.push_str("</BehaviorTree>\n");
+            }
+            None => self.out.push_str("/>\n"),
+        }
+    }
+}
+
+/// The whole document in `style`; `model_of` gives the `<TreeNodesModel>` entry of a used ID
+/// (`None`: the ID is listed with its kind only).
+fn write_tree<'m>(tree: &Tree, style: Style, model_of: &dyn Fn(&str) -> Option<&'m NodeModel>) -> String {
+    let slots = &tree.core.slots;
+    let mut w = Writer {
+        slots,
+        style,
+        out: String::new(),
+    };
+    match style {
+        Style::Btcpp => w.out.push_str("<root BTCPP_format=\"4\">\n"),
+        Style::Export { .. } => {
+            let _ = write!(
+                w.out,
+                "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<root BTCPP_format=\"4\" main_tree_to_execute=\"{}\">\n",
+                esc(&tree.main_tree_id)
+            );
+        }
+    }
+    // Slots are in depth-first order, the main tree's root first.
+    w.behavior_tree(&tree.main_tree_id, "", slots.iter().position(|s| s.parent.is_none()));
+    let mut written = BTreeSet::new();
+    for s in slots.iter().filter(|s| s.kind == NodeKind::SubTree) {
+        let id = s.subtree_id.as_deref().unwrap_or(&s.name);
+        if style == (Style::Export { metadata: false }) && !written.insert(id) {
+            continue; // one definition per ID, or the export would not load again
+        }
+        w.behavior_tree(id, &s.path, s.children.first().copied());
+    }
+    let used: BTreeMap<&str, NodeKind> = slots
+        .iter()
+        .filter(|s| s.kind != NodeKind::SubTree)
+        .map(|s| (s.id.as_str(), s.kind))
+        .collect();
+    let indent = style.indent();
+    let mut out = w.out;
+    let _ = writeln!(out, "{indent}<TreeNodesModel>");
+    for (id, kind) in used {
+        match model_of(id) {
+            Some(m) => write_model(&mut out, m, indent, 2),
+            None => {
+                let _ = writeln!(out, "{indent}{indent}<{} ID=\"{}\"/>", kind.as_str(), esc(id));
+            }
+        }
+    }
+    let _ = writeln!(out, "{indent}</TreeNodesModel>\n</root>");
+    out
+}
+
+/// The tree as BT.CPP's `WriteTreeToXML(tree, true, true)` writes it: the `.btlog` header that
+/// Groot2 replays (see the module docs). `factory`: where the `<TreeNodesModel>` entries come from
+/// (ports, types); without it each used ID is listed with its kind only.
+pub fn tree_xml(tree: &Tree, factory: Option<&Factory>) -> String {
+    write_tree(tree, Style::Btcpp, &|id| factory.and_then(|f| f.model(id)))
 }
 
 impl Tree {
-    /// The tree as XML; `metadata` adds `_uid`/`_fullpath` attributes.
+    /// The tree as XML with the models of the IDs it uses, kept from the factory that built it.
+    /// `metadata` adds `_uid`/`_fullpath` attributes to every node (after its own attributes);
+    /// without it each `<BehaviorTree>` ID is written once and the document loads again.
+    /// For the exact `.btlog` header layout use [`tree_xml`].
     pub fn to_xml(&self, metadata: bool) -> String {
-        let slots = &self.core.slots;
-        let mut out = format!(
-            "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<root BTCPP_format=\"4\" main_tree_to_execute=\"{}\">\n",
-            esc(&self.main_tree_id)
-        );
-        // (tree id, SubTree slot or None for the main tree, root slot)
-        let mut queue: Vec<(String, Option<usize>, Option<usize>)> =
-            vec![(self.main_tree_id.clone(), None, slots.first().map(|_| 0))];
-        let mut qi = 0;
-        while qi < queue.len() {
-            let (id, sub, root) = queue[qi].clone();
-            qi += 1;
-            let full = sub.map_or(String::new(), |s| slots[s].path.clone());
-            if metadata {
-                let _ = writeln!(out, "  <BehaviorTree ID=\"{}\" _fullpath=\"{}\">", esc(&id), esc(&full));
-            } else {
-                let _ = writeln!(out, "  <BehaviorTree ID=\"{}\">", esc(&id));
-            }
-            // Iterative depth-first walk: (slot, depth, closing?)
-            let mut stack: Vec<(usize, usize, bool)> = root.map(|r| vec![(r, 2, false)]).unwrap_or_default();
-            while let Some((i, depth, closing)) = stack.pop() {
-                let s = &slots[i];
-                let pad = "  ".repeat(depth);
-                if closing {
-                    let _ = writeln!(out, "{pad}</{}>", esc(&s.id));
-                    continue;
-                }
-                let tag = if s.kind == NodeKind::SubTree {
-                    "SubTree"
-                } else {
-                    s.id.as_str()
-                };
-                let _ = write!(out, "{pad}<{tag}");
-                if s.kind == NodeKind::SubTree {
-                    let sid = s.subtree_id.clone().unwrap_or_default();
-                    let _ = write!(out, " ID=\"{}\"", esc(&sid));
-                    queue.push((sid, Some(i), s.children.first().copied()));
-                }
-                let _ = write!(out, " name=\"{}\"", esc(&s.name));
-                for (k, v) in &s.attributes {
-                    if k != "name" {
-                        let _ = write!(out, " {}=\"{}\"", esc(k), esc(v));
-                    }
-                }
-                if metadata {
-                    let _ = write!(out, " _uid=\"{}\" _fullpath=\"{}\"", s.uid, esc(&s.path));
-                }
-                if s.kind == NodeKind::SubTree || s.children.is_empty() {
-                    out.push_str("/>\n");
-                } else {
-                    out.push_str(">\n");
-                    stack.push((i, depth, true));
-                    for &c in s.children.iter().rev() {
-                        stack.push((c, depth + 1, false));
-                    }
-                }
-            }
-            out.push_str("  </BehaviorTree>\n");
-        }
-        let models = tree_nodes_model_xml(self.models.iter());
-        // Splice the <TreeNodesModel> element of the model document into this one.
-        if let (Some(a), Some(b)) = (models.find("  <TreeNodesModel>"), models.rfind("</root>")) {
-            out.push_str(&models[a..b]);
-        }
-        out.push_str("</root>\n");
-        out
+        write_tree(self, Style::Export { metadata }, &|id| {
+            self.models.iter().find(|m| m.id == id)
+        })
     }
 }

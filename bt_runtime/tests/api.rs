@@ -224,6 +224,39 @@ fn tree_exports_xml_with_uids_and_subtrees() {
 }
 
 #[test]
+fn tree_export_of_a_subtree_used_twice_loads_again_and_lists_instances_depth_first() {
+    let f = Factory::new();
+    let xml = r#"<root BTCPP_format="4" main_tree_to_execute="Main">
+  <BehaviorTree ID="Main"><Sequence><SubTree ID="A"/><SubTree ID="B"/></Sequence></BehaviorTree>
+  <BehaviorTree ID="A"><Sequence><SubTree ID="B"/><AlwaysSuccess/></Sequence></BehaviorTree>
+  <BehaviorTree ID="B"><AlwaysSuccess/></BehaviorTree>
+</root>"#;
+    let tree = f.create_tree_from_text(xml, None).unwrap();
+    let again = f.create_tree_from_text(&tree.to_xml(false), None).unwrap();
+    assert_eq!(again.node_count(), tree.node_count());
+    // Instances in BT.CPP's order (depth-first), the same as the .btlog header's.
+    let instances = |doc: &str| -> Vec<String> {
+        doc.match_indices("<BehaviorTree ID=")
+            .map(|(at, _)| doc[at..].split('>').next().unwrap().to_owned())
+            .collect()
+    };
+    let with_metadata = instances(&tree.to_xml(true));
+    assert_eq!(
+        with_metadata,
+        [
+            r#"<BehaviorTree ID="Main" _fullpath="""#,
+            r#"<BehaviorTree ID="A" _fullpath="A::2""#,
+            r#"<BehaviorTree ID="B" _fullpath="A::2/B::4""#,
+            r#"<BehaviorTree ID="B" _fullpath="B::7""#,
+        ]
+    );
+    assert_eq!(
+        with_metadata,
+        instances(&bt_runtime::loggers::tree_xml(&tree, Some(&f)))
+    );
+}
+
+#[test]
 fn registry_exports_a_model_that_loads_back() {
     let f = Factory::new();
     let xml = f.tree_nodes_model_xml(true);

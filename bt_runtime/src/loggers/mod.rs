@@ -13,12 +13,12 @@
 pub mod btlog;
 pub mod console;
 pub mod file_logger;
-pub mod tree_xml;
 
+/// The `.btlog` header XML; written by the crate's one tree writer ([`crate::tree_xml`]).
+pub use crate::tree_xml::tree_xml;
 pub use btlog::{Btlog, BtlogError, TransitionRecord};
 pub use console::TextLogger;
 pub use file_logger::FileLogger2;
-pub use tree_xml::tree_xml;
 
 #[cfg(test)]
 mod tests;
