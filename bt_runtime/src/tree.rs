@@ -122,7 +122,12 @@ impl Core {
         }
     }
 
-    fn run_script(&mut self, i: usize, program: &Program) -> Result<ScriptValue, TickError> {
+    /// Evaluates a script of node `i` in the node's blackboard scope; errors name the node.
+    fn eval_in_scope<T>(
+        &mut self,
+        i: usize,
+        eval: impl FnOnce(&mut ScopeEnv<'_>) -> Result<T, crate::script::ScriptError>,
+    ) -> Result<T, TickError> {
         let now = self.clock.now();
         let mut env = ScopeEnv {
             store: &mut self.store,
@@ -130,24 +135,18 @@ impl Core {
             enums: &self.enums,
             now,
         };
-        program.eval(&mut env).map_err(|e| TickError::Script {
+        eval(&mut env).map_err(|e| TickError::Script {
             node: self.slots[i].path.clone(),
             message: e.to_string(),
         })
     }
 
+    fn run_script(&mut self, i: usize, program: &Program) -> Result<ScriptValue, TickError> {
+        self.eval_in_scope(i, |env| program.eval(env))
+    }
+
     fn run_condition(&mut self, i: usize, program: &Program) -> Result<bool, TickError> {
-        let now = self.clock.now();
-        let mut env = ScopeEnv {
-            store: &mut self.store,
-            scope: self.slots[i].scope,
-            enums: &self.enums,
-            now,
-        };
-        program.eval_condition(&mut env).map_err(|e| TickError::Script {
-            node: self.slots[i].path.clone(),
-            message: e.to_string(),
-        })
+        self.eval_in_scope(i, |env| program.eval_condition(env))
     }
 
     /// Runs pre/post script `k` of node `i` (taken out and put back to satisfy the borrow checker

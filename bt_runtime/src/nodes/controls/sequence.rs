@@ -1,17 +1,22 @@
 //! `Sequence`: ticks children in order; a RUNNING child is resumed (not re-ticked from the start);
-//! FAILURE resets all children and restarts from the first next time.
+//! FAILURE resets all children and restarts from the first next time. The walk itself
+//! ([`InOrder`]) is shared with `Fallback`, which is the same walk with SUCCESS and FAILURE swapped.
 
 use crate::{Factory, NodeKind, NodeStatus, TickContext, TickError, TreeNode};
 
-/// `Sequence` state.
+/// The state and tick of `Sequence` and `Fallback`.
 #[derive(Debug, Default)]
-pub struct Sequence {
+pub(crate) struct InOrder {
     current: usize,
     skipped: usize,
 }
 
-impl TreeNode for Sequence {
-    fn tick(&mut self, ctx: &mut TickContext<'_>) -> Result<NodeStatus, TickError> {
+impl InOrder {
+    /// Ticks from the current child on. A child returning `stop_on` (FAILURE for `Sequence`,
+    /// SUCCESS for `Fallback`) resets all children and is returned; the other completed status
+    /// moves on. After the last child: SKIPPED if every child was skipped, else the status that
+    /// is not `stop_on`.
+    pub(crate) fn tick(&mut self, ctx: &mut TickContext<'_>, stop_on: NodeStatus) -> Result<NodeStatus, TickError> {
         let n = ctx.child_count();
         if !ctx.status().is_active() {
             self.skipped = 0;
@@ -20,12 +25,12 @@ impl TreeNode for Sequence {
         while self.current < n {
             match ctx.tick_child(self.current)? {
                 NodeStatus::Running => return Ok(NodeStatus::Running),
-                NodeStatus::Failure => {
+                s @ (NodeStatus::Success | NodeStatus::Failure) if s == stop_on => {
                     ctx.halt_children();
                     self.current = 0;
-                    return Ok(NodeStatus::Failure);
+                    return Ok(stop_on);
                 }
-                NodeStatus::Success => self.current += 1,
+                NodeStatus::Success | NodeStatus::Failure => self.current += 1,
                 NodeStatus::Skipped => {
                     self.current += 1;
                     self.skipped += 1;
@@ -35,18 +40,34 @@ impl TreeNode for Sequence {
         }
         let all_skipped = self.skipped == n;
         ctx.halt_children();
-        self.current = 0;
-        self.skipped = 0;
+        self.halt();
         Ok(if all_skipped {
             NodeStatus::Skipped
-        } else {
+        } else if stop_on == NodeStatus::Failure {
             NodeStatus::Success
+        } else {
+            NodeStatus::Failure
         })
     }
 
-    fn halt(&mut self, _ctx: &mut TickContext<'_>) {
+    /// Back to the first child.
+    pub(crate) fn halt(&mut self) {
         self.current = 0;
         self.skipped = 0;
+    }
+}
+
+/// `Sequence` state.
+#[derive(Debug, Default)]
+pub struct Sequence(InOrder);
+
+impl TreeNode for Sequence {
+    fn tick(&mut self, ctx: &mut TickContext<'_>) -> Result<NodeStatus, TickError> {
+        self.0.tick(ctx, NodeStatus::Failure)
+    }
+
+    fn halt(&mut self, _ctx: &mut TickContext<'_>) {
+        self.0.halt();
     }
 }
 
