@@ -73,7 +73,7 @@ echo "== colcon build (scratch workspace $ws)"
   # The cmake args are for the PyPI ROS wheels only (their exported include paths are those of
   # the machine they were built on; see params/tests/ros_peer/pypi_wheel_includes.cmake).
   colcon --log-base "$ws/log" build --base-paths src --executor sequential \
-    --event-handlers console_cohesion+ console_start_end- \
+    --event-handlers console_cohesion+ \
     --cargo-args --features node \
     --cmake-args -DBUILD_TESTING=OFF -DPython3_EXECUTABLE="$peer_venv/bin/python3" \
     -DCMAKE_PROJECT_INCLUDE="$root/params/tests/ros_peer/pypi_wheel_includes.cmake" \
@@ -83,7 +83,7 @@ echo "== colcon build (scratch workspace $ws)"
   fail "colcon build"
   finish
 }
-grep -E "^(Finished|Summary)" "$ws/colcon_build.log" || true
+grep -E "^(Finished <<<|Summary)" "$ws/colcon_build.log" || true
 
 echo "== install space"
 inst=$ws/install
