@@ -43,13 +43,7 @@ pub(crate) fn tick_reactive(ctx: &mut TickContext<'_>, stop_on: NodeStatus) -> R
         }
     }
     ctx.halt_children();
-    Ok(if all_skipped {
-        NodeStatus::Skipped
-    } else if stop_on == NodeStatus::Failure {
-        NodeStatus::Success
-    } else {
-        NodeStatus::Failure
-    })
+    Ok(super::walk_finished(all_skipped, stop_on))
 }
 
 /// Registers `ReactiveSequence`.

@@ -41,13 +41,7 @@ impl InOrder {
         let all_skipped = self.skipped == n;
         ctx.halt_children();
         self.halt();
-        Ok(if all_skipped {
-            NodeStatus::Skipped
-        } else if stop_on == NodeStatus::Failure {
-            NodeStatus::Success
-        } else {
-            NodeStatus::Failure
-        })
+        Ok(super::walk_finished(all_skipped, stop_on))
     }
 
     /// Back to the first child.
