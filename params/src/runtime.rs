@@ -561,11 +561,9 @@ impl NodeRuntime {
         publisher: &Publisher<M>,
         timeout: Duration,
     ) -> Result<(), RuntimeError> {
-        with_timeout(
-            "a subscriber to match",
-            timeout,
-            publisher.wait_for_subscription(&self.node),
-        )
+        wait_in_slices("a subscriber to match", timeout, || {
+            publisher.wait_for_subscription(&self.node)
+        })
         .await
     }
 
@@ -575,11 +573,9 @@ impl NodeRuntime {
         subscription: &Subscription<M>,
         timeout: Duration,
     ) -> Result<(), RuntimeError> {
-        with_timeout(
-            "a publisher to match",
-            timeout,
-            subscription.wait_for_publisher(&self.node),
-        )
+        wait_in_slices("a publisher to match", timeout, || {
+            subscription.wait_for_publisher(&self.node)
+        })
         .await
     }
 
@@ -593,7 +589,36 @@ impl NodeRuntime {
         Req: ros2_client::Message + Clone + 'static,
         Resp: ros2_client::Message + 'static,
     {
-        with_timeout("the service server", timeout, client.wait_for_service(&self.node)).await
+        wait_in_slices("the service server", timeout, || client.wait_for_service(&self.node)).await
+    }
+}
+
+/// How long one ros2-client graph wait runs before it is started afresh.
+const WAIT_SLICE: Duration = Duration::from_millis(200);
+
+/// Runs a ros2-client `wait_for_*` future in slices of [`WAIT_SLICE`], starting it afresh each
+/// time, for at most `timeout`. ros2-client's waits re-check the match only when a graph event
+/// arrives, and it drops graph events when their 8-slot queue is full (as happens while many
+/// participants start at once), so one long wait can hang although the peer is matched; a fresh
+/// wait checks the current state first.
+async fn wait_in_slices<F: Future<Output = ()>>(
+    what: &str,
+    timeout: Duration,
+    mut start: impl FnMut() -> F,
+) -> Result<(), RuntimeError> {
+    let deadline = tokio::time::Instant::now() + timeout;
+    loop {
+        let now = tokio::time::Instant::now();
+        if now >= deadline {
+            return Err(RuntimeError::Timeout {
+                what: what.to_string(),
+                after: timeout,
+            });
+        }
+        let slice = WAIT_SLICE.min(deadline - now);
+        if tokio::time::timeout(slice, start()).await.is_ok() {
+            return Ok(());
+        }
     }
 }
 
