@@ -108,6 +108,11 @@ def main():
                 if k in ('scenario',) or k.endswith('_bt_xml'):
                     check(os.path.isfile(v), '%s: %s = %s exists' % (exe, k, v))
 
+    layer = [n for n in nodes if n.kwargs['executable'] == 'obstacle_layer']
+    known = [p['known_obstacles'] for p in layer[0].kwargs['parameters'] if isinstance(p, dict) and 'known_obstacles' in p]
+    check(known == [[1.0, 0.0, 1.0]] and isinstance(layer[0].kwargs['parameters'][0], dict),
+          "obstacle_layer knows the scenario's circles before params_file (%s)" % known)
+
     ns_nodes = run(desc, namespace='/robot1', use_sim_time='true', use_simulator='false')
     check(all(n.kwargs['namespace'] == '/robot1' for n in ns_nodes), 'namespace:=/robot1 applies to every node')
     check('mecanum_sim' not in [n.kwargs['executable'] for n in ns_nodes], 'use_simulator:=false leaves out mecanum_sim')

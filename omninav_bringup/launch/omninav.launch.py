@@ -48,6 +48,19 @@ def is_true(text):
     return value in ('true', '1')
 
 
+def scenario_circles(path):
+    """The scenario's obstacle circles, flat [x, y, r, ...] (m)."""
+    import yaml
+    with open(path) as f:
+        doc = yaml.safe_load(f) or {}
+    flat = []
+    for c in doc.get('obstacles') or []:
+        if len(c) != 3:
+            raise RuntimeError('scenario %s: obstacle %r is not [x, y, r]' % (path, c))
+        flat += [float(v) for v in c]
+    return flat
+
+
 def nodes(context):
     """The node actions, once the arguments are known."""
     namespace = LaunchConfiguration('namespace').perform(context)
@@ -62,15 +75,18 @@ def nodes(context):
         raise RuntimeError('scenario %s: no such file' % scenario)
     common = {'use_sim_time': use_sim_time}
     trees = trees_dir()
+    # As `omninav launch`: the simulated world's circles are known to the obstacle layer (merged
+    # with what the scans see); a known_obstacles in params_file still wins (it comes later).
+    known = scenario_circles(scenario) if use_simulator and scenario else []
 
-    def node(package, executable, extra=None, remappings=None):
+    def node(package, executable, extra=None, remappings=None, before=None):
         return Node(
             package=package,
             executable=executable,
             name=executable,
             namespace=namespace,
             output='screen',
-            parameters=[params_file, dict(common, **(extra or {}))],
+            parameters=([before] if before else []) + [params_file, dict(common, **(extra or {}))],
             remappings=remappings or [],
             arguments=['--ros-args', '--log-level', log_level],
         )
@@ -81,7 +97,7 @@ def nodes(context):
         actions.append(node('mecanum_base', 'mecanum_sim', {'scenario': scenario, 'publish_clock': use_sim_time}))
     actions += [
         node('mecanum_base', 'base_controller'),
-        node('obstacle_layer', 'obstacle_layer'),
+        node('obstacle_layer', 'obstacle_layer', before={'known_obstacles': known} if known else None),
         node('nmpc_controller', 'nmpc_controller'),
         node(
             'behavior_trees',
