@@ -49,6 +49,7 @@ where
     Fut: Future<Output = ()>,
 {
     let _guard = ONE_STACK_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
+    let _other_processes = cross_process_lock();
     init_tracing();
     let rt = tokio::runtime::Builder::new_multi_thread()
         .worker_threads(4)
@@ -58,6 +59,28 @@ where
     rt.block_on(body());
     // Participants' background threads wind down before the next test's stack starts.
     rt.shutdown_timeout(Duration::from_secs(2));
+}
+
+/// UDP port held while a test stack runs, so that two processes running this suite at once
+/// (two engineers' `cargo test --workspace`) take turns instead of sharing domains 90..99 (two
+/// navigators on one domain both answer a client). 7399 is below every DDS port (7400 + 250 d + ...).
+pub const LOCK_PORT: u16 = 7399;
+
+/// Waits (at most 15 min) until this process holds [`LOCK_PORT`]; released when the socket drops.
+pub fn cross_process_lock() -> std::net::UdpSocket {
+    let deadline = std::time::Instant::now() + Duration::from_secs(900);
+    loop {
+        match std::net::UdpSocket::bind(("127.0.0.1", LOCK_PORT)) {
+            Ok(s) => return s,
+            Err(e) if std::time::Instant::now() < deadline => {
+                if e.kind() != std::io::ErrorKind::AddrInUse {
+                    panic!("lock port 127.0.0.1:{LOCK_PORT}: {e}");
+                }
+                std::thread::sleep(Duration::from_millis(200));
+            }
+            Err(e) => panic!("another process held 127.0.0.1:{LOCK_PORT} for 15 min: {e}"),
+        }
+    }
 }
 
 /// Warnings of our nodes (RUST_LOG overrides); rustdds and ros2-client's shutdown noise off.

@@ -39,6 +39,21 @@ fn sim1_reaches_the_goal_through_navigate_to_pose_with_wheel_limits_and_clearanc
         );
         let w = log.max_abs_wheel_speed_since(out.accepted_s);
         assert!(w > 0.1 && w <= wheel_limit(&sc), "max |wheel speed| {w} rad/s");
+        // The NMPC's own commands respect the limits (not only the base controller's saturation).
+        let g = mecanum_base::MecanumGeometry::new(sc.robot.r, sc.robot.lx, sc.robot.ly).expect("geometry");
+        for c in &log.cmd_vel {
+            let u = g.inverse(mecanum_base::BodyTwist {
+                vx_m_s: c.twist[0],
+                vy_m_s: c.twist[1],
+                wz_rad_s: c.twist[2],
+            });
+            let worst = u.iter().fold(0.0, |m: f64, v| m.max(v.abs()));
+            assert!(
+                worst <= wheel_limit(&sc) + 1e-6,
+                "cmd_vel {:?} needs {worst} rad/s",
+                c.twist
+            );
+        }
         let c = min_clearance(&log, sc.robot.radius, &sc.all_circles(), out.accepted_s).expect("odom");
         assert!(c >= CLEARANCE_SLACK_M, "min clearance {c} m");
         assert!(!log.control.is_empty(), "the NMPC drove (ReachPose feedback)");
@@ -199,14 +214,20 @@ fn a_new_goal_preempts_the_running_one() {
             .await
             .expect("accepted");
         let second_goal = [2.6, -1.2, 0.5];
+        // The new goal comes from a second user (as RViz's goal beside an app): two result
+        // requests in flight on one ros2-client action client get each other's answers.
+        let other = omninav::stack::client::NavClient::new("test_user_2", 94, true).expect("second client");
+        other
+            .wait_ready(integration_tests::READY_TIMEOUT)
+            .await
+            .expect("second client ready");
         let (r1, r2) = tokio::join!(h.client.pose_result(&first, GOAL_TIMEOUT, |_| {}), async {
-            h.client.sleep_sim(Duration::from_secs(4)).await;
-            let g = h
-                .client
+            other.sleep_sim(Duration::from_secs(4)).await;
+            let g = other
                 .send_pose(second_goal, "", Duration::from_secs(10))
                 .await
                 .expect("second goal accepted");
-            h.client.pose_result(&g, GOAL_TIMEOUT, |_| {}).await
+            other.pose_result(&g, GOAL_TIMEOUT, |_| {}).await
         });
         let (r1, r2) = (r1.expect("first result"), r2.expect("second result"));
         assert_ne!(r1.status, NavStatus::Succeeded, "the first goal was preempted: {r1:?}");
