@@ -87,6 +87,6 @@ pub use controller::{Nmpc, SolveError, StepResult, StepStatus};
 pub use model::{dynamics, plant_step, stage_cost, state_error, terminal_cost, wrap_angle};
 pub use obstacles::{Circle, Obstacles};
 pub use settings::{Integrator, NmpcSettings, SettingsError, SqpMode};
-pub mod route;
 #[cfg(feature = "node")]
 pub mod node;
+pub mod route;
