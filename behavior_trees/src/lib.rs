@@ -67,7 +67,25 @@ pub fn factory(cx: &NavContext) -> Factory {
     f
 }
 
-/// The folder of the shipped trees (`behavior_trees/trees`, resolved at compile time).
+/// The folder of the shipped trees, found the way an installed ROS 2 package finds its share
+/// files: `share/behavior_trees/trees` under the first `AMENT_PREFIX_PATH` entry that has it,
+/// then beside the running executable (`<prefix>/lib/behavior_trees/<exe>` ->
+/// `<prefix>/share/behavior_trees/trees`), and last the source tree (`cargo run`, tests).
 pub fn trees_dir() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("trees")
+    let installed = std::env::var_os("AMENT_PREFIX_PATH")
+        .map(|paths| {
+            std::env::split_paths(&paths)
+                .map(|p| p.join("share/behavior_trees/trees"))
+                .collect::<Vec<_>>()
+        })
+        .unwrap_or_default()
+        .into_iter()
+        .chain(std::env::current_exe().ok().and_then(|exe| {
+            exe.parent()?
+                .parent()?
+                .parent()
+                .map(|prefix| prefix.join("share/behavior_trees/trees"))
+        }))
+        .find(|dir| dir.is_dir());
+    installed.unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("trees"))
 }
