@@ -50,6 +50,17 @@ pub enum NavigatorError {
     Param(#[from] ParamError),
 }
 
+/// A tree file as given, or, for a bare file name that does not exist as given, the shipped tree
+/// of that name in [`trees_dir`].
+fn resolve_tree(requested: &str) -> PathBuf {
+    let r = FsPath::new(requested.trim());
+    if !r.exists() && r.components().count() == 1 && trees_dir().join(r).exists() {
+        trees_dir().join(r)
+    } else {
+        r.to_path_buf()
+    }
+}
+
 /// The navigator's parameters (Nav2's names where Nav2 has them). Times in ms as Nav2.
 #[derive(Debug, Clone, PartialEq)]
 pub struct NavigatorParams {
@@ -222,6 +233,22 @@ impl NodeParams for NavigatorParams {
         ] {
             if v.trim().is_empty() {
                 return Err(ParamError::invalid(name, "must not be empty"));
+            }
+        }
+        // A default tree that does not exist is a start-up error (and a refused set), not a
+        // failure of the first goal.
+        for (name, v) in [
+            ("default_nav_to_pose_bt_xml", &self.default_nav_to_pose_bt_xml),
+            (
+                "default_nav_through_poses_bt_xml",
+                &self.default_nav_through_poses_bt_xml,
+            ),
+        ] {
+            if !resolve_tree(v).is_file() {
+                return Err(ParamError::invalid(
+                    name,
+                    format!("tree file `{v}` does not exist (nor in {})", trees_dir().display()),
+                ));
             }
         }
         Ok(())
@@ -588,19 +615,13 @@ impl Loop {
     fn tree_file(&self, origin: &Origin, requested: &str) -> PathBuf {
         let p = self.params.read();
         if requested.trim().is_empty() {
-            PathBuf::from(if origin.is_through() {
+            resolve_tree(if origin.is_through() {
                 &p.default_nav_through_poses_bt_xml
             } else {
                 &p.default_nav_to_pose_bt_xml
             })
         } else {
-            let r = FsPath::new(requested.trim());
-            // A bare file name is looked up among the shipped trees too.
-            if !r.exists() && r.components().count() == 1 && trees_dir().join(r).exists() {
-                trees_dir().join(r)
-            } else {
-                r.to_path_buf()
-            }
+            resolve_tree(requested)
         }
     }
 
@@ -941,6 +962,28 @@ mod tests {
         assert!(FsPath::new(&p.default_nav_to_pose_bt_xml).exists());
         assert!(FsPath::new(&p.default_nav_through_poses_bt_xml).exists());
         assert_eq!(p.bt_loop_duration, 10);
+    }
+
+    #[test]
+    fn a_missing_default_tree_is_a_start_up_error_naming_it() {
+        let e = Params::<NavigatorParams>::with_overrides(&[(
+            "default_nav_to_pose_bt_xml".into(),
+            params::ParameterValue::String("/nonexistent/tree.xml".into()),
+            "test".into(),
+        )])
+        .unwrap_err();
+        let text = e.to_string();
+        assert!(
+            text.contains("default_nav_to_pose_bt_xml") && text.contains("/nonexistent/tree.xml"),
+            "{text}"
+        );
+        // A bare name of a shipped tree resolves against trees_dir().
+        let ok = Params::<NavigatorParams>::with_overrides(&[(
+            "default_nav_to_pose_bt_xml".into(),
+            params::ParameterValue::String("navigate_w_global_route.xml".into()),
+            "test".into(),
+        )]);
+        assert!(ok.is_ok());
     }
 
     #[test]

@@ -155,8 +155,9 @@ async fn navigate_to_pose_succeeds_with_feedback() {
 async fn failing_leaf_code_is_the_result_code_and_behavior_tree_selects_the_file() {
     let d = 81;
     let mut planner = planner(d, ComputePathToPoseResult::GOAL_OCCUPIED);
-    // The default tree would need a reach_pose server; the goal's behavior_tree picks quick.xml.
-    let nav = navigator(d, "does_not_matter.xml", "quick_through.xml");
+    // The default tree (the shipped paper tree) would need a reach_pose server; the goal's
+    // behavior_tree picks quick.xml.
+    let nav = navigator(d, "../../trees/navigate_paper.xml", "quick_through.xml");
     let user = User::new(d).await;
     let id = user.send(pose(2.0, 1.0), &test_tree("quick.xml")).await;
     let (status, result) = user.result(id).await;
