@@ -87,12 +87,12 @@ pub enum StackError {
     #[error(transparent)]
     Scenario(#[from] ScenarioError),
     /// A node could not be created (DDS, names, a refused parameter).
-    #[error("{node}: {source}")]
+    #[error("{node}: {reason}")]
     Runtime {
         /// The node.
         node: NodeKind,
-        /// Why.
-        source: RuntimeError,
+        /// Why (not a `source`: its text is already in the message).
+        reason: RuntimeError,
     },
     /// A node stopped with an error.
     #[error("{node} stopped: {reason}")]
@@ -138,8 +138,8 @@ pub struct StackOptions {
     pub nav_to_pose_tree: Option<PathBuf>,
     /// Tree for NavigateThroughPoses goals without `behavior_tree` (None: the navigator's default).
     pub nav_through_poses_tree: Option<PathBuf>,
-    /// Nav2-style parameter files applied to every node (sections select nodes by name), after
-    /// the scenario's values and before `overrides`.
+    /// Nav2-style parameter files (sections select nodes by name: `nmpc_controller:`, `/**:`),
+    /// applied after the scenario's values and before `overrides`.
     pub params_files: Vec<PathBuf>,
     /// Per-node parameter overrides applied last.
     pub overrides: Vec<(NodeKind, String, ParameterValue)>,
@@ -309,7 +309,7 @@ impl Stack {
     }
 
     /// The configuration `kind` is started with: the scenario's values, the parameter files, the overrides.
-    pub fn node_config(&self, kind: NodeKind) -> NodeConfig {
+    pub fn node_config(&self, kind: NodeKind) -> Result<NodeConfig, StackError> {
         let mut cfg = NodeConfig::new(kind.node_name(), self.options.domain_id);
         cfg.localhost_only = self.options.localhost_only;
         cfg.params = scenario_params(kind, &self.scenario, &self.scenario_path, self.options.real_time_factor);
@@ -331,16 +331,26 @@ impl Stack {
                 "/obstacle_layer/clear_entirely_obstacle_layer",
             );
         }
-        // Files come before the explicit overrides: NodeConfig applies `param_sources` first, then `params`.
+        // The files' sections for this node go after the scenario's values (NodeConfig would
+        // apply `param_sources` before `params`, i.e. under the scenario), then the overrides.
+        let fqn = format!("/{}", kind.node_name());
         for f in &self.options.params_files {
-            cfg = cfg.params_file(f.clone());
+            let sections = params::yaml::load_params_file(f).map_err(|e| StackError::Option {
+                option: "params",
+                reason: e.to_string(),
+            })?;
+            for section in sections {
+                if params::yaml::pattern_matches(&section.pattern, &fqn) {
+                    cfg.params.extend(section.params);
+                }
+            }
         }
         for (k, name, value) in &self.options.overrides {
             if *k == kind {
                 cfg.params.push((name.clone(), value.clone()));
             }
         }
-        cfg
+        Ok(cfg)
     }
 
     /// Starts one node (again, after [`Stack::stop_node`]); an already running node is left alone.
@@ -348,8 +358,8 @@ impl Stack {
         if self.nodes.get(&kind).is_some_and(|r| !r.task.is_finished()) {
             return Ok(());
         }
-        let cfg = self.node_config(kind);
-        let rt_err = |source| StackError::Runtime { node: kind, source };
+        let cfg = self.node_config(kind)?;
+        let rt_err = |reason| StackError::Runtime { node: kind, reason };
         let running = match kind {
             NodeKind::Simulator => {
                 let (rt, p) = NodeRuntime::new::<MecanumSimParams>(cfg).map_err(rt_err)?;
@@ -393,7 +403,7 @@ impl Stack {
             }
             NodeKind::BtNavigator => {
                 let handle: NavigatorHandle = behavior_trees::spawn_bt_navigator(cfg).map_err(|e| match e {
-                    NavigatorError::Runtime(source) => StackError::Runtime { node: kind, source },
+                    NavigatorError::Runtime(reason) => StackError::Runtime { node: kind, reason },
                     other => StackError::Node {
                         node: kind,
                         reason: other.to_string(),
