@@ -155,6 +155,9 @@ fn the_commented_defaults_are_valid_values_too() {
         .collect::<Vec<_>>()
         .join("\n");
     assert_ne!(uncommented, text, "no commented defaults found");
+    // The tree paths name the install prefix; here the shipped trees stand in for it.
+    let trees = behavior_trees::trees_dir().display().to_string();
+    let uncommented = uncommented.replace("<prefix>/share/behavior_trees/trees", &trees);
     let dir = std::env::temp_dir().join(format!("bringup_params_{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("tmp dir");
     let path = dir.join("omninav_all.yaml");

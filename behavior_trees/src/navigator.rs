@@ -70,6 +70,9 @@ pub struct NavigatorParams {
     /// Tree file for NavigateThroughPoses goals with an empty `behavior_tree` (default: the
     /// shipped `trees/navigate_through_poses_paper.xml`).
     pub default_nav_through_poses_bt_xml: String,
+    /// Folder for one Groot2-replayable `.btlog` (BT.CPP FileLogger2) per navigation run,
+    /// named `<tree>_<start ns>.btlog`; empty (the default) writes none.
+    pub btlog_dir: String,
     /// Tick period (ms), [1, 1000]; Nav2's default 10.
     pub bt_loop_duration: i64,
     /// Default `server_timeout` of the action leaves (ms, discovery included), [1, 60000].
@@ -106,6 +109,7 @@ impl Default for NavigatorParams {
                 .join("navigate_through_poses_paper.xml")
                 .display()
                 .to_string(),
+            btlog_dir: String::new(),
             bt_loop_duration: 10,
             default_server_timeout: 1000,
             robot_base_frame: "base_link".into(),
@@ -136,6 +140,12 @@ impl NodeParams for NavigatorParams {
                 "tree file for NavigateThroughPoses goals without behavior_tree",
                 |p| &p.default_nav_through_poses_bt_xml,
                 |p| &mut p.default_nav_through_poses_bt_xml,
+            ),
+            Self::param(
+                "btlog_dir",
+                "folder for a Groot2-replayable .btlog of each run (empty: none)",
+                |p| &p.btlog_dir,
+                |p| &mut p.btlog_dir,
             ),
             Self::param(
                 "bt_loop_duration",
@@ -235,6 +245,12 @@ impl NodeParams for NavigatorParams {
                 return Err(ParamError::invalid(name, "must not be empty"));
             }
         }
+        if !self.btlog_dir.is_empty() && !FsPath::new(&self.btlog_dir).is_dir() {
+            return Err(ParamError::invalid(
+                "btlog_dir",
+                format!("`{}` is not an existing folder (empty: no .btlog)", self.btlog_dir),
+            ));
+        }
         // A default tree that does not exist is a start-up error (and a refused set), not a
         // failure of the first goal.
         for (name, v) in [
@@ -316,6 +332,8 @@ struct Active {
     poses: Vec<PoseStamped>,
     start_ns: i64,
     last_feedback: Option<Instant>,
+    /// The run's `.btlog` writer, attached to the tree while the run lasts.
+    btlog: Option<bt_runtime::ObserverId>,
 }
 
 /// How a goal ended.
@@ -706,13 +724,28 @@ impl Loop {
             Some(poses[0].clone()),
             if origin.is_through() { poses.clone() } else { Vec::new() },
         );
+        let start_ns = self.clock.now_nanos();
+        let btlog = if p.btlog_dir.is_empty() {
+            None
+        } else {
+            let stem = file.file_stem().and_then(|s| s.to_str()).unwrap_or("tree");
+            let path = FsPath::new(&p.btlog_dir).join(format!("{stem}_{start_ns}.btlog"));
+            match bt_runtime::loggers::FileLogger2::for_tree(&path, tree, Some(&self.factory)) {
+                Ok(logger) => Some(tree.add_observer(Box::new(logger))),
+                Err(e) => {
+                    tracing::warn!("no .btlog for this run ({}): {e}", path.display());
+                    None
+                }
+            }
+        };
         tracing::info!("navigating to {} pose(s) with {}", poses.len(), file.display());
         self.active = Some(Active {
             origin,
             tree_file: file,
             poses,
-            start_ns: self.clock.now_nanos(),
+            start_ns,
             last_feedback: None,
+            btlog,
         });
     }
 
@@ -747,6 +780,10 @@ impl Loop {
         let Some(a) = self.active.take() else { return };
         if let Some(tree) = self.trees.get_mut(&a.tree_file) {
             tree.halt();
+            // Dropping the logger flushes and closes the run's .btlog.
+            if let Some(id) = a.btlog {
+                drop(tree.remove_observer(id));
+            }
         }
         if end != End::Succeeded && self.cmd_vel.publish(Twist::default()).is_err() {
             tracing::warn!("zero cmd_vel not published");

@@ -397,3 +397,38 @@ async fn route_tree_switches_to_the_global_route_and_reaches_its_poses() {
     assert_eq!(reached, vec![(0.0, 0.0), (1.0, 1.0), (2.0, 1.0), (3.0, 0.0)]);
     nav.shutdown().await;
 }
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn btlog_dir_writes_one_replayable_btlog_per_run() {
+    let d = 88;
+    let dir = std::env::temp_dir().join(format!("omninav_btlog_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let _planner = planner(d, ComputePathToPoseResult::GOAL_OCCUPIED);
+    let cfg = NodeConfig::new("bt_navigator", d)
+        .param(
+            "default_nav_to_pose_bt_xml",
+            ParameterValue::String(test_tree("quick.xml")),
+        )
+        .param(
+            "default_nav_through_poses_bt_xml",
+            ParameterValue::String(test_tree("quick_through.xml")),
+        )
+        .param("default_server_timeout", ParameterValue::Integer(2000))
+        .param("btlog_dir", ParameterValue::String(dir.display().to_string()));
+    let nav = spawn_bt_navigator(cfg).unwrap();
+    let user = User::new(d).await;
+    let id = user.send(pose(2.0, 1.0), "").await;
+    let (status, _) = user.result(id).await;
+    assert_eq!(status, GoalStatusEnum::Aborted);
+    nav.shutdown().await;
+    let logs: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|x| x == "btlog"))
+        .collect();
+    assert_eq!(logs.len(), 1, "{logs:?}");
+    let log = bt_runtime::loggers::Btlog::parse(&std::fs::read(&logs[0]).unwrap()).unwrap();
+    assert!(log.tree_xml.contains("_uid"), "{}", log.tree_xml);
+    assert!(!log.transitions.is_empty());
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -199,9 +199,11 @@
     use_sim_time: false
     # Tree files (paths) for goals with an empty behavior_tree. Left out here as in Nav2's own
     # nav2_params.yaml: the launch file sets them to share/behavior_trees/trees/... (found through
-    # the ament index); the built-in default is the crate's trees/ folder.
+    # the ament index); the built-in default is share/behavior_trees/trees of the install (or the crate's trees/ folder).
     # default_nav_to_pose_bt_xml: <prefix>/share/behavior_trees/trees/navigate_paper.xml
     # default_nav_through_poses_bt_xml: <prefix>/share/behavior_trees/trees/navigate_through_poses_paper.xml
+    # Folder for one Groot2-replayable .btlog per navigation run (path; empty: none; must exist).
+    btlog_dir: ""
     # Tick period of the tree (ms, as Nav2), [1, 1000].
     bt_loop_duration: 10
     # Default server_timeout of the action leaves, DDS discovery included (ms), [1, 60000].
