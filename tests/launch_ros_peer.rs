@@ -89,6 +89,7 @@ fn launch() -> Launch {
         }
     });
     let launch = Launch(child);
+    // Logs go to stderr; stdout's first line is the ready line.
     let line = rx
         .recv_timeout(Duration::from_secs(60))
         .expect("omninav launch prints ready");

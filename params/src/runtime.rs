@@ -282,9 +282,11 @@ pub fn init_tracing(level: Option<LogLevel>, logger_levels: &[(String, LogLevel)
         }
     };
     // Err only when a subscriber is already installed (several nodes in one process): fine.
+    // Logs go to stderr, as rcutils' console output does, so stdout stays the program's own.
     let _ = tracing_subscriber::fmt()
         .with_env_filter(filter)
         .with_target(true)
+        .with_writer(std::io::stderr)
         .try_init();
 }
 
