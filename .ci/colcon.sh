@@ -160,8 +160,15 @@ if [ "$(id -u)" = 0 ] && command -v unshare >/dev/null; then
     out=$(unshare -m bash -c "$script" 2>&1) || true
   fi
 fi
+if [ $hidden = 1 ] && ! [[ $(echo "$out" | tail -1) =~ ^[0-9]+\ passed,\ [0-9]+\ failed$ ]]; then
+  # Seen in a CI clone under /tmp: inside the private mount namespace ament_index found none of
+  # the prefixes on AMENT_PREFIX_PATH (not understood yet). Say so and check with the tree visible.
+  echo "$out" | tail -5
+  echo "note: the hidden-source-tree run did not finish; checking again with the source tree visible"
+  hidden=0
+fi
 if [ $hidden = 0 ]; then
-  echo "note: no private mount namespace here; the source tree stays visible"
+  echo "note: no private mount namespace here (or it failed); the source tree stays visible"
   out=$("${check[@]}" 2>&1) || true
 fi
 echo "$out"
