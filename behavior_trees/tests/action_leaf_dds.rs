@@ -13,7 +13,7 @@ use common::{fake_server, tick_n, tick_until_done, Script, Seen};
 use interfaces::geometry_msgs::PoseStamped;
 use interfaces::nav2_msgs::{ComputePathToPose, ComputePathToPoseResult};
 use interfaces::nav_msgs::Path;
-use interfaces::omninav_msgs::{ReachPose, ReachPoseResult};
+use interfaces::omninav_msgs::{ReachPose, ReachPoseFeedback, ReachPoseResult};
 use params::{NoParams, NodeConfig, NodeRuntime};
 
 const LIMIT: Duration = Duration::from_secs(8);
@@ -169,12 +169,34 @@ async fn a_changed_goal_port_resends_the_goal() {
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn a_dead_server_fails_with_the_timeout_code_and_a_restarted_one_serves_the_next_goal() {
-    let mut server = fake_server::<ReachPose, _>(76, "controller", "reach_pose", |_| {
-        Script::Hold(ReachPoseResult::default())
-    });
-    let (_ros, mut tree) = client_tree(76, &reach_xml(r#"server_timeout="3000""#));
+    let feedback = ReachPoseFeedback {
+        distance_remaining: 1.5,
+        ..Default::default()
+    };
+    let mut server = common::fake_server_with_feedback::<ReachPose, _>(
+        76,
+        "controller",
+        "reach_pose",
+        |_| Script::Hold(ReachPoseResult::default()),
+        Some(feedback),
+    );
+    let (_ros, mut tree) = client_tree(
+        76,
+        &reach_xml(r#"server_timeout="3000" distance_remaining="{remaining}""#),
+    );
     tree.set("goal", PosePort(pose(1.0, 0.0)));
     next_goal(&mut server, &mut tree).await;
+    // Feedback reaches the tree only once the client has the acceptance: only then is the goal
+    // running on the server (a server dropped before its answer arrives is an unacknowledged
+    // goal, a different failure with its own message).
+    for _ in 0..800 {
+        if tree.get::<f64>("remaining").is_some() {
+            break;
+        }
+        assert_eq!(tick_n(&mut tree, 1).await, NodeStatus::Running);
+        tokio::time::sleep(Duration::from_millis(10)).await;
+    }
+    assert_eq!(tree.get::<f64>("remaining"), Some(1.5), "feedback arrived");
     drop(server);
     let start = std::time::Instant::now();
     assert_eq!(

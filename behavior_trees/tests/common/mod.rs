@@ -59,6 +59,22 @@ where
     A: RosAction,
     F: Fn(&A::Goal) -> Script<A::Result> + Send + Sync + 'static,
 {
+    fake_server_with_feedback(domain, node_name, action_name, script, None)
+}
+
+/// As [`fake_server`]; a held goal also publishes `feedback` every 50 ms, so a client can tell
+/// that its goal was accepted (feedback is only forwarded after the acceptance arrived).
+pub fn fake_server_with_feedback<A, F>(
+    domain: u16,
+    node_name: &str,
+    action_name: &str,
+    script: F,
+    feedback: Option<A::Feedback>,
+) -> FakeServer<A>
+where
+    A: RosAction,
+    F: Fn(&A::Goal) -> Script<A::Result> + Send + Sync + 'static,
+{
     let (mut rt, _) = NodeRuntime::new::<NoParams>(NodeConfig::new(node_name, domain)).expect("server node");
     let server = Arc::new(rt.action_server::<A>(action_name).expect("action server"));
     let (seen_tx, seen) = mpsc::unbounded_channel();
@@ -89,6 +105,7 @@ where
                 cancels.lock().unwrap().insert(id, ctx);
                 let server = server.clone();
                 let plan = script(&goal);
+                let feedback = feedback.clone();
                 // Results are sent from their own task: send_result_response waits for the request.
                 tokio::spawn(async move {
                     let (status, result) = match plan {
@@ -101,8 +118,21 @@ where
                             (GoalEndStatus::Aborted, r)
                         }
                         Script::Hold(r) => {
-                            if crx.await.is_err() {
-                                return; // the server went away: never answer
+                            let mut crx = crx;
+                            loop {
+                                tokio::select! {
+                                    c = &mut crx => {
+                                        if c.is_err() {
+                                            return; // the server went away: never answer
+                                        }
+                                        break;
+                                    }
+                                    _ = tokio::time::sleep(Duration::from_millis(50)) => {
+                                        if let Some(fb) = &feedback {
+                                            let _ = server.publish_feedback(exec.clone(), fb.clone()).await;
+                                        }
+                                    }
+                                }
                             }
                             (GoalEndStatus::Canceled, r)
                         }
