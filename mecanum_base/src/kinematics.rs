@@ -129,6 +129,13 @@ impl MecanumGeometry {
         }
     }
 
+    /// The wheel speeds a base told only the twist of `w` runs: `inverse(forward(w))`, i.e. `w`
+    /// without its null-space part (`[1, 1, -1, -1]`, wheels fighting each other). A twist
+    /// interface (`cmd_vel`) cannot carry that part, so these, not `w`, are what the wheels get.
+    pub fn twist_wheels(&self, w: &WheelSpeeds) -> WheelSpeeds {
+        self.inverse(self.forward(w))
+    }
+
     /// The 3x4 forward matrix `J` with `[vx, vy, wz] = J w`, row-major.
     pub fn forward_matrix(&self) -> [[f64; 4]; 3] {
         let k = self.lever_m();
@@ -145,17 +152,61 @@ pub fn saturate_uniform(w: WheelSpeeds, max_abs_rad_s: f64) -> (WheelSpeeds, f64
     if !(max_abs_rad_s.is_finite() && max_abs_rad_s > 0.0) {
         return ([0.0; 4], 0.0);
     }
-    let peak = w.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
-    if peak <= max_abs_rad_s {
+    saturate_uniform_box(w, -max_abs_rad_s, max_abs_rad_s)
+}
+
+/// As [`saturate_uniform`] for a box `[min_rad_s, max_rad_s]` that contains zero (the NMPC's
+/// `u_min`/`u_max` need not be symmetric): the largest factor in (0, 1] that brings every wheel
+/// inside. A box without zero, or a bound that is NaN, gives zero speeds and factor 0.
+pub fn saturate_uniform_box(w: WheelSpeeds, min_rad_s: f64, max_rad_s: f64) -> (WheelSpeeds, f64) {
+    if !(min_rad_s <= 0.0 && max_rad_s >= 0.0) || w.iter().any(|x| !x.is_finite()) {
+        return ([0.0; 4], 0.0);
+    }
+    let s = w.iter().fold(1.0_f64, |s, &x| {
+        if x > max_rad_s {
+            s.min(max_rad_s / x)
+        } else if x < min_rad_s {
+            s.min(min_rad_s / x)
+        } else {
+            s
+        }
+    });
+    if s >= 1.0 {
         return (w, 1.0);
     }
-    let s = max_abs_rad_s / peak;
     (w.map(|x| x * s), s)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn twist_wheels_drop_the_null_space_part_and_keep_the_twist() {
+        let g = MecanumGeometry::new(0.1, 0.3, 0.2).expect("valid");
+        let w = [1.31, 4.0, 4.0, 1.35];
+        let t = g.twist_wheels(&w);
+        let (a, b) = (g.forward(&w), g.forward(&t));
+        assert!((a.vx_m_s - b.vx_m_s).abs() < 1e-12 && (a.vy_m_s - b.vy_m_s).abs() < 1e-12);
+        assert!((a.wz_rad_s - b.wz_rad_s).abs() < 1e-12);
+        // [1, 1, -1, -1] . t == 0, and the box w was in no longer holds t.
+        assert!((t[0] + t[1] - t[2] - t[3]).abs() < 1e-12);
+        assert!(t.iter().any(|x| x.abs() > 4.0), "{t:?}");
+    }
+
+    #[test]
+    fn saturate_uniform_box_scales_into_an_asymmetric_box() {
+        let (w, s) = saturate_uniform_box([6.0, -1.0, 2.0, -3.0], -2.0, 4.0);
+        // 6 -> 4 needs 2/3, -3 -> -2 needs 2/3 as well; the smaller factor wins.
+        assert!((s - 2.0 / 3.0).abs() < 1e-12);
+        assert!(w.iter().all(|x| (-2.0 - 1e-12..=4.0 + 1e-12).contains(x)), "{w:?}");
+        assert_eq!(
+            saturate_uniform_box([1.0, -1.0, 0.5, 0.0], -2.0, 4.0),
+            ([1.0, -1.0, 0.5, 0.0], 1.0)
+        );
+        assert_eq!(saturate_uniform_box([1.0; 4], 0.5, 4.0).1, 0.0, "a box without zero");
+        assert_eq!(saturate_uniform_box([f64::NAN; 4], -1.0, 1.0).1, 0.0);
+    }
 
     #[test]
     fn round_trip_on_paper_geometry() {

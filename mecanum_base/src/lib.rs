@@ -8,4 +8,4 @@ pub mod kinematics;
 pub mod node;
 pub mod sim_core;
 
-pub use kinematics::{saturate_uniform, BodyTwist, MecanumGeometry, WheelSpeeds};
+pub use kinematics::{saturate_uniform, saturate_uniform_box, BodyTwist, MecanumGeometry, WheelSpeeds};

@@ -13,6 +13,11 @@ use std::f64::consts::PI;
 use std::time::Instant;
 use thiserror::Error;
 
+/// A goal on an obstacle's boundary up to this overlap (m) is still a goal: poses taken from a
+/// rollout that slid along a circle sit there to rounding (-4e-5 m seen), and the NMPC stops
+/// on the boundary, well inside any position tolerance.
+pub const GOAL_OVERLAP_TOLERANCE_M: f64 = 1e-3;
+
 /// Why a control step did not produce a fresh plan.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum SolveError {
@@ -29,7 +34,8 @@ pub enum SolveError {
     /// The state, goal or obstacles contain NaN/inf or a negative radius; names the element.
     #[error("invalid input: {0}")]
     InvalidInput(String),
-    /// The goal position violates an obstacle constraint (it can never be reached).
+    /// The goal position violates an obstacle constraint by more than
+    /// [`GOAL_OVERLAP_TOLERANCE_M`] (it can never be reached).
     #[error("goal lies inside an obstacle (clearance {clearance_m:.3} m)")]
     GoalInObstacle {
         /// Signed distance (m) of the goal to the nearest keep-out disc (< 0).
@@ -343,7 +349,7 @@ impl Nmpc {
                 self.candidates.push(k);
             }
         }
-        if goal_clearance < 0.0 {
+        if goal_clearance < -GOAL_OVERLAP_TOLERANCE_M {
             return self.fallback(
                 SolveError::GoalInObstacle {
                     clearance_m: goal_clearance,

@@ -164,8 +164,18 @@ impl Controller for NmpcController {
                 ControlOutcome::Failed(kind, e.to_string())
             }
         };
+        // The NMPC may use the wheels' null-space part to go further inside the box; cmd_vel
+        // carries only the twist, and the base controller runs inverse(twist), which can then
+        // leave the box (sim1: 4.02 rad/s against 4). Send the twist-realizable part, scaled by
+        // one factor into the box, so the limits hold on the wheels, not only in the plan.
+        let s = self.nmpc.settings();
+        let (wheels_rad_s, _) = mecanum_base::saturate_uniform_box(
+            self.nmpc.geometry().twist_wheels(&r.command_rad_s),
+            s.u_min_rad_s,
+            s.u_max_rad_s,
+        );
         ControlStep {
-            wheels_rad_s: r.command_rad_s,
+            wheels_rad_s,
             outcome,
             solve_time_s: r.solve_time_s,
             iterations: u32::try_from(r.sqp_iterations).unwrap_or(u32::MAX),
@@ -189,5 +199,35 @@ impl Controller for NmpcController {
     }
     fn geometry(&self) -> MecanumGeometry {
         *self.nmpc.geometry()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn commands_are_twist_realizable_inside_the_box() {
+        // The paper's sim1: the robot runs at the wheel limit past the obstacle, where the raw
+        // NMPC command carries a null-space part.
+        let g = MecanumGeometry::new(0.1, 0.3, 0.2).expect("geometry");
+        let settings = crate::NmpcSettings::default();
+        let (lo, hi) = (settings.u_min_rad_s, settings.u_max_rad_s);
+        let mut c = NmpcController::new(crate::Nmpc::new(settings, g).expect("nmpc"));
+        let circles = [[1.0, 0.0, 1.0]];
+        let mut state = [0.23, -1.37, 0.0];
+        let mut at_limit = 0;
+        for _ in 0..60 {
+            let step = c.control(&state, &[2.52, 0.79, 0.0], &circles);
+            let w = step.wheels_rad_s;
+            let t = g.twist_wheels(&w);
+            for i in 0..4 {
+                assert!((w[i] - t[i]).abs() < 1e-9, "null-space part left in {w:?}");
+                assert!(w[i] >= lo - 1e-9 && w[i] <= hi + 1e-9, "{w:?} outside [{lo}, {hi}]");
+            }
+            at_limit += usize::from(w.iter().any(|x| x.abs() > hi - 1e-3));
+            state = c.model_step(&state, &w);
+        }
+        assert!(at_limit > 5, "the run drives at the wheel limit ({at_limit} steps)");
     }
 }
