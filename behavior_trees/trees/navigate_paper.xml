@@ -24,6 +24,11 @@
   * ReachWhileFeasible (ReactiveSequence): GoalUpdated and PoseIsFeasible are checked on every
     tick beside ReachPose, so a new goal or a new obstacle on the path or the goal halts
     ReachPose (its goal is canceled) and the task replans.
+  * As in the paper, ReachPose drives the NMPC to the goal itself; the planned {path} is the
+    feasibility certificate PoseIsFeasible keeps checking, not a reference to track. (Given
+    path="{path}", the controller would chase a pose path_lookahead ahead on it, and a target
+    never more than 0.6 m away makes the NMPC drive at a third of its wheel-speed limit: sim1
+    took 46 s instead of 29 s.)
 -->
 <root BTCPP_format="4" main_tree_to_execute="NavigatePaper">
 
@@ -54,7 +59,7 @@
             <GoalUpdated goal="{goal}"/>
           </Inverter>
           <PoseIsFeasible goal="{goal}" path="{path}" _onFailure="replan := true"/>
-          <ReachPose goal="{goal}" path="{path}"
+          <ReachPose goal="{goal}"
                      error_code_id="{reach_pose_error_code}" error_msg="{reach_pose_error_msg}"/>
         </ReactiveSequence>
       </Sequence>

@@ -57,7 +57,7 @@
               <GoalUpdated goal="{goal}"/>
             </Inverter>
             <PoseIsFeasible goal="{goal}" path="{path}" _onFailure="replan := true"/>
-            <ReachPose goal="{goal}" path="{path}"
+            <ReachPose goal="{goal}"
                        error_code_id="{reach_pose_error_code}" error_msg="{reach_pose_error_msg}"/>
           </ReactiveSequence>
         </Sequence>

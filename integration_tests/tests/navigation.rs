@@ -19,6 +19,25 @@ fn wheel_limit(sc: &Scenario) -> f64 {
     sc.robot.u_max.abs().min(sc.robot.u_min.abs()) + 1e-9
 }
 
+/// Time (s) the NMPC alone takes to bring the scenario's robot to its goal offline (the
+/// controller's model as the plant, no DDS, no tree): the baseline the stack is held to.
+fn offline_time_to_goal_s(sc: &Scenario) -> f64 {
+    let mut nmpc = nmpc_controller::Nmpc::from_scenario(sc).expect("controller");
+    let obstacles = nmpc_controller::Obstacles::from_scenario(sc);
+    let (dt, integrator) = (nmpc.settings().dt_s, nmpc.settings().integrator);
+    let geometry = *nmpc.geometry();
+    let mut state = sc.start;
+    for k in 0..((sc.max_time / dt) as usize) {
+        let (d, yaw) = pose_error(state, sc.goal);
+        if d <= sc.tolerance.xy && yaw <= sc.tolerance.yaw {
+            return k as f64 * dt;
+        }
+        let u = nmpc.step(state, sc.goal, &obstacles).command_rad_s;
+        state = nmpc_controller::plant_step(&geometry, integrator, dt, &state, &u);
+    }
+    panic!("the NMPC alone does not reach the goal of {} offline", sc.name);
+}
+
 /// The controller keeps the footprint on the boundary of a circle it slides along; the plant
 /// (50 Hz integration) and the NMPC (Euler at dt) differ by a little: 5 mm of slack.
 const CLEARANCE_SLACK_M: f64 = -0.005;
@@ -57,6 +76,14 @@ fn sim1_reaches_the_goal_through_navigate_to_pose_with_wheel_limits_and_clearanc
         let c = min_clearance(&log, sc.robot.radius, &sc.all_circles(), out.accepted_s).expect("odom");
         assert!(c >= CLEARANCE_SLACK_M, "min clearance {c} m");
         assert!(!log.control.is_empty(), "the NMPC drove (ReachPose feedback)");
+        // The tree adds a plan (the feasibility check) and DDS latency, not a slower drive: the
+        // stack reaches the goal nearly as fast as the NMPC alone does offline.
+        let offline_s = offline_time_to_goal_s(&sc);
+        let stack_s = out.ended_s - out.accepted_s;
+        assert!(
+            stack_s <= 1.25 * offline_s + 1.0,
+            "through the stack {stack_s:.2} s, the NMPC alone offline {offline_s:.2} s"
+        );
         h.stop().await;
     });
 }
