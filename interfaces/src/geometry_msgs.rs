@@ -1,4 +1,4 @@
-//! geometry_msgs: points, poses, twists, transforms and their stamped/covariance forms.
+//! geometry_msgs: points, polygons, poses, twists, transforms and their stamped/covariance forms.
 
 use crate::builtin_interfaces::Time;
 use crate::std_msgs::Header;
@@ -14,6 +14,24 @@ ros_msg! {
     /// geometry_msgs/Point.
     #[derive(Default, Copy)]
     pub struct Point("geometry_msgs", "Point") { pub x: f64, pub y: f64, pub z: f64 }
+}
+
+ros_msg! {
+    /// geometry_msgs/Point32 (float32: a vertex of a Polygon).
+    #[derive(Default, Copy)]
+    pub struct Point32("geometry_msgs", "Point32") { pub x: f32, pub y: f32, pub z: f32 }
+}
+
+ros_msg! {
+    /// geometry_msgs/Polygon: vertices in order, the last joined to the first.
+    #[derive(Default)]
+    pub struct Polygon("geometry_msgs", "Polygon") { pub points: Vec<Point32> }
+}
+
+ros_msg! {
+    /// geometry_msgs/PolygonStamped (e.g. Nav2's `published_footprint`).
+    #[derive(Default)]
+    pub struct PolygonStamped("geometry_msgs", "PolygonStamped") { pub header: Header, pub polygon: Polygon }
 }
 
 ros_msg! {

@@ -1,8 +1,8 @@
-//! The CDR bytes of a Twist and a LaserScan against hand-computed layouts (little endian, no
+//! The CDR bytes of a Twist, a LaserScan and a PolygonStamped against hand-computed layouts (little endian, no
 //! encapsulation header: that is added by the DDS layer), and round trips of the larger types.
 
 use interfaces::builtin_interfaces::Time;
-use interfaces::geometry_msgs::Twist;
+use interfaces::geometry_msgs::{Point32, Polygon, PolygonStamped, Twist};
 use interfaces::nav_msgs::Odometry;
 use interfaces::sensor_msgs::LaserScan;
 use interfaces::std_msgs::Header;
@@ -68,6 +68,43 @@ fn laser_scan_layout() {
     let r: LaserScan = back(&b);
     assert_eq!(r.header.frame_id, "laser");
     assert_eq!(r.ranges[1], f32::INFINITY);
+}
+
+#[test]
+fn polygon_stamped_layout() {
+    let p = PolygonStamped {
+        header: Header {
+            stamp: Time { sec: 3, nanosec: 4 },
+            frame_id: "odom".into(),
+        },
+        polygon: Polygon {
+            points: vec![
+                Point32 {
+                    x: 0.5,
+                    y: -0.25,
+                    z: 0.0,
+                },
+                Point32 {
+                    x: -1.0,
+                    y: 2.0,
+                    z: 0.0,
+                },
+            ],
+        },
+    };
+    let b = cdr(&p);
+    let mut w = Vec::new();
+    w.extend_from_slice(&3i32.to_le_bytes());
+    w.extend_from_slice(&4u32.to_le_bytes());
+    w.extend_from_slice(&5u32.to_le_bytes()); // "odom" + NUL
+    w.extend_from_slice(b"odom\0");
+    w.extend_from_slice(&[0, 0, 0]); // pad to 4 for the sequence length (offset 17 -> 20)
+    w.extend_from_slice(&2u32.to_le_bytes());
+    for v in [0.5f32, -0.25, 0.0, -1.0, 2.0, 0.0] {
+        w.extend_from_slice(&v.to_le_bytes());
+    }
+    assert_eq!(b, w);
+    assert_eq!(back::<PolygonStamped>(&b), p);
 }
 
 #[test]

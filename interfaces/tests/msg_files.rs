@@ -154,6 +154,13 @@ fn standard_messages_have_the_kilted_fields() {
         "Quaternion",
     );
     check::<geo::Pose>("Point position\nQuaternion orientation", "geometry_msgs", "Pose");
+    check::<geo::Point32>("float32 x\nfloat32 y\nfloat32 z", "geometry_msgs", "Point32");
+    check::<geo::Polygon>("Point32[] points", "geometry_msgs", "Polygon");
+    check::<geo::PolygonStamped>(
+        "std_msgs/Header header\nPolygon polygon",
+        "geometry_msgs",
+        "PolygonStamped",
+    );
     check::<geo::PoseWithCovariance>(
         "Pose pose\nfloat64[36] covariance",
         "geometry_msgs",
