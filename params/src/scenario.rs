@@ -9,12 +9,13 @@ use thiserror::Error;
 #[derive(Debug, Error)]
 pub enum ScenarioError {
     /// The file could not be read.
-    #[error("{path}: {source}")]
+    #[error("{path}: {reason}")]
     Io {
         /// The file.
         path: PathBuf,
-        /// What the OS said.
-        source: std::io::Error,
+        /// What the OS said; part of the message, deliberately not an error `source` (an
+        /// error-chain printer such as anyhow's `{:#}` would print it twice).
+        reason: std::io::Error,
     },
     /// The YAML does not fit the schema (missing field, wrong type, unknown field); the message
     /// names the field and the line.
@@ -120,9 +121,9 @@ pub struct Scenario {
 impl Scenario {
     /// Reads and validates a scenario file.
     pub fn load(path: &Path) -> Result<Self, ScenarioError> {
-        let text = std::fs::read_to_string(path).map_err(|source| ScenarioError::Io {
+        let text = std::fs::read_to_string(path).map_err(|reason| ScenarioError::Io {
             path: path.to_path_buf(),
-            source,
+            reason,
         })?;
         Self::parse(&text, path)
     }
@@ -218,6 +219,16 @@ mod tests {
 
     fn shipped(name: &str) -> PathBuf {
         Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios").join(name)
+    }
+
+    #[test]
+    fn a_missing_file_names_the_path_and_the_reason_once() {
+        let e = Scenario::load(Path::new("/nonexistent/omninav.yaml")).expect_err("no such file");
+        let text = e.to_string();
+        assert!(text.starts_with("/nonexistent/omninav.yaml: "), "{text}");
+        assert!(text.contains("No such file"), "{text}");
+        // The reason is in the message, not repeated as a source by error-chain printers.
+        assert!(std::error::Error::source(&e).is_none());
     }
 
     #[test]

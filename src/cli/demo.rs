@@ -129,7 +129,7 @@ pub fn default_scenario() -> PathBuf {
 /// Runs the subcommand; returns the exit code (0 SUCCEEDED, 1 otherwise).
 pub fn run(args: DemoArgs) -> anyhow::Result<u8> {
     let scenario_path = args.scenario.clone().unwrap_or_else(default_scenario);
-    let scenario = Scenario::load(&scenario_path).map_err(|e| anyhow::anyhow!("{e}"))?;
+    let scenario = Scenario::load(&scenario_path)?;
     anyhow::ensure!(
         args.real_time_factor > 0.0 && args.real_time_factor <= 100.0,
         "--real-time-factor: must be in (0, 100] (got {})",

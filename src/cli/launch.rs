@@ -34,7 +34,7 @@ pub struct LaunchArgs {
 /// Runs until Ctrl-C / SIGTERM; exit 0 then, 2 on a start-up error or a node failing.
 pub fn run(args: LaunchArgs) -> anyhow::Result<u8> {
     let scenario_path = args.scenario.clone().unwrap_or_else(super::demo::default_scenario);
-    let scenario = Scenario::load(&scenario_path).map_err(|e| anyhow::anyhow!("{e}"))?;
+    let scenario = Scenario::load(&scenario_path)?;
     if let Some(p) = &args.params {
         anyhow::ensure!(p.is_file(), "--params: {}: no such file", p.display());
     }

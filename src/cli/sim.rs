@@ -60,8 +60,7 @@ pub struct RunResult {
 
 /// Runs the subcommand; returns the process exit code (0 reached, 1 not reached).
 pub fn run(args: SimArgs) -> anyhow::Result<u8> {
-    // The message alone: `ScenarioError::Io` already prints its source, and `{:#}` would repeat it.
-    let mut scenario = Scenario::load(&args.scenario).map_err(|e| anyhow::anyhow!("{e}"))?;
+    let mut scenario = Scenario::load(&args.scenario)?;
     if let Some(n) = args.horizon {
         anyhow::ensure!(n >= 1, "--horizon: must be >= 1 (got {n})");
         scenario.controller.n = n;
