@@ -82,6 +82,8 @@ impl ReachPoseResult {
     pub const TF_ERROR: u16 = 9205;
     /// NaN/inf in the goal or negative tolerance.
     pub const INVALID_GOAL: u16 = 9206;
+    /// Client side (the BT leaf): the server was absent, did not acknowledge, or was lost.
+    pub const TIMEOUT: u16 = 9207;
 }
 
 ros_msg! {

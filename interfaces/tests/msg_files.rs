@@ -216,3 +216,36 @@ fn standard_messages_have_the_kilted_fields() {
     );
     check::<viz::MarkerArray>("Marker[] markers", "visualization_msgs", "MarkerArray");
 }
+
+/// `(name, value)` of the constants (`uint16 NAME=value`) of one message text.
+fn parse_constants(text: &str) -> Vec<(String, i64)> {
+    text.lines()
+        .filter_map(|l| {
+            let l = l.split('#').next().unwrap_or("").trim();
+            let (lhs, value) = l.split_once('=')?;
+            let name = lhs.split_whitespace().nth(1)?;
+            Some((name.to_string(), value.trim().parse().ok()?))
+        })
+        .collect()
+}
+
+#[test]
+fn reach_pose_error_codes_match_the_action_file() {
+    let text = std::fs::read_to_string(repo().join("omninav_msgs/action/ReachPose.action")).unwrap();
+    let result = text.split("---").nth(1).expect("a result section");
+    let rust: Vec<(String, i64)> = [
+        ("NONE", ReachPoseResult::NONE),
+        ("UNKNOWN", ReachPoseResult::UNKNOWN),
+        ("INFEASIBLE", ReachPoseResult::INFEASIBLE),
+        ("STALLED", ReachPoseResult::STALLED),
+        ("ODOM_STALE", ReachPoseResult::ODOM_STALE),
+        ("SOLVER_FAILED", ReachPoseResult::SOLVER_FAILED),
+        ("TF_ERROR", ReachPoseResult::TF_ERROR),
+        ("INVALID_GOAL", ReachPoseResult::INVALID_GOAL),
+        ("TIMEOUT", ReachPoseResult::TIMEOUT),
+    ]
+    .into_iter()
+    .map(|(n, v)| (n.to_string(), i64::from(v)))
+    .collect();
+    assert_eq!(parse_constants(result), rust);
+}

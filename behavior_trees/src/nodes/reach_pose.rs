@@ -11,10 +11,9 @@ use crate::types::{PathPort, PosePort};
 /// XML ID.
 pub const ID: &str = "ReachPose";
 
-/// Written to `error_code_id` when the `reach_pose` server is absent or does not acknowledge in
-/// time. ReachPose.action has no TIMEOUT code yet: this is the next free code after
-/// INVALID_GOAL=9206 (to be added to the action as `TIMEOUT=9207`).
-pub const REACH_POSE_TIMEOUT: u16 = 9207;
+/// Written to `error_code_id` when the `reach_pose` server is absent, does not acknowledge in
+/// time or is lost while running: ReachPose.action's `TIMEOUT` (9207).
+pub const REACH_POSE_TIMEOUT: u16 = ReachPoseResult::TIMEOUT;
 
 /// The leaf; also keeps the last feedback's distance for the `distance_remaining` output.
 #[derive(Debug, Default)]
