@@ -5,10 +5,12 @@
 //! centre unless the `max_circles` bound was hit).
 
 pub mod baseline;
+pub mod footprint;
 pub mod geometry;
 pub mod layer;
 #[cfg(feature = "node")]
 pub mod node;
 
+pub use footprint::{Footprint, CIRCLE_VERTICES};
 pub use geometry::{Circle, Pose2D};
 pub use layer::{LayerError, LayerSettings, ObstacleLayer, ObstacleSet, ScanStats, ScanView, FIRST_SCAN_ID};

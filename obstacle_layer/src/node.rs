@@ -1,7 +1,8 @@
 //! The `obstacle_layer` node (feature `node`): both laser scans and the robot pose (odometry) in,
 //! [`ObstacleLayer`] in the middle, `obstacles` (omninav_msgs/ObstacleArray) and
-//! `obstacle_markers` (visualization_msgs/MarkerArray) out, and a Nav2-style clear service
-//! `~/clear_entirely_obstacle_layer` (nav2_msgs/srv/ClearEntireCostmap, as Nav2's
+//! `obstacle_markers` (visualization_msgs/MarkerArray) and `~/published_footprint`
+//! (geometry_msgs/PolygonStamped, as Nav2's `<costmap>/published_footprint`) out, and a Nav2-style
+//! clear service `~/clear_entirely_obstacle_layer` (nav2_msgs/srv/ClearEntireCostmap, as Nav2's
 //! `<costmap>/clear_entirely_<costmap>`).
 //!
 //! ```no_run
@@ -17,10 +18,10 @@
 //! ```
 
 use crate::layer::{LayerError, LayerSettings, ObstacleLayer, ScanView};
-use crate::{ObstacleSet, Pose2D};
+use crate::{Footprint, ObstacleSet, Pose2D, CIRCLE_VERTICES};
 use futures::StreamExt;
 use interfaces::builtin_interfaces::{Duration as RosDuration, Time};
-use interfaces::geometry_msgs::{Pose, Vector3};
+use interfaces::geometry_msgs::{Point32, Polygon, PolygonStamped, Pose, Vector3};
 use interfaces::nav2_msgs::{ClearEntireCostmap, ClearEntireCostmapResponse};
 use interfaces::nav_msgs::Odometry;
 use interfaces::omninav_msgs::{Obstacle, ObstacleArray};
@@ -77,6 +78,12 @@ pub struct ObstacleLayerParams {
     pub use_tf_static: bool,
     /// `publish_markers`: publish the MarkerArray, default true.
     pub publish_markers: bool,
+    /// `robot_radius`: radius of the circular footprint published as `~/published_footprint` (m),
+    /// [0, 10], default 0.2 (Nav2's name; unused when `footprint_points` is set).
+    pub robot_radius_m: f64,
+    /// `footprint_points`: footprint polygon in `base_frame`, flat [x, y, ...] (m), >= 3 vertices;
+    /// empty (default) = the circle of `robot_radius`.
+    pub footprint_points: Vec<f64>,
 }
 
 impl Default for ObstacleLayerParams {
@@ -98,6 +105,8 @@ impl Default for ObstacleLayerParams {
             laser_poses: vec![0.35, 0.0, 0.0, -0.35, 0.0, std::f64::consts::PI],
             use_tf_static: true,
             publish_markers: true,
+            robot_radius_m: 0.2,
+            footprint_points: Vec::new(),
         }
     }
 }
@@ -208,6 +217,20 @@ impl NodeParams for ObstacleLayerParams {
                 |p| &p.publish_markers,
                 |p| &mut p.publish_markers,
             ),
+            Self::param(
+                "robot_radius",
+                "radius of the circular footprint published on ~/published_footprint (m)",
+                |p| &p.robot_radius_m,
+                |p| &mut p.robot_radius_m,
+            )
+            .range(0.0, 10.0),
+            Self::param(
+                "footprint_points",
+                "footprint polygon in base_frame, flat [x m, y m, ...]; empty = circle of robot_radius",
+                |p| &p.footprint_points,
+                |p| &mut p.footprint_points,
+            )
+            .range(-100.0, 100.0),
         ]
     }
 
@@ -234,6 +257,10 @@ impl NodeParams for ObstacleLayerParams {
                 format!("radius of circle {i} must be >= 0"),
             ));
         }
+        self.footprint().map_err(|e| match e {
+            LayerError::Invalid { field, message } => ParamError::invalid(field, message),
+            other => ParamError::invalid("footprint_points", other.to_string()),
+        })?;
         Ok(())
     }
 }
@@ -249,6 +276,16 @@ impl ObstacleLayerParams {
             min_points_per_circle: self.min_points_per_circle,
             merge_tolerance_m: self.merge_tolerance_m,
             max_memory: self.max_memory,
+        }
+    }
+
+    /// The footprint in `base_frame`: `footprint_points` when given, else the circle of
+    /// `robot_radius` ([`CIRCLE_VERTICES`] vertices, as Nav2's).
+    pub fn footprint(&self) -> Result<Footprint, LayerError> {
+        if self.footprint_points.is_empty() {
+            Footprint::circle(self.robot_radius_m, CIRCLE_VERTICES)
+        } else {
+            Footprint::from_flat(&self.footprint_points)
         }
     }
 
@@ -281,6 +318,23 @@ pub fn to_obstacle_array(set: &ObstacleSet, frame: &str, stamp: Time) -> Obstacl
                 last_seen: Time::from_secs_f64(set.last_seen_s[i]),
             })
             .collect(),
+    }
+}
+
+/// The PolygonStamped of footprint vertices already in `frame` (m; float32 on the wire, z = 0).
+pub fn to_polygon_stamped(vertices_m: &[[f64; 2]], frame: &str, stamp: Time) -> PolygonStamped {
+    PolygonStamped {
+        header: Header::new(stamp, frame),
+        polygon: Polygon {
+            points: vertices_m
+                .iter()
+                .map(|v| Point32 {
+                    x: v[0] as f32,
+                    y: v[1] as f32,
+                    z: 0.0,
+                })
+                .collect(),
+        },
     }
 }
 
@@ -347,8 +401,10 @@ impl Warn {
 /// Topics: subscribes `scan_front` and `scan_rear` (LaserScan, best effort 5), `odom`
 /// (nav_msgs/Odometry: the robot pose in `global_frame`), `known_obstacles` (ObstacleArray:
 /// replaces the topic part of the known list; the parameter part stays) and `/tf_static`
-/// (laser mounts); publishes `obstacles` (ObstacleArray in `global_frame`, reliable 10) and
-/// `obstacle_markers` (MarkerArray) at `publish_rate_hz`; serves
+/// (laser mounts); publishes `obstacles` (ObstacleArray in `global_frame`, reliable 10),
+/// `obstacle_markers` (MarkerArray) and `~/published_footprint` (PolygonStamped: the footprint at
+/// the latest odometry pose, in `global_frame`, reliable 10) at `publish_rate_hz`, from the first
+/// odometry on; serves
 /// `~/clear_entirely_obstacle_layer` (nav2_msgs/srv/ClearEntireCostmap): forgets every scan
 /// detection and publishes at once. Scans are stamped with the node clock at arrival (so decay
 /// works whatever the sender's clock); a scan before any odometry, or in a frame with no known
@@ -367,6 +423,8 @@ pub async fn run_obstacle_layer(mut rt: NodeRuntime, params: Params<ObstacleLaye
 
     let obstacles_pub = rt.publisher::<ObstacleArray>("obstacles", qos::reliable(10))?;
     let markers_pub = rt.publisher::<MarkerArray>("obstacle_markers", qos::reliable(10))?;
+    let footprint_pub = rt.publisher::<PolygonStamped>("~/published_footprint", qos::reliable(10))?;
+    let mut footprint = p.footprint()?;
     let front = rt.subscription::<LaserScan>("scan_front", qos::sensor_data())?;
     let rear = rt.subscription::<LaserScan>("scan_rear", qos::sensor_data())?;
     let odom = rt.subscription::<Odometry>("odom", qos::reliable(10))?;
@@ -378,10 +436,11 @@ pub async fn run_obstacle_layer(mut rt: NodeRuntime, params: Params<ObstacleLaye
     };
     let clear = rt.service_server::<ClearEntireCostmap>("~/clear_entirely_obstacle_layer")?;
     tracing::info!(
-        "obstacle_layer: {} + {} -> {}; clear service {}",
+        "obstacle_layer: {} + {} -> {}; footprint {}; clear service {}",
         rt.resolve("scan_front")?,
         rt.resolve("scan_rear")?,
         rt.resolve("obstacles")?,
+        rt.resolve("~/published_footprint")?,
         rt.resolve("~/clear_entirely_obstacle_layer")?
     );
 
@@ -524,6 +583,10 @@ pub async fn run_obstacle_layer(mut rt: NodeRuntime, params: Params<ObstacleLaye
                     if np.publish_rate_hz != p.publish_rate_hz {
                         rate = clock.rate(Duration::from_secs_f64(1.0 / np.publish_rate_hz));
                     }
+                    match np.footprint() {
+                        Ok(f) => footprint = f,
+                        Err(e) => tracing::warn!("footprint not applied: {e}"),
+                    }
                     p = np;
                 }
                 Err(e) => tracing::warn!("parameters not applied: {e}"),
@@ -546,6 +609,12 @@ pub async fn run_obstacle_layer(mut rt: NodeRuntime, params: Params<ObstacleLaye
                 let _ = markers_pub
                     .async_publish(to_markers(&set, &p.global_frame, stamp))
                     .await;
+            }
+            let polygon = to_polygon_stamped(&footprint.at(robot), &p.global_frame, stamp);
+            if let Err(e) = footprint_pub.async_publish(polygon).await {
+                if warn.ready("footprint") {
+                    tracing::warn!("published_footprint: {e}");
+                }
             }
         }
     }

@@ -2,10 +2,12 @@
 //! node its own Context): on the paper's corridor its circles cover every in-range scan point of
 //! both lasers within R + 1e-3 m (known circles: within merge_tolerance_m + 1e-3 m) and every scan
 //! circle lies within R + 1e-3 m of a wall or obstacle of the scenario; the clear service empties
-//! the scan obstacles, and a scan in an unknown frame adds nothing. Domains 32 and 33.
+//! the scan obstacles, and a scan in an unknown frame adds nothing; `~/published_footprint` is the
+//! footprint polygon at the odometry pose in `global_frame`, only once a pose came, and follows a
+//! `robot_radius` set at run time. Domains 32, 33 and 60.
 
 use futures::StreamExt;
-use interfaces::geometry_msgs::Pose;
+use interfaces::geometry_msgs::{PolygonStamped, Pose};
 use interfaces::nav2_msgs::{ClearEntireCostmap, ClearEntireCostmapRequest};
 use interfaces::nav_msgs::Odometry;
 use interfaces::omninav_msgs::{Obstacle, ObstacleArray};
@@ -34,6 +36,19 @@ where
     })
     .await
     .unwrap_or_else(|_| panic!("timed out waiting for {what}"))
+}
+
+/// Odometry of a robot standing at (x m, y m, yaw rad) in `frame`.
+fn odom_at(frame: &str, x: f64, y: f64, yaw: f64) -> Odometry {
+    Odometry {
+        header: Header::new(Default::default(), frame),
+        child_frame_id: "base_link".into(),
+        pose: interfaces::geometry_msgs::PoseWithCovariance {
+            pose: Pose::from_xy_yaw(x, y, yaw),
+            ..Default::default()
+        },
+        ..Default::default()
+    }
 }
 
 fn seg_dist(p: (f64, f64), w: &[f64; 4]) -> f64 {
@@ -237,15 +252,7 @@ async fn clear_service_empties_and_unknown_frames_add_nothing() {
         ranges: wall.clone(),
         ..Default::default()
     };
-    let odom = Odometry {
-        header: Header::new(Default::default(), "odom"),
-        child_frame_id: "base_link".into(),
-        pose: interfaces::geometry_msgs::PoseWithCovariance {
-            pose: Pose::from_xy_yaw(0.0, 0.0, 0.0),
-            ..Default::default()
-        },
-        ..Default::default()
-    };
+    let odom = odom_at("odom", 0.0, 0.0, 0.0);
     let n_scan = |a: &ObstacleArray| a.obstacles.iter().filter(|o| o.source == Obstacle::SOURCE_SCAN).count();
 
     // odometry and a wall scan until the wall shows up
@@ -286,6 +293,80 @@ async fn clear_service_empties_and_unknown_frames_add_nothing() {
     for _ in 0..5 {
         assert_eq!(n_scan(&next(&mut obstacles, "obstacles").await), 0);
     }
+    stop.trigger();
+    let _ = tokio::time::timeout(T, layer).await;
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn published_footprint_is_the_radius_polygon_at_the_odometry_pose() {
+    const D: u16 = 60;
+    let (layer_rt, layer_p) = NodeRuntime::new::<ObstacleLayerParams>(
+        NodeConfig::new("obstacle_layer", D)
+            .param("robot_radius", ParameterValue::Double(0.3))
+            .param("global_frame", ParameterValue::String("world".into()))
+            .param("use_tf_static", ParameterValue::Boolean(false)),
+    )
+    .expect("layer");
+    let tune = layer_p.clone();
+    let stop = layer_rt.shutdown();
+    let layer = tokio::spawn(run_obstacle_layer(layer_rt, layer_p));
+    let (mut probe, _) = NodeRuntime::new::<NoParams>(NodeConfig::new("probe", D)).expect("probe");
+    let odom_pub = probe.publisher::<Odometry>("odom", qos::reliable(10)).expect("pub");
+    let footprint = probe
+        .subscription::<PolygonStamped>("/obstacle_layer/published_footprint", qos::reliable(10))
+        .expect("sub");
+    let mut footprint = Box::pin(footprint.async_stream());
+
+    // no pose yet: nothing (the layer publishes at 20 Hz once it has one)
+    let early = tokio::time::timeout(Duration::from_millis(600), footprint.next()).await;
+    assert!(early.is_err(), "footprint published before any odometry: {early:?}");
+
+    let (x, y, yaw) = (1.0, -2.0, 0.5);
+    let odom = odom_at("world", x, y, yaw);
+    // odometry until the first polygon arrives
+    let poly = tokio::time::timeout(T, async {
+        loop {
+            let _ = odom_pub.async_publish(odom.clone()).await;
+            if let Ok(Some(Ok((p, _)))) = tokio::time::timeout(Duration::from_millis(200), footprint.next()).await {
+                return p;
+            }
+        }
+    })
+    .await
+    .expect("footprint never published");
+    assert_eq!(poly.header.frame_id, "world");
+    assert!(poly.header.stamp.sec > 0, "unstamped: {:?}", poly.header.stamp);
+    let pts = &poly.polygon.points;
+    assert_eq!(pts.len(), obstacle_layer::CIRCLE_VERTICES);
+    for p in pts {
+        let d = (p.x as f64 - x).hypot(p.y as f64 - y);
+        assert!((d - 0.3).abs() < 1e-5, "vertex {p:?} is {d} m from the robot");
+        assert_eq!(p.z, 0.0);
+    }
+    // vertex 0 is on the robot's +x axis, so it shows the heading
+    let (s, c) = yaw.sin_cos();
+    assert!((pts[0].x as f64 - (x + 0.3 * c)).abs() < 1e-5 && (pts[0].y as f64 - (y + 0.3 * s)).abs() < 1e-5);
+
+    // a radius set at run time is in the next polygons
+    tune.set("robot_radius", &ParameterValue::Double(0.45))
+        .expect("in range");
+    tokio::time::timeout(T, async {
+        loop {
+            let p: PolygonStamped = next(&mut footprint, "footprint").await;
+            let d = (p.polygon.points[0].x as f64 - x).hypot(p.polygon.points[0].y as f64 - y);
+            if (d - 0.45).abs() < 1e-5 {
+                return;
+            }
+        }
+    })
+    .await
+    .expect("robot_radius 0.45 never applied");
+    let bad = tune.set(
+        "footprint_points",
+        &ParameterValue::DoubleArray(vec![0.0, 0.0, 1.0, 0.0]),
+    );
+    assert!(bad.unwrap_err().to_string().contains("footprint_points"));
+
     stop.trigger();
     let _ = tokio::time::timeout(T, layer).await;
 }
