@@ -129,6 +129,11 @@
     use_tf_static: true
     # Publish obstacle_markers (visualization_msgs/MarkerArray for RViz) (bool).
     publish_markers: true
+    # Radius of the robot footprint published on ~/published_footprint: 16 vertices on the circle,
+    # geometry_msgs/PolygonStamped in global_frame, as Nav2's robot_radius (m), [0, 10].
+    robot_radius: 0.2
+    # Footprint polygon instead of the circle, flat [x (m), y (m), ...] in base_frame, >= 3 vertices, each in [-100, 100].
+    # footprint_points: [0.4, 0.3, -0.4, 0.3, -0.4, -0.3, 0.4, -0.3]
 
 # --- nmpc_controller (compute_path_to_pose + reach_pose action servers) -----------------------
 /**/nmpc_controller:

@@ -193,6 +193,7 @@ pub fn scenario_params(node: NodeKind, sc: &Scenario, scenario_path: &Path, rtf:
         NodeKind::ObstacleLayer => vec![
             ("use_sim_time", Boolean(true)),
             ("known_obstacles", flat(&sc.obstacles)),
+            ("robot_radius", Double(r.radius)),
         ],
         NodeKind::BaseController => vec![
             ("use_sim_time", Boolean(true)),
