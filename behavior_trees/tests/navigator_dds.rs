@@ -238,6 +238,9 @@ async fn a_new_goal_preempts_in_place() {
         (-1.0, 3.0),
         "GoalUpdated -> replanned, new goal sent"
     );
+    // Replanned, not only re-targeted: the path sent with the new goal is the new plan's.
+    let end = g2.path.poses.last().map(|p| (p.pose.position.x, p.pose.position.y));
+    assert_eq!(end, Some((-1.0, 3.0)), "ReachPose got the new plan's path");
     let _ = user
         .to_pose
         .async_cancel_goal(second, ros2_client::builtin_interfaces::Time::ZERO)

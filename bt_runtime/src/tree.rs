@@ -78,6 +78,8 @@ pub(crate) struct Core {
     pub observers: Vec<Option<Box<dyn TreeObserver>>>,
     /// Number of node ticks executed so far (every `execute_tick`, pre-conditions included).
     pub executed: u64,
+    /// Number of root ticks ([`Tree::tick_once`]) started so far.
+    pub root_ticks: u64,
 }
 
 /// Handle returned by [`Tree::add_observer`].
@@ -356,6 +358,11 @@ impl TickContext<'_> {
     pub fn now(&self) -> Duration {
         self.core.clock.now()
     }
+    /// Number of the root tick in progress (1 for the first [`Tree::tick_once`]): lets a node tell
+    /// whether it was also ticked on the previous tree tick.
+    pub fn tree_tick(&self) -> u64 {
+        self.core.root_ticks
+    }
     /// The node's blackboard scope.
     pub fn scope(&self) -> ScopeId {
         self.slot().scope
@@ -463,6 +470,7 @@ impl Tree {
                 message: "empty tree".into(),
             });
         }
+        self.core.root_ticks += 1;
         let status = self.core.execute_tick(0);
         match status {
             Ok(s) if s.is_completed() => {

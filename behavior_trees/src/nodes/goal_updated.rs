@@ -1,6 +1,14 @@
 //! `GoalUpdated` (Nav2's condition): SUCCESS when the blackboard `goal` or `goals` changed since
-//! the previous tick. The first tick after a reset only remembers them and returns FAILURE,
-//! exactly as Nav2's `GoalUpdatedCondition`.
+//! the previous tick. The first tick of a run only remembers them and returns FAILURE, as Nav2's
+//! `GoalUpdatedCondition` does.
+//!
+//! What starts a run differs from Nav2 on purpose: Nav2 re-remembers whenever the node's status
+//! is IDLE, but BT.CPP 4's decorators (`Inverter`, `ForceFailure`) and reactive controls reset a
+//! completed child to IDLE on every tick, so beside a RUNNING sibling (`ReactiveSequence` with
+//! `Inverter` + `GoalUpdated` + `ReachPose`, the paper's tree) that version could never return
+//! SUCCESS. Here a run is a stretch of consecutive tree ticks that tick this node: a node that
+//! was not ticked on the previous tree tick (the branch was just entered, or a new navigation
+//! started) starts a new run.
 
 use bt_runtime::ports::input_port;
 use bt_runtime::{Factory, NodeKind, NodeStatus, PortSpec, TickContext, TickError, TreeNode};
@@ -26,13 +34,18 @@ pub const PORTS: &[PortSpec] = &[
 pub struct GoalUpdated {
     goal: Option<PosePort>,
     goals: Option<GoalsPort>,
+    /// The tree tick this node was last ticked on (0 = never).
+    last_tree_tick: u64,
 }
 
 impl TreeNode for GoalUpdated {
     fn tick(&mut self, ctx: &mut TickContext<'_>) -> Result<NodeStatus, TickError> {
         let goal = ctx.try_input::<PosePort>("goal")?;
         let goals = ctx.try_input::<GoalsPort>("goals")?;
-        if ctx.status() == NodeStatus::Idle {
+        let now = ctx.tree_tick();
+        let continuing = self.last_tree_tick != 0 && now.saturating_sub(self.last_tree_tick) <= 1;
+        self.last_tree_tick = now;
+        if !continuing {
             self.goal = goal;
             self.goals = goals;
             return Ok(NodeStatus::Failure);
@@ -49,4 +62,65 @@ impl TreeNode for GoalUpdated {
 /// Registers `GoalUpdated`.
 pub fn register(f: &mut Factory, _cx: &NavContext) {
     f.register_node(ID, NodeKind::Condition, PORTS, |_| Ok(Box::new(GoalUpdated::default())));
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use interfaces::geometry_msgs::PoseStamped;
+
+    fn goal(x: f64) -> PosePort {
+        PosePort(PoseStamped::from_xy_yaw("odom", Default::default(), x, 0.0, 0.0))
+    }
+
+    /// The paper's pattern: GoalUpdated under an Inverter beside a RUNNING node in a
+    /// ReactiveSequence (both reset it to IDLE on every tick).
+    fn tree() -> bt_runtime::Tree {
+        let xml = r#"<root BTCPP_format="4"><BehaviorTree ID="T">
+            <ReactiveSequence>
+              <Inverter><GoalUpdated goal="{goal}"/></Inverter>
+              <Sleep msec="100000"/>
+            </ReactiveSequence>
+          </BehaviorTree></root>"#;
+        crate::factory(&NavContext::offline())
+            .create_tree_from_text(xml, None)
+            .expect("tree")
+    }
+
+    #[test]
+    fn a_changed_goal_interrupts_the_running_sibling() {
+        let mut t = tree();
+        t.set("goal", goal(1.0));
+        for _ in 0..3 {
+            assert_eq!(t.tick_once().expect("tick"), NodeStatus::Running);
+        }
+        t.set("goal", goal(2.0));
+        assert_eq!(t.tick_once().expect("tick"), NodeStatus::Failure, "the goal changed");
+    }
+
+    #[test]
+    fn a_branch_entered_again_remembers_the_goal_instead_of_firing() {
+        let xml = r#"<root BTCPP_format="4"><BehaviorTree ID="T">
+            <ReactiveSequence>
+              <ScriptCondition code="enter == true"/>
+              <Inverter><GoalUpdated goal="{goal}"/></Inverter>
+              <Sleep msec="100000"/>
+            </ReactiveSequence>
+          </BehaviorTree></root>"#;
+        let mut t = crate::factory(&NavContext::offline())
+            .create_tree_from_text(xml, None)
+            .expect("tree");
+        t.set("enter", true);
+        t.set("goal", goal(1.0));
+        assert_eq!(t.tick_once().expect("tick"), NodeStatus::Running);
+        // A tick that does not reach GoalUpdated, a new goal, then the branch again: a new run.
+        t.set("enter", false);
+        assert_eq!(t.tick_once().expect("tick"), NodeStatus::Failure);
+        t.set("goal", goal(5.0));
+        t.set("enter", true);
+        assert_eq!(t.tick_once().expect("tick"), NodeStatus::Running, "remembers, does not fire");
+        assert_eq!(t.tick_once().expect("tick"), NodeStatus::Running);
+        t.set("goal", goal(6.0));
+        assert_eq!(t.tick_once().expect("tick"), NodeStatus::Failure, "fires within the run");
+    }
 }

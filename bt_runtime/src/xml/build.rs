@@ -471,6 +471,7 @@ pub(crate) fn instantiate(factory: &Factory, project: &Project, tree_id: Option<
             enums: Arc::new(factory.enums.clone()),
             observers: Vec::new(),
             executed: 0,
+            root_ticks: 0,
         },
         main_tree_id: id,
     })
