@@ -82,7 +82,9 @@
 //! [`TreeObserver::on_transition`] is called for every status change `(timestamp, uid, path,
 //! prev, new)`; [`Tree::nodes`] lists the nodes in depth-first order with uids, parents, children,
 //! IDs, kinds and XML attributes (what BT.CPP's FileLogger2 header needs). [`loggers::TextLogger`]
-//! prints transitions; [`loggers::FileLogger2`] writes `.btlog` files; [`Tree::to_xml`] and
+//! prints transitions; [`loggers::FileLogger2`] writes `.btlog` files; `loggers::Groot2Publisher`
+//! (cargo feature `groot2`, on by default) serves Groot2's live monitoring over ZeroMQ on its own
+//! thread, leaving the tick runtime-free; [`Tree::to_xml`] and
 //! [`loggers::tree_xml`] write the built tree back as XML.
 //!
 //! # Differences from BT.CPP

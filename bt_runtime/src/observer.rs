@@ -14,6 +14,10 @@ pub trait TreeObserver: Send {
     fn on_transition(&mut self, timestamp: Duration, uid: u16, path: &str, prev: NodeStatus, new: NodeStatus);
     /// Write out buffered data (called by owners, never by the engine).
     fn flush(&mut self) {}
+    /// Called at the end of every [`crate::Tree::tick_once`] with the tree's blackboards (read
+    /// only), for observers that answer questions about them between ticks (the Groot2
+    /// publisher's blackboard dump). Must not block.
+    fn after_tick(&mut self, _blackboard: &crate::blackboard::BlackboardStore) {}
 }
 
 /// One node of an instantiated tree, as [`crate::Tree::nodes`] lists them (depth-first, root first,

@@ -472,13 +472,18 @@ impl Tree {
         }
         self.core.root_ticks += 1;
         let status = self.core.execute_tick(0);
-        match status {
+        let status = match status {
             Ok(s) if s.is_completed() => {
                 self.core.set_status(0, NodeStatus::Idle);
                 Ok(s)
             }
             other => other,
+        };
+        let core = &mut self.core;
+        for o in core.observers.iter_mut().flatten() {
+            o.after_tick(&core.store);
         }
+        status
     }
 
     /// Ticks until the root is not RUNNING or `max_ticks` ticks were made; returns the root status

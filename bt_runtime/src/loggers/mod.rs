@@ -13,12 +13,16 @@
 pub mod btlog;
 pub mod console;
 pub mod file_logger;
+#[cfg(feature = "groot2")]
+pub mod groot2_publisher;
 
 /// The `.btlog` header XML; written by the crate's one tree writer ([`crate::tree_xml`]).
 pub use crate::tree_xml::tree_xml;
 pub use btlog::{Btlog, BtlogError, TransitionRecord};
 pub use console::TextLogger;
 pub use file_logger::FileLogger2;
+#[cfg(feature = "groot2")]
+pub use groot2_publisher::{Groot2Error, Groot2Observer, Groot2Publisher, Groot2Settings};
 
 #[cfg(test)]
 mod tests;
