@@ -162,8 +162,9 @@
     ly: 0.2
     # Robot footprint radius (m), [0, 10].
     robot_radius: 0.2
-    # Safety radius R kept around laser points (m), [0, 10].
-    safety_radius: 0.3
+    # Footprint radius kept from sensed (scan) obstacles (m), [0, 10]: the robot centre stays
+    # safety_radius + r from a scan circle of radius r, so >= safety_radius from its laser points.
+    safety_radius: 0.2
     # SQP mode, `converged` (iterate SQP each step) or `rti` (one QP per step, real-time iteration).
     sqp_mode: converged
     # SQP iterations per control step in converged mode (count), [1, 1000].

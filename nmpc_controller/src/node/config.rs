@@ -34,7 +34,10 @@ pub struct NmpcNodeParams {
     pub ly_m: f64,
     /// `robot_radius`: footprint radius (m).
     pub robot_radius_m: f64,
-    /// `safety_radius`: safety radius R around laser points (m).
+    /// `safety_radius`: the footprint radius the NMPC keeps from sensed obstacles (m): the robot
+    /// centre stays `safety_radius + r` from a scan circle of radius `r` (its points lie within
+    /// `r` of its centre, so at least `safety_radius` from every laser point: the paper's Eq. 14).
+    /// Known circles are kept `robot_radius + r` away. Default 0.2 (= `robot_radius`).
     pub safety_radius_m: f64,
     /// `sqp_mode`: `converged` or `rti` (one QP per step).
     pub sqp_mode: String,
@@ -90,7 +93,7 @@ impl Default for NmpcNodeParams {
             lx_m: 0.3,
             ly_m: 0.2,
             robot_radius_m: s.robot_radius_m,
-            safety_radius_m: s.safety_radius_m,
+            safety_radius_m: s.robot_radius_m,
             sqp_mode: "converged".into(),
             max_sqp_iterations: s.max_sqp_iterations,
             xy_goal_tolerance_m: e.xy_tolerance_m,
@@ -220,6 +223,13 @@ impl NmpcNodeParams {
             .collect()
     }
 
+    /// A sensed (scan) circle as the NMPC gets it: grown by `safety_radius - robot_radius` (never
+    /// below radius 0), so that the NMPC's `robot_radius + radius` keep-out becomes
+    /// `safety_radius + radius`.
+    pub fn sensed_circle(&self, c: [f64; 3]) -> [f64; 3] {
+        [c[0], c[1], (c[2] + self.safety_radius_m - self.robot_radius_m).max(0.0)]
+    }
+
     /// `known_obstacles` as circles `[x, y, radius]`.
     pub fn known_circles(&self) -> Vec<[f64; 3]> {
         self.known_obstacles
@@ -293,7 +303,7 @@ impl NodeParams for NmpcNodeParams {
             .range(0.0, 10.0),
             Self::param(
                 "safety_radius",
-                "safety radius R around laser points (m)",
+                "footprint radius kept from sensed (scan) obstacles (m)",
                 |p| &p.safety_radius_m,
                 |p| &mut p.safety_radius_m,
             )
@@ -449,7 +459,17 @@ mod tests {
     fn defaults_are_valid_and_match_the_settings() {
         let p = Params::<NmpcNodeParams>::defaults().expect("defaults");
         let v = p.get();
-        assert_eq!(v.nmpc_settings().expect("settings"), NmpcSettings::default());
+        // All as the core's defaults, except the node's safety radius: robot_radius by default, so
+        // sensed circles are kept as far as known ones (the core's 0.3 applies to laser points,
+        // which the node never passes).
+        let core = NmpcSettings::default();
+        assert_eq!(
+            v.nmpc_settings().expect("settings"),
+            NmpcSettings {
+                safety_radius_m: core.robot_radius_m,
+                ..core
+            }
+        );
         assert_eq!(v.executor_settings(), ExecutorSettings::default());
         assert!(p.names().contains(&"Q") && p.names().contains(&"N"));
     }
@@ -493,6 +513,26 @@ mod tests {
         p.set("known_obstacles", &ParameterValue::DoubleArray(vec![1.0, 0.0, 0.5]))
             .expect("one circle");
         assert_eq!(p.get().known_circles(), vec![[1.0, 0.0, 0.5]]);
+    }
+
+    #[test]
+    fn sensed_circles_are_kept_safety_radius_away_and_known_ones_robot_radius() {
+        let mut p = NmpcNodeParams::default();
+        assert_eq!(
+            p.sensed_circle([1.0, 2.0, 0.2]),
+            [1.0, 2.0, 0.2],
+            "default: as known circles"
+        );
+        p.safety_radius_m = p.robot_radius_m + 0.15;
+        let c = p.sensed_circle([1.0, 2.0, 0.2]);
+        // The NMPC keeps robot_radius + radius: that is safety_radius + the layer's radius.
+        assert!(
+            (p.robot_radius_m + c[2] - (p.safety_radius_m + 0.2)).abs() < 1e-12,
+            "{c:?}"
+        );
+        p.safety_radius_m = 0.0;
+        p.robot_radius_m = 0.5;
+        assert_eq!(p.sensed_circle([0.0, 0.0, 0.2])[2], 0.0, "never a negative radius");
     }
 
     #[test]

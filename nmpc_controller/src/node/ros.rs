@@ -15,7 +15,7 @@ use interfaces::nav2_msgs::{
     ComputePathToPose, ComputePathToPoseFeedback, ComputePathToPoseGoal, ComputePathToPoseResult,
 };
 use interfaces::nav_msgs::{Odometry, Path};
-use interfaces::omninav_msgs::{ObstacleArray, ReachPose, ReachPoseFeedback, ReachPoseGoal, ReachPoseResult};
+use interfaces::omninav_msgs::{Obstacle, ObstacleArray, ReachPose, ReachPoseFeedback, ReachPoseGoal, ReachPoseResult};
 use interfaces::std_msgs::Header;
 use interfaces::{quaternion_to_yaw, GoalId};
 use params::{qos, NodeConfig, NodeRuntime, ParamError, Params, RosClock, RuntimeError, Shutdown};
@@ -58,7 +58,8 @@ struct Core {
     controller: NmpcController,
     params: NmpcNodeParams,
     known: Vec<[f64; 3]>,
-    detected: Vec<[f64; 3]>,
+    /// The latest ObstacleArray's circles, each with whether it was sensed (SOURCE_SCAN).
+    detected: Vec<([f64; 3], bool)>,
     detected_at_s: f64,
     active: Option<ActiveGoal>,
     odom_frame_warned: bool,
@@ -69,7 +70,12 @@ impl Core {
     fn circles(&self, now_s: f64) -> Vec<[f64; 3]> {
         let mut c = self.known.clone();
         if now_s - self.detected_at_s <= self.params.obstacle_timeout_s {
-            c.extend_from_slice(&self.detected);
+            let p = &self.params;
+            c.extend(
+                self.detected
+                    .iter()
+                    .map(|&(circle, sensed)| if sensed { p.sensed_circle(circle) } else { circle }),
+            );
         }
         c
     }
@@ -264,8 +270,15 @@ async fn obstacle_loop(shared: &Shared, sub: &ros2_client::Subscription<Obstacle
             );
             continue;
         }
-        let circles: Vec<[f64; 3]> = msg.obstacles.iter().map(|o| [o.x, o.y, o.radius]).collect();
-        if let Some(c) = circles.iter().find(|c| !c.iter().all(|v| v.is_finite()) || c[2] < 0.0) {
+        let circles: Vec<([f64; 3], bool)> = msg
+            .obstacles
+            .iter()
+            .map(|o| ([o.x, o.y, o.radius], o.source == Obstacle::SOURCE_SCAN))
+            .collect();
+        if let Some((c, _)) = circles
+            .iter()
+            .find(|(c, _)| !c.iter().all(|v| v.is_finite()) || c[2] < 0.0)
+        {
             tracing::warn!("obstacles dropped: circle {c:?} is not finite or has a negative radius");
             continue;
         }
