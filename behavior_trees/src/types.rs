@@ -11,7 +11,7 @@ use interfaces::nav_msgs::Path;
 /// A `geometry_msgs/PoseStamped` port (Nav2's `geometry_msgs::msg::PoseStamped`).
 ///
 /// Literals: Nav2's `stamp_ns;frame_id;x;y;z;qx;qy;qz;qw` (9 fields), or our short form
-/// `x;y;yaw` (m, m, rad; frame `map`, stamp 0).
+/// `x;y;yaw` (m, m, rad; frame empty = the servers' world frame, as they accept; stamp 0).
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct PosePort(pub PoseStamped);
 
@@ -36,7 +36,7 @@ impl PortValue for PosePort {
                 let x = num(parts[0], "x")?;
                 let y = num(parts[1], "y")?;
                 let yaw = num(parts[2], "yaw")?;
-                Ok(PosePort(PoseStamped::from_xy_yaw("map", Time::default(), x, y, yaw)))
+                Ok(PosePort(PoseStamped::from_xy_yaw("", Time::default(), x, y, yaw)))
             }
             9 => {
                 let stamp: i64 = parts[0]
@@ -79,7 +79,7 @@ impl PortValue for PosePort {
 }
 
 /// A `nav_msgs/Path` port (Nav2's `nav_msgs::msg::Path`). Literals: poses in the short form
-/// `x;y;yaw` separated by `|` (frame `map`), e.g. `0;0;0 | 1;0;0`.
+/// `x;y;yaw` separated by `|` (frame empty = the servers' world frame), e.g. `0;0;0 | 1;0;0`.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct PathPort(pub Path);
 
@@ -87,7 +87,7 @@ impl PortValue for PathPort {
     const TYPE_NAME: &'static str = "nav_msgs::msg::Path";
     fn from_port_str(s: &str) -> Result<Self, String> {
         let mut path = Path::default();
-        path.header.frame_id = "map".into();
+        path.header.frame_id = String::new();
         for part in s.split('|').filter(|p| !p.trim().is_empty()) {
             path.poses.push(PosePort::from_port_str(part.trim())?.0);
         }
@@ -156,7 +156,7 @@ mod tests {
     fn pose_literals_parse_in_both_forms() {
         let p = PosePort::from_port_str("1.5;-2;0").unwrap();
         assert_eq!(p.0.pose.position.x, 1.5);
-        assert_eq!(p.0.header.frame_id, "map");
+        assert_eq!(p.0.header.frame_id, "", "the servers take an empty frame as their own");
         let q = PosePort::from_port_str("7;odom;1;2;0;0;0;0;1").unwrap();
         assert_eq!(q.0.header.frame_id, "odom");
         assert_eq!(q.0.header.stamp.to_nanos(), 7);

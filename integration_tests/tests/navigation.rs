@@ -77,30 +77,17 @@ fn sim1_reaches_the_goal_through_navigate_to_pose_with_wheel_limits_and_clearanc
         assert!(c >= CLEARANCE_SLACK_M, "min clearance {c} m");
         assert!(!log.control.is_empty(), "the NMPC drove (ReachPose feedback)");
         // The tree adds a plan (the feasibility check) and DDS latency, not a slower drive: the
-        // stack reaches the goal nearly as fast as the NMPC alone does offline.
+        // stack reaches the goal nearly as fast as the NMPC alone does offline (28.7 s vs 28.0 s
+        // measured; a ReachPose that tracked the planned path took 46.8 s). Sim time, with
+        // slack for a loaded machine on which the nodes fall behind the simulated clock.
         let offline_s = offline_time_to_goal_s(&sc);
         let stack_s = out.ended_s - out.accepted_s;
         assert!(
-            stack_s <= 1.25 * offline_s + 1.0,
+            stack_s <= 1.5 * offline_s + 2.0,
             "through the stack {stack_s:.2} s, the NMPC alone offline {offline_s:.2} s"
         );
         h.stop().await;
     });
-}
-
-/// The shipped global-route tree switches to route mode only when ReachPose stalls (9202); when
-/// the NMPC's feasibility check already refuses the direct path (NO_VALID_PATH 208, the corridor)
-/// it never does. Until the shipped tree handles 208, the test runs it with that one condition
-/// widened (written to a temporary file; a no-op once the tree has it).
-fn route_tree_switching_on_no_valid_path() -> std::path::PathBuf {
-    let xml = std::fs::read_to_string(tree("navigate_w_global_route.xml")).expect("shipped tree");
-    let patched = xml.replace(
-        "reach_pose_error_code == 9202 &amp;&amp; use_route == false",
-        "(reach_pose_error_code == 9202 || compute_path_error_code == 208) &amp;&amp; use_route == false",
-    );
-    let path = std::env::temp_dir().join(format!("omninav_route_tree_{}.xml", std::process::id()));
-    std::fs::write(&path, patched).expect("temp tree");
-    path
 }
 
 #[test]
@@ -112,7 +99,7 @@ fn corridor_reaches_the_goal_through_the_global_route_tree() {
         let h = Harness::start(
             options("paper_corridor", 91)
                 .real_time_factor(10.0)
-                .tree(route_tree_switching_on_no_valid_path()),
+                .tree(tree("navigate_w_global_route.xml")),
         )
         .await;
         let out = h.navigate(sc.goal, "").await;

@@ -106,9 +106,6 @@ def nodes(context):
                 'default_nav_to_pose_bt_xml': os.path.join(trees, TREES[0]),
                 'default_nav_through_poses_bt_xml': os.path.join(trees, TREES[1]),
             },
-            # The shipped trees call `obstacle_layer/clear_entirely`; the layer serves Nav2's
-            # `obstacle_layer/clear_entirely_obstacle_layer` (relative: the namespace applies).
-            [('obstacle_layer/clear_entirely', 'obstacle_layer/clear_entirely_obstacle_layer')],
         ),
     ]
     if is_true(LaunchConfiguration('use_rviz').perform(context)):

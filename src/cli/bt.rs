@@ -32,9 +32,9 @@ pub enum BtCommand {
         /// BehaviorTree ID to run (default: main_tree_to_execute, or the only tree).
         #[arg(long)]
         tree: Option<String>,
-        /// Most ticks before giving up.
-        #[arg(long, default_value_t = 50)]
-        max_ticks: usize,
+        /// Most ticks before giving up, >= 1.
+        #[arg(long, default_value_t = 50, value_parser = clap::value_parser!(u32).range(1..))]
+        max_ticks: u32,
     },
 }
 
@@ -47,7 +47,7 @@ pub fn run(args: BtArgs) -> anyhow::Result<u8> {
             Ok(0)
         }
         BtCommand::Run { file, tree, max_ticks } => {
-            let (json, code) = run_tree(&file, tree.as_deref(), max_ticks);
+            let (json, code) = run_tree(&file, tree.as_deref(), max_ticks as usize);
             println!("{json}");
             Ok(code)
         }

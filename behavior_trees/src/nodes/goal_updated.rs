@@ -118,9 +118,17 @@ mod tests {
         assert_eq!(t.tick_once().expect("tick"), NodeStatus::Failure);
         t.set("goal", goal(5.0));
         t.set("enter", true);
-        assert_eq!(t.tick_once().expect("tick"), NodeStatus::Running, "remembers, does not fire");
+        assert_eq!(
+            t.tick_once().expect("tick"),
+            NodeStatus::Running,
+            "remembers, does not fire"
+        );
         assert_eq!(t.tick_once().expect("tick"), NodeStatus::Running);
         t.set("goal", goal(6.0));
-        assert_eq!(t.tick_once().expect("tick"), NodeStatus::Failure, "fires within the run");
+        assert_eq!(
+            t.tick_once().expect("tick"),
+            NodeStatus::Failure,
+            "fires within the run"
+        );
     }
 }

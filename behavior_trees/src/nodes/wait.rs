@@ -40,8 +40,14 @@ impl StatefulAction for Wait {
         if s == 0.0 {
             return Ok(NodeStatus::Success);
         }
+        let Some(until) = Duration::try_from_secs_f64(s)
+            .ok()
+            .and_then(|d| ctx.now().checked_add(d))
+        else {
+            return Err(ctx.error(format!("wait_duration {s} s is too large to wait for")));
+        };
         ctx.set_running();
-        self.until = Some(ctx.now() + Duration::from_secs_f64(s));
+        self.until = Some(until);
         Ok(NodeStatus::Running)
     }
     fn on_running(&mut self, ctx: &mut TickContext<'_>) -> Result<NodeStatus, TickError> {
@@ -63,4 +69,21 @@ pub fn register(f: &mut Factory, _cx: &NavContext) {
     f.register_node(ID, bt_runtime::NodeKind::Action, ports(), |_| {
         Ok(Box::new(Stateful(Wait::default())))
     });
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::NavContext;
+
+    #[test]
+    fn a_huge_wait_duration_is_an_error_not_a_panic() {
+        let xml = r#"<root BTCPP_format="4"><BehaviorTree ID="T">
+            <Wait wait_duration="1e30"/>
+          </BehaviorTree></root>"#;
+        let mut t = crate::factory(&NavContext::offline())
+            .create_tree_from_text(xml, None)
+            .expect("tree");
+        let e = t.tick_once().expect_err("cannot wait 1e30 s");
+        assert!(e.to_string().contains("too large"), "{e}");
+    }
 }
