@@ -144,38 +144,51 @@ check=(python "$root/.ci/ros2_run_check.py" --namespace /robot1 --log-dir "$ws")
 cp "$root/.ci/ros2_run_check.py" "$ws/"
 hidden=0
 if [ "$(id -u)" = 0 ] && command -v unshare >/dev/null; then
-  mkdir -p "$ws/venv"
-  case $peer_venv in
-    "$root"/*) venv_view=$ws/venv ;;
-    *) venv_view=$peer_venv ;;
-  esac
+  # The peer venv may live inside the checkout (.ci/run puts it at $root/.venv-ros): keep a
+  # handle on it, cover the checkout, and bind the venv back at its own path, so every path in
+  # the environment (AMENT_PREFIX_PATH, PATH, the venv's own files) stays valid and the rest of
+  # the checkout is gone. (Rewriting the paths instead, with ${AMENT_PREFIX_PATH//$peer_venv/..}
+  # expanded into the script, broke on the slashes of the pattern: ament found no prefixes.)
   script="set -e; mount --make-rprivate / ; "
-  [ "$venv_view" = "$ws/venv" ] && script+="mount --bind '$peer_venv' '$ws/venv'; "
-  script+="mount -t tmpfs omninav-hidden '$root'; "
-  script+="test -z \"\$(ls -A '$root')\"; "
-  script+="export AMENT_PREFIX_PATH=\"\${AMENT_PREFIX_PATH//$peer_venv/$venv_view}\" PATH=\"$venv_view/bin:\$PATH\" VIRTUAL_ENV='$venv_view'; "
-  script+="exec '$venv_view/bin/python' '$ws/ros2_run_check.py' --namespace /robot1 --log-dir '$ws'"
+  expect=""
+  case $peer_venv in
+    "$root"/*)
+      mkdir -p "$ws/venv"
+      expect=${peer_venv#"$root"/}
+      expect=${expect%%/*}
+      script+="mount --bind '$peer_venv' '$ws/venv'; mount -t tmpfs omninav-hidden '$root'; "
+      script+="mkdir -p '$peer_venv'; mount --bind '$ws/venv' '$peer_venv'; "
+      ;;
+    *) script+="mount -t tmpfs omninav-hidden '$root'; " ;;
+  esac
+  script+="test \"\$(ls -A '$root')\" = '$expect'; "
+  script+="echo omninav-source-hidden; "
+  script+="exec '$peer_venv/bin/python' '$ws/ros2_run_check.py' --namespace /robot1 --log-dir '$ws'"
   if unshare -m true 2>/dev/null; then
     hidden=1
     out=$(unshare -m bash -c "$script" 2>&1) || true
   fi
 fi
-if [ $hidden = 1 ] && ! [[ $(echo "$out" | tail -1) =~ ^[0-9]+\ passed,\ [0-9]+\ failed$ ]]; then
-  # Seen in a CI clone under /tmp: inside the private mount namespace ament_index found none of
-  # the prefixes on AMENT_PREFIX_PATH (not understood yet). Say so and check with the tree visible.
+if [ $hidden = 1 ] && ! grep -qx omninav-source-hidden <<<"$out"; then
+  # The namespace exists but the mounts were refused (a restricted container): say so.
   echo "$out" | tail -5
-  echo "note: the hidden-source-tree run did not finish; checking again with the source tree visible"
+  echo "note: could not hide the source tree here (mounts refused)"
   hidden=0
+elif [ $hidden = 1 ] && ! [[ $(echo "$out" | tail -1) =~ ^[0-9]+\ passed,\ [0-9]+\ failed$ ]]; then
+  # The source tree was hidden: the installed nodes must run without it.
+  echo "$out" | tail -20
+  fail "ros2_run_check.py with the source tree hidden did not finish"
+  finish
 fi
 if [ $hidden = 0 ]; then
-  echo "note: no private mount namespace here (or it failed); the source tree stays visible"
+  echo "note: the source tree stays visible for this check (no private mount namespace usable here)"
   out=$("${check[@]}" 2>&1) || true
 fi
 echo "$out"
 line=$(echo "$out" | tail -1)
 if [[ $line =~ ^([0-9]+)\ passed,\ ([0-9]+)\ failed$ ]]; then
   passed=$((passed + BASH_REMATCH[1])); failed=$((failed + BASH_REMATCH[2]))
-  [ $hidden = 1 ] && ok "the nodes ran with $root hidden (empty tmpfs)"
+  [ $hidden = 1 ] && ok "the nodes ran with $root hidden (empty tmpfs; only the peer venv bound back)"
 else
   fail "ros2_run_check.py did not finish"
 fi
