@@ -158,8 +158,9 @@ fn twist_parts(t: &Twist) -> ([f64; 3], [f64; 3]) {
 /// Runs `base_controller` on `rt` until `rt.shutdown()` fires.
 ///
 /// Topics (relative, so namespaces and remaps apply): subscribes `cmd_vel` (Twist, or
-/// TwistStamped when `use_stamped`; reliable depth 10, which also matches best-effort
-/// publishers), publishes `wheel_commands` (JointState: `name` = `joint_names`, `velocity` =
+/// TwistStamped when `use_stamped`; reliable depth 10, as Nav2's controller server,
+/// teleop_twist_keyboard and `ros2 topic pub` publish it; a best-effort publisher does not match
+/// a reliable reader), publishes `wheel_commands` (JointState: `name` = `joint_names`, `velocity` =
 /// rad/s FL FR RL RR, `position`/`effort` empty; reliable depth 10).
 pub async fn run_base_controller(mut rt: NodeRuntime, params: Params<BaseControllerParams>) -> Result<(), NodeError> {
     let p0 = params.get();
