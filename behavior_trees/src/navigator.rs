@@ -16,7 +16,8 @@ use std::path::{Path as FsPath, PathBuf};
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
-use bt_runtime::{Clock, Factory, NodeStatus, Tree};
+use bt_runtime::loggers::{Groot2Error, Groot2Publisher, Groot2Settings};
+use bt_runtime::{Clock, Factory, NodeStatus, ObserverId, Tree};
 use futures::StreamExt;
 use interfaces::builtin_interfaces::Duration as RosDuration;
 use interfaces::geometry_msgs::{PoseStamped, Twist};
@@ -48,6 +49,9 @@ pub enum NavigatorError {
     /// Parameters.
     #[error(transparent)]
     Param(#[from] ParamError),
+    /// Groot2 monitoring (`enable_groot_monitoring`) could not bind `groot_server_port` (or +1).
+    #[error("groot_server_port: {0}")]
+    Groot2(#[from] Groot2Error),
 }
 
 /// A tree file as given, or, for a bare file name that does not exist as given, the shipped tree
@@ -73,6 +77,10 @@ pub struct NavigatorParams {
     /// Folder for one Groot2-replayable `.btlog` (BT.CPP FileLogger2) per navigation run,
     /// named `<tree>_<start ns>.btlog`; empty (the default) writes none.
     pub btlog_dir: String,
+    /// Serve Groot2's live monitoring (BT.CPP's Groot2Publisher) of the tree being run (Nav2's name).
+    pub enable_groot_monitoring: bool,
+    /// Groot2 server port (REP), [1, 65534]; the PUB socket takes the next port (Nav2's name, default 1667).
+    pub groot_server_port: i64,
     /// Tick period (ms), [1, 1000]; Nav2's default 10.
     pub bt_loop_duration: i64,
     /// Default `server_timeout` of the action leaves (ms, discovery included), [1, 60000].
@@ -110,6 +118,8 @@ impl Default for NavigatorParams {
                 .display()
                 .to_string(),
             btlog_dir: String::new(),
+            enable_groot_monitoring: false,
+            groot_server_port: 1667,
             bt_loop_duration: 10,
             default_server_timeout: 1000,
             robot_base_frame: "base_link".into(),
@@ -147,6 +157,21 @@ impl NodeParams for NavigatorParams {
                 |p| &p.btlog_dir,
                 |p| &mut p.btlog_dir,
             ),
+            Self::param(
+                "enable_groot_monitoring",
+                "serve Groot2 live monitoring on groot_server_port",
+                |p| &p.enable_groot_monitoring,
+                |p| &mut p.enable_groot_monitoring,
+            )
+            .read_only(),
+            Self::param(
+                "groot_server_port",
+                "Groot2 REP port (PUB: port + 1)",
+                |p| &p.groot_server_port,
+                |p| &mut p.groot_server_port,
+            )
+            .range(1.0, 65534.0)
+            .read_only(),
             Self::param(
                 "bt_loop_duration",
                 "tick period (ms)",
@@ -395,6 +420,7 @@ pub async fn run_from_args(args: impl IntoIterator<Item = String>) -> Result<(),
 /// Starts the navigator on an existing runtime (the binary's path; also usable by launchers).
 pub fn start(mut rt: NodeRuntime, params: Params<NavigatorParams>) -> Result<NavigatorHandle, NavigatorError> {
     let p = params.get();
+    let groot = GrootMonitor::bind(&p, rt.config().localhost_only)?;
     let to_pose: Arc<ToPoseServer> = Arc::new(rt.action_server::<NavigateToPose>("navigate_to_pose")?);
     let through: Arc<ThroughServer> = Arc::new(rt.action_server::<NavigateThroughPoses>("navigate_through_poses")?);
     let goal_sub = rt.subscription::<PoseStamped>("goal_pose", qos::default())?;
@@ -566,6 +592,7 @@ pub fn start(mut rt: NodeRuntime, params: Params<NavigatorParams>) -> Result<Nav
         params,
         factory,
         trees: HashMap::new(),
+        groot,
         active: None,
         state: state.clone(),
         clock,
@@ -584,10 +611,65 @@ pub fn start(mut rt: NodeRuntime, params: Params<NavigatorParams>) -> Result<Nav
     Ok(NavigatorHandle { shutdown, state, task })
 }
 
+/// Groot2 live monitoring (`enable_groot_monitoring`): the publisher, bound once at start, and the
+/// tree whose statuses it serves (the one the last goal runs; Nav2 re-attaches at each tree load).
+#[derive(Debug)]
+struct GrootMonitor {
+    publisher: Groot2Publisher,
+    watching: Option<(PathBuf, ObserverId)>,
+}
+
+impl GrootMonitor {
+    /// Binds `groot_server_port` and the next port when enabled: on loopback when the node is
+    /// loopback-only, else on every interface (BT.CPP's `tcp://*`, for a Groot2 on another machine).
+    fn bind(p: &NavigatorParams, localhost_only: bool) -> Result<Option<Self>, Groot2Error> {
+        if !p.enable_groot_monitoring {
+            return Ok(None);
+        }
+        let settings = Groot2Settings {
+            server_port: u16::try_from(p.groot_server_port).unwrap_or(0),
+            bind_address: if localhost_only {
+                std::net::Ipv4Addr::LOCALHOST.into()
+            } else {
+                std::net::Ipv4Addr::UNSPECIFIED.into()
+            },
+            ..Groot2Settings::default()
+        };
+        let publisher = Groot2Publisher::bind(settings)?;
+        tracing::info!(
+            "Groot2 monitoring on port {} (PUB {})",
+            p.groot_server_port,
+            p.groot_server_port + 1
+        );
+        Ok(Some(GrootMonitor {
+            publisher,
+            watching: None,
+        }))
+    }
+
+    /// Serves the tree of `file` (a new tree id, so Groot2 fetches it) unless it already does;
+    /// the previously served tree loses its observer.
+    fn watch(&mut self, trees: &mut HashMap<PathBuf, Tree>, file: &FsPath, factory: &Factory) {
+        if self.watching.as_ref().is_some_and(|(f, _)| f == file) {
+            return;
+        }
+        if let Some((old, id)) = self.watching.take() {
+            if let Some(t) = trees.get_mut(&old) {
+                drop(t.remove_observer(id));
+            }
+        }
+        if let Some(tree) = trees.get_mut(file) {
+            let id = self.publisher.attach_to(tree, Some(factory));
+            self.watching = Some((file.to_path_buf(), id));
+        }
+    }
+}
+
 struct Loop {
     params: Params<NavigatorParams>,
     factory: Factory,
     trees: HashMap<PathBuf, Tree>,
+    groot: Option<GrootMonitor>,
     active: Option<Active>,
     state: NavState,
     clock: RosClock,
@@ -702,6 +784,9 @@ impl Loop {
                     return;
                 }
             }
+        }
+        if let Some(g) = &mut self.groot {
+            g.watch(&mut self.trees, &file, &self.factory);
         }
         let p = self.params.get();
         let Some(tree) = self.trees.get_mut(&file) else { return };
@@ -991,6 +1076,44 @@ mod tests {
 
     fn pose(x: f64, y: f64) -> PoseStamped {
         PoseStamped::from_xy_yaw("odom", Default::default(), x, y, 0.0)
+    }
+
+    #[test]
+    fn groot_monitoring_follows_the_tree_of_each_goal() {
+        let none = NavigatorParams::default();
+        assert!(!none.enable_groot_monitoring && none.groot_server_port == 1667);
+        assert!(GrootMonitor::bind(&none, true).unwrap().is_none());
+        let p = NavigatorParams {
+            enable_groot_monitoring: true,
+            groot_server_port: 47362,
+            ..NavigatorParams::default()
+        };
+        let mut g = GrootMonitor::bind(&p, true).unwrap().expect("enabled");
+        let e = NavigatorError::from(GrootMonitor::bind(&p, true).unwrap_err()).to_string();
+        assert!(e.contains("groot_server_port") && e.contains("47362"), "{e}");
+
+        let factory = crate::factory(&crate::NavContext::offline());
+        let (a, b) = (
+            trees_dir().join("navigate_paper.xml"),
+            trees_dir().join("navigate_w_global_route.xml"),
+        );
+        let mut trees = HashMap::new();
+        for f in [&a, &b] {
+            trees.insert(f.clone(), factory.create_tree_from_file(f, None).unwrap());
+        }
+        g.watch(&mut trees, &a, &factory);
+        let (_, id_a) = g.watching.clone().unwrap();
+        g.watch(&mut trees, &a, &factory); // the same tree again: still attached, not twice
+        assert_eq!(g.watching.as_ref().map(|w| w.1), Some(id_a));
+        g.watch(&mut trees, &b, &factory);
+        assert_eq!(g.watching.as_ref().map(|w| &w.0), Some(&b));
+        let tree_a = trees.get_mut(&a).unwrap();
+        assert!(
+            tree_a.remove_observer(id_a).is_none(),
+            "the first tree lost its observer"
+        );
+        let (_, id_b) = g.watching.clone().unwrap();
+        assert!(trees.get_mut(&b).unwrap().remove_observer(id_b).is_some());
     }
 
     #[test]

@@ -210,6 +210,10 @@
     # default_nav_through_poses_bt_xml: <prefix>/share/behavior_trees/trees/navigate_through_poses_paper.xml
     # Folder for one Groot2-replayable .btlog per navigation run (path; empty: none; must exist).
     btlog_dir: ""
+    # Serve Groot2's live monitoring of the tree being run, as BT.CPP's Groot2Publisher (bool; read-only).
+    enable_groot_monitoring: false
+    # Groot2 server port: ZeroMQ REP on it, PUB on the next one (port, [1, 65534]; read-only).
+    groot_server_port: 1667
     # Tick period of the tree (ms, as Nav2), [1, 1000].
     bt_loop_duration: 10
     # Default server_timeout of the action leaves, DDS discovery included (ms), [1, 60000].
