@@ -1,10 +1,11 @@
-//! The nmpc_controller node over DDS on loopback (domains 50..69), in one process with a tiny
-//! in-test plant (integrates cmd_vel with the mecanum model, publishes odom): ReachPose reaches
-//! the goal and stops, ComputePathToPose answers with Nav2's codes, cancel commands zero at once,
-//! and a refused parameter set keeps the old value.
+//! The nmpc_controller node over DDS on loopback (domains 50..69 and 105..109), in one process
+//! with a tiny in-test plant (integrates cmd_vel, Twist or TwistStamped, publishes odom):
+//! ReachPose reaches the goal and stops, ComputePathToPose answers with Nav2's codes, cancel
+//! commands zero at once, a refused parameter set keeps the old value, and
+//! `enable_stamped_cmd_vel` publishes TwistStamped.
 
 use futures::StreamExt;
-use interfaces::geometry_msgs::{PoseStamped, PoseWithCovariance, Twist};
+use interfaces::geometry_msgs::{PoseStamped, PoseWithCovariance, Twist, TwistStamped};
 use interfaces::nav2_msgs::{ComputePathToPose, ComputePathToPoseGoal, ComputePathToPoseResult};
 use interfaces::nav_msgs::{Odometry, Path};
 use interfaces::omninav_msgs::{ReachPose, ReachPoseGoal, ReachPoseResult};
@@ -27,6 +28,8 @@ const T: Duration = Duration::from_secs(15);
 #[derive(Default)]
 struct PlantLog {
     cmds: Vec<(Instant, Twist)>,
+    /// Headers of the TwistStamped commands (stamped plant only).
+    headers: Vec<Header>,
     pose: [f64; 3],
     /// Stop publishing odometry (to make it stale).
     mute: bool,
@@ -51,6 +54,11 @@ impl Stack {
 /// Starts the node with `params`, a plant at `start` integrating cmd_vel every 10 ms and
 /// publishing odom, and a client node; all on `domain`.
 async fn start(domain: u16, params: &[(&str, ParameterValue)], start: [f64; 3]) -> Stack {
+    start_plant(domain, params, start, false).await
+}
+
+/// As [`start`]; the plant reads cmd_vel as TwistStamped when `stamped`.
+async fn start_plant(domain: u16, params: &[(&str, ParameterValue)], start: [f64; 3], stamped: bool) -> Stack {
     params::init_tracing(None, &[]);
     let shutdown = Shutdown::new();
     let mut cfg = NodeConfig::new("nmpc_controller", domain);
@@ -72,22 +80,36 @@ async fn start(domain: u16, params: &[(&str, ParameterValue)], start: [f64; 3]) 
     let odom_pub = plant
         .publisher::<Odometry>("odom", qos::reliable(5))
         .expect("odom publisher");
-    let cmd_sub = plant
-        .subscription::<Twist>("cmd_vel", qos::default())
-        .expect("cmd_vel subscription");
+    let (plain_sub, stamped_sub) = if stamped {
+        let s = plant.subscription::<TwistStamped>("cmd_vel", qos::default());
+        (None, Some(s.expect("cmd_vel subscription")))
+    } else {
+        let s = plant.subscription::<Twist>("cmd_vel", qos::default());
+        (Some(s.expect("cmd_vel subscription")), None)
+    };
     let plant_log = Arc::clone(&log);
     let sd = shutdown.clone();
     let plant_task = tokio::spawn(async move {
         let _keep = &plant;
-        let mut cmds = std::pin::pin!(cmd_sub.async_stream());
+        // One stream of (header if stamped, twist), whichever type is subscribed.
+        let mut cmds = match (&plain_sub, &stamped_sub) {
+            (Some(s), _) => s.async_stream().map(|r| r.map(|(t, _)| (None, t))).boxed(),
+            (_, Some(s)) => s
+                .async_stream()
+                .map(|r| r.map(|(t, _)| (Some(t.header), t.twist)))
+                .boxed(),
+            _ => futures::stream::pending().boxed(),
+        };
         let mut tick = tokio::time::interval(Duration::from_millis(10));
         let mut twist = Twist::default();
         loop {
             tokio::select! {
                 _ = sd.wait() => break,
-                m = cmds.next() => if let Some(Ok((t, _))) = m {
+                m = cmds.next() => if let Some(Ok((header, t))) = m {
                     twist = t;
-                    plant_log.lock().unwrap().cmds.push((Instant::now(), t));
+                    let mut l = plant_log.lock().unwrap();
+                    l.cmds.push((Instant::now(), t));
+                    l.headers.extend(header);
                 },
                 _ = tick.tick() => {
                     let pose = {
@@ -549,5 +571,59 @@ async fn preemption_invalid_goals_and_stale_odometry_abort_with_codes() {
     );
     tokio::time::sleep(Duration::from_millis(100)).await;
     assert_eq!(s.log.lock().unwrap().cmds.last().map(|c| c.1), Some(Twist::default()));
+    s.stop().await;
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 4)]
+async fn enable_stamped_cmd_vel_publishes_twist_stamped() {
+    let mut p = fast();
+    p.push(("enable_stamped_cmd_vel", ParameterValue::Boolean(true)));
+    let mut s = start_plant(105, &p, [0.0, 0.0, 0.0], true).await;
+    let c = action_client::<ReachPose>(&mut s.client, "reach_pose").await;
+    let goal = ReachPoseGoal {
+        pose: pose(0.5, 0.2, 0.0),
+        ..Default::default()
+    };
+    let (status, r) = reach(&c, goal).await;
+    // The plant only reads TwistStamped: the goal is reached on stamped commands alone.
+    assert_eq!(status, GoalStatusEnum::Succeeded, "{r:?}");
+    {
+        let l = s.log.lock().unwrap();
+        assert!(
+            l.cmds.iter().any(|(_, t)| t.linear.x > 0.05),
+            "no driving TwistStamped among {} commands",
+            l.cmds.len()
+        );
+        assert_eq!(l.headers.len(), l.cmds.len());
+        assert!(
+            l.headers.iter().all(|h| h.frame_id == "base_link"),
+            "{:?}",
+            l.headers.first()
+        );
+        // Stamped with the node's clock (wall time here): increasing, and not left at zero.
+        assert!(l.headers.iter().all(|h| h.stamp.sec > 0), "{:?}", l.headers.first());
+        assert!(l
+            .headers
+            .windows(2)
+            .all(|w| w[1].stamp.to_nanos() >= w[0].stamp.to_nanos()));
+    }
+    // Start-up only: a live set is refused with the reason, the value stays.
+    let set: Client<SetParametersRequest, SetParametersResponse> =
+        param_client(&mut s.client, "set_parameters", "SetParameters");
+    s.client.wait_for_service(&set, T).await.expect("set service");
+    let r = call_service(
+        &set,
+        SetParametersRequest {
+            parameter: vec![raw::Parameter {
+                name: "enable_stamped_cmd_vel".into(),
+                value: ParameterValue::Boolean(false).into(),
+            }],
+        },
+        T,
+    )
+    .await
+    .expect("set");
+    assert!(!r.results[0].successful);
+    assert!(r.results[0].reason.contains("read-only"), "{}", r.results[0].reason);
     s.stop().await;
 }

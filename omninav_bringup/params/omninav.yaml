@@ -189,6 +189,10 @@
     obstacle_timeout: 2.0
     # Frame of odometry, obstacles and goals (frame id, REP-105 odom; read-only).
     global_frame: odom
+    # Publish cmd_vel as geometry_msgs/TwistStamped (header frame base_link, node clock stamp)
+    # instead of Twist, Nav2 Kilted's controller_server parameter (bool, read-only after start-up).
+    # Pair it with base_controller's use_stamped: both true or both false.
+    enable_stamped_cmd_vel: false
     # Wall-time budget of one compute_path_to_pose (s), [0.001, 600].
     planner_time_budget: 5.0
     # Simulated time a planning rollout may take to reach the goal (s), [0.01, 3600].

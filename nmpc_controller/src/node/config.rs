@@ -74,6 +74,11 @@ pub struct NmpcNodeParams {
     /// Workaround: rustdds 0.15.1 service replies above ~1.4 KB (about 15 poses) do not reach
     /// Fast DDS clients (and trip a rustdds debug assertion).
     pub result_max_poses: usize,
+    /// `enable_stamped_cmd_vel` (Nav2's name): publish `cmd_vel` as geometry_msgs/TwistStamped
+    /// (header frame `base_link`, stamp = the node clock) instead of Twist. Read at start-up only
+    /// (read-only: the topic's type cannot change while running). Default false, to match
+    /// base_controller's `use_stamped` default; set both or neither.
+    pub enable_stamped_cmd_vel: bool,
 }
 
 impl Default for NmpcNodeParams {
@@ -110,6 +115,7 @@ impl Default for NmpcNodeParams {
             planner_max_sim_time_s: pl.max_sim_time_s,
             route_margin_m: pl.route_margin_m,
             result_max_poses: 0,
+            enable_stamped_cmd_vel: false,
         }
     }
 }
@@ -418,6 +424,13 @@ impl NodeParams for NmpcNodeParams {
                 |p| &mut p.result_max_poses,
             )
             .range(0.0, 1e6),
+            Self::param(
+                "enable_stamped_cmd_vel",
+                "publish cmd_vel as geometry_msgs/TwistStamped instead of Twist (Nav2's name; pair with base_controller use_stamped)",
+                |p| &p.enable_stamped_cmd_vel,
+                |p| &mut p.enable_stamped_cmd_vel,
+            )
+            .read_only(),
         ]
     }
 

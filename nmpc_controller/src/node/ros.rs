@@ -10,7 +10,7 @@ use super::planner::{plan_path, PlanError, Planner};
 use crate::Nmpc;
 use futures::StreamExt;
 use interfaces::builtin_interfaces::Duration as RosDuration;
-use interfaces::geometry_msgs::{PoseStamped, Twist};
+use interfaces::geometry_msgs::{PoseStamped, Twist, TwistStamped};
 use interfaces::nav2_msgs::{
     ComputePathToPose, ComputePathToPoseFeedback, ComputePathToPoseGoal, ComputePathToPoseResult,
 };
@@ -39,6 +39,15 @@ pub enum NodeError {
 
 type ReachServer = AsyncActionServer<ReachPoseGoal, ReachPoseResult, ReachPoseFeedback>;
 type PlanServer = AsyncActionServer<ComputePathToPoseGoal, ComputePathToPoseResult, ComputePathToPoseFeedback>;
+
+/// Header frame of a stamped `cmd_vel` (the node has no robot base frame parameter; REP-105's name).
+const CMD_VEL_FRAME: &str = "base_link";
+
+/// The `cmd_vel` publisher, of the type `enable_stamped_cmd_vel` chose at start-up.
+enum CmdVel {
+    Plain(Publisher<Twist>),
+    Stamped(Publisher<TwistStamped>),
+}
 
 /// How long a finished goal's result waits for the client's result request before it is dropped.
 const RESULT_WAIT: Duration = Duration::from_secs(60);
@@ -84,7 +93,7 @@ impl Core {
 struct Shared {
     core: Mutex<Core>,
     planner: Mutex<NmpcController>,
-    cmd_vel: Publisher<Twist>,
+    cmd_vel: CmdVel,
     local_plan: Publisher<Path>,
     plan: Publisher<Path>,
     clock: RosClock,
@@ -97,7 +106,17 @@ impl Shared {
     }
 
     fn publish_twist(&self, t: Twist) {
-        if let Err(e) = self.cmd_vel.publish(t) {
+        // Display only: the error carries the whole message (see the notes on ros2-client).
+        let sent = match &self.cmd_vel {
+            CmdVel::Plain(p) => p.publish(t).map_err(|e| e.to_string()),
+            CmdVel::Stamped(p) => p
+                .publish(TwistStamped {
+                    header: Header::new(self.clock.now(), CMD_VEL_FRAME),
+                    twist: t,
+                })
+                .map_err(|e| e.to_string()),
+        };
+        if let Err(e) = sent {
             tracing::warn!("cmd_vel not published: {e}");
         }
     }
@@ -143,7 +162,12 @@ pub async fn serve(mut rt: NodeRuntime, params: Params<NmpcNodeParams>, shutdown
     let planner = NmpcController::new(new_nmpc(&p)?);
     let executor =
         ReachPoseExecutor::new(p.executor_settings()).map_err(|e| ParamError::invalid("stall_time", e.to_string()))?;
-    let cmd_vel = rt.publisher::<Twist>("cmd_vel", qos::default())?;
+    // The type is fixed for the node's life: `enable_stamped_cmd_vel` is read-only after start-up.
+    let cmd_vel = if p.enable_stamped_cmd_vel {
+        CmdVel::Stamped(rt.publisher::<TwistStamped>("cmd_vel", qos::default())?)
+    } else {
+        CmdVel::Plain(rt.publisher::<Twist>("cmd_vel", qos::default())?)
+    };
     let local_plan = rt.publisher::<Path>("local_plan", qos::reliable(1))?;
     let plan = rt.publisher::<Path>("plan", qos::latched())?;
     let odom = rt.subscription::<Odometry>("odom", qos::sensor_data())?;
@@ -169,11 +193,16 @@ pub async fn serve(mut rt: NodeRuntime, params: Params<NmpcNodeParams>, shutdown
         frame: p.global_frame.clone(),
     });
     tracing::info!(
-        "nmpc_controller up: N = {}, dt = {} s, frame {}, {} known obstacles",
+        "nmpc_controller up: N = {}, dt = {} s, frame {}, {} known obstacles, cmd_vel {}",
         p.horizon,
         p.dt_s,
         p.global_frame,
-        p.known_obstacles.len() / 3
+        p.known_obstacles.len() / 3,
+        if p.enable_stamped_cmd_vel {
+            "TwistStamped"
+        } else {
+            "Twist"
+        }
     );
 
     let rt_shutdown = rt.shutdown();
