@@ -1,8 +1,8 @@
 //! The nmpc_controller node over DDS on loopback (domains 50..69 and 105..109), in one process
 //! with a tiny in-test plant (integrates cmd_vel, Twist or TwistStamped, publishes odom):
 //! ReachPose reaches the goal and stops, ComputePathToPose answers with Nav2's codes, cancel
-//! commands zero at once, a refused parameter set keeps the old value, and
-//! `enable_stamped_cmd_vel` publishes TwistStamped.
+//! commands zero at once, a canceled ComputePathToPose stops planning and ends CANCELED, a
+//! refused parameter set keeps the old value, and `enable_stamped_cmd_vel` publishes TwistStamped.
 
 use futures::StreamExt;
 use interfaces::geometry_msgs::{PoseStamped, PoseWithCovariance, Twist, TwistStamped};
@@ -158,6 +158,21 @@ fn pose(x: f64, y: f64, yaw: f64) -> PoseStamped {
     PoseStamped::from_xy_yaw("odom", Default::default(), x, y, yaw)
 }
 
+/// Sends `goal` and checks it was accepted.
+async fn send_goal<G, R, F>(c: &ActionClient<G, R, F>, goal: G) -> interfaces::GoalId
+where
+    G: ros2_client::Message + Clone + 'static,
+    R: ros2_client::Message + Clone,
+    F: ros2_client::Message,
+{
+    let (id, resp) = tokio::time::timeout(T, c.async_send_goal(goal))
+        .await
+        .expect("goal answered")
+        .expect("sent");
+    assert!(resp.accepted, "goal refused");
+    id
+}
+
 fn fast() -> Vec<(&'static str, ParameterValue)> {
     vec![
         ("dt", ParameterValue::Double(0.1)),
@@ -180,11 +195,7 @@ async fn reach_pose_succeeds_near_the_goal_and_stops() {
         pose: pose(0.8, 0.4, 0.5),
         ..Default::default()
     };
-    let (id, resp) = tokio::time::timeout(T, c.async_send_goal(goal))
-        .await
-        .expect("goal answered")
-        .expect("sent");
-    assert!(resp.accepted);
+    let id = send_goal(&c, goal).await;
     let mut solve_times = Vec::new();
     let mut distances = Vec::new();
     let (status, result): (GoalStatusEnum, ReachPoseResult) = {
@@ -251,11 +262,7 @@ async fn plan(
     c: &ActionClient<ComputePathToPoseGoal, ComputePathToPoseResult, <ComputePathToPose as RosAction>::Feedback>,
     goal: ComputePathToPoseGoal,
 ) -> (GoalStatusEnum, ComputePathToPoseResult) {
-    let (id, resp) = tokio::time::timeout(T, c.async_send_goal(goal))
-        .await
-        .expect("goal answered")
-        .expect("sent");
-    assert!(resp.accepted);
+    let id = send_goal(c, goal).await;
     tokio::time::timeout(T, c.async_request_result(id))
         .await
         .expect("result in time")
@@ -344,11 +351,7 @@ async fn cancel_commands_zero_within_one_control_period() {
         pose: pose(5.0, 0.0, 0.0),
         ..Default::default()
     };
-    let (id, resp) = tokio::time::timeout(T, c.async_send_goal(goal))
-        .await
-        .expect("goal answered")
-        .expect("sent");
-    assert!(resp.accepted);
+    let id = send_goal(&c, goal).await;
     let result = c.async_request_result(id);
     // Let it drive for a while.
     tokio::time::timeout(T, async {
@@ -475,11 +478,7 @@ async fn reach(
     c: &ActionClient<ReachPoseGoal, ReachPoseResult, <ReachPose as RosAction>::Feedback>,
     goal: ReachPoseGoal,
 ) -> (GoalStatusEnum, ReachPoseResult) {
-    let (id, resp) = tokio::time::timeout(T, c.async_send_goal(goal))
-        .await
-        .expect("goal answered")
-        .expect("sent");
-    assert!(resp.accepted);
+    let id = send_goal(c, goal).await;
     tokio::time::timeout(T, c.async_request_result(id))
         .await
         .expect("result in time")
@@ -496,11 +495,7 @@ async fn preemption_invalid_goals_and_stale_odometry_abort_with_codes() {
         pose: pose(5.0, 0.0, 0.0),
         ..Default::default()
     };
-    let (far_id, resp) = tokio::time::timeout(T, c.async_send_goal(far))
-        .await
-        .expect("answered")
-        .expect("sent");
-    assert!(resp.accepted);
+    let far_id = send_goal(&c, far).await;
     let far_result = c.async_request_result(far_id);
     tokio::time::sleep(Duration::from_millis(300)).await;
     let near = ReachPoseGoal {
@@ -625,5 +620,65 @@ async fn enable_stamped_cmd_vel_publishes_twist_stamped() {
     .expect("set");
     assert!(!r.results[0].successful);
     assert!(r.results[0].reason.contains("read-only"), "{}", r.results[0].reason);
+    s.stop().await;
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 4)]
+async fn cancel_stops_a_running_compute_path_to_pose() {
+    // A rollout that would run for minutes: 300 m at 0.1 m/s (wheels at 1 rad/s), dt 0.01 s,
+    // 300 000 control steps, within a 600 s budget. Uncanceled, no result would come within T.
+    let mut p = fast();
+    p.retain(|(k, _)| !["dt", "u_min", "u_max"].contains(k));
+    p.extend([
+        ("dt", ParameterValue::Double(0.01)),
+        ("u_min", ParameterValue::Double(-1.0)),
+        ("u_max", ParameterValue::Double(1.0)),
+        ("planner_time_budget", ParameterValue::Double(600.0)),
+        ("planner_max_sim_time", ParameterValue::Double(3600.0)),
+    ]);
+    let mut s = start(106, &p, [0.0, 0.0, 0.0]).await;
+    let c = action_client::<ComputePathToPose>(&mut s.client, "compute_path_to_pose").await;
+    // Wait until the node has odometry (the plan starts at the current pose).
+    tokio::time::sleep(Duration::from_millis(300)).await;
+    let far = ComputePathToPoseGoal {
+        goal: pose(300.0, 0.0, 0.0),
+        ..Default::default()
+    };
+    let id = send_goal(&c, far).await;
+    let result = c.async_request_result(id);
+    // Let the rollout run.
+    tokio::time::sleep(Duration::from_millis(500)).await;
+    let t_cancel = Instant::now();
+    let cancel = tokio::time::timeout(T, c.async_cancel_goal(id, ros2_client::builtin_interfaces::Time::ZERO))
+        .await
+        .expect("cancel answered")
+        .expect("cancel response");
+    assert_eq!(
+        cancel.return_code,
+        ros2_client::action_msgs::CancelGoalResponseEnum::None
+    );
+    assert_eq!(
+        cancel.goals_canceling.iter().map(|g| g.goal_id).collect::<Vec<_>>(),
+        vec![id]
+    );
+    let (status, r) = tokio::time::timeout(T, result)
+        .await
+        .expect("result in time")
+        .expect("result");
+    eprintln!(
+        "compute_path_to_pose cancel -> result: {:.1} ms",
+        t_cancel.elapsed().as_secs_f64() * 1e3
+    );
+    assert_eq!(status, GoalStatusEnum::Canceled, "{}", r.error_msg);
+    assert_eq!(r.error_code, ComputePathToPoseResult::NONE);
+    assert!(r.path.poses.is_empty());
+    // The planner (one NMPC, behind a lock) is free again: the canceled rollout did not run on.
+    let near = ComputePathToPoseGoal {
+        goal: pose(0.3, 0.1, 0.0),
+        planner_id: "horizon".into(),
+        ..Default::default()
+    };
+    let (status, r) = plan(&c, near).await;
+    assert_eq!(status, GoalStatusEnum::Succeeded, "{}", r.error_msg);
     s.stop().await;
 }

@@ -1,10 +1,11 @@
 //! The `nmpc_controller` ROS 2 node: a thin adapter that feeds odometry and obstacles into the
 //! ReachPose executor, steps it at the sampling time, publishes `cmd_vel` / `local_plan`, and
 //! serves the `reach_pose` and `compute_path_to_pose` actions (results are sent from spawned
-//! tasks: ros2-client's `send_result_response` waits for the client's result request).
+//! tasks: ros2-client's `send_result_response` waits for the client's result request). A
+//! canceled compute_path_to_pose stops its rollout at the next control step and ends CANCELED.
 
 use super::config::NmpcNodeParams;
-use super::controller::{Controller, NmpcController};
+use super::controller::{ControlOutcome, ControlStep, Controller, FailureKind, NmpcController};
 use super::executor::{Feedback, GoalEnd, ReachGoal, ReachPoseError, ReachPoseExecutor, Tick};
 use super::planner::{plan_path, PlanError, Planner};
 use crate::Nmpc;
@@ -18,13 +19,15 @@ use interfaces::nav_msgs::{Odometry, Path};
 use interfaces::omninav_msgs::{Obstacle, ObstacleArray, ReachPose, ReachPoseFeedback, ReachPoseGoal, ReachPoseResult};
 use interfaces::std_msgs::Header;
 use interfaces::{quaternion_to_yaw, GoalId};
+use mecanum_base::MecanumGeometry;
 use params::{qos, NodeConfig, NodeRuntime, ParamError, Params, RosClock, RuntimeError, Shutdown};
 use ros2_client::action::{AsyncActionServer, ExecutingGoalHandle, GoalEndStatus};
 use ros2_client::Publisher;
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex, MutexGuard};
 use std::time::Duration;
 use thiserror::Error;
-use tokio::sync::mpsc;
+use tokio::sync::{mpsc, oneshot};
 
 /// Why the node could not start or stopped.
 #[derive(Debug, Error)]
@@ -62,6 +65,18 @@ struct ActiveGoal {
     events: mpsc::UnboundedSender<GoalEvent>,
 }
 
+/// A compute_path_to_pose goal being planned (or waiting for the planner).
+struct PlanGoal {
+    id: GoalId,
+    /// Set by an accepted cancel; read by the planning thread between control steps.
+    cancel: Arc<AtomicBool>,
+    /// Fired once the cancel response is sent, so the goal is CANCELING before it ends CANCELED.
+    answered: Option<oneshot::Sender<()>>,
+}
+
+/// How long a canceled plan waits for its cancel response to go out before ending anyway.
+const CANCEL_ANSWER_WAIT: Duration = Duration::from_secs(5);
+
 struct Core {
     executor: ReachPoseExecutor,
     controller: NmpcController,
@@ -93,6 +108,7 @@ impl Core {
 struct Shared {
     core: Mutex<Core>,
     planner: Mutex<NmpcController>,
+    plan_goals: Mutex<Vec<PlanGoal>>,
     cmd_vel: CmdVel,
     local_plan: Publisher<Path>,
     plan: Publisher<Path>,
@@ -103,6 +119,10 @@ struct Shared {
 impl Shared {
     fn core(&self) -> MutexGuard<'_, Core> {
         self.core.lock().unwrap_or_else(|e| e.into_inner())
+    }
+
+    fn plan_goals(&self) -> MutexGuard<'_, Vec<PlanGoal>> {
+        self.plan_goals.lock().unwrap_or_else(|e| e.into_inner())
     }
 
     fn publish_twist(&self, t: Twist) {
@@ -186,6 +206,7 @@ pub async fn serve(mut rt: NodeRuntime, params: Params<NmpcNodeParams>, shutdown
             odom_frame_warned: false,
         }),
         planner: Mutex::new(planner),
+        plan_goals: Mutex::new(Vec::new()),
         cmd_vel,
         local_plan,
         plan,
@@ -221,9 +242,13 @@ pub async fn serve(mut rt: NodeRuntime, params: Params<NmpcNodeParams>, shutdown
         _ = reach_goal_loop(&shared, &reach) => {},
         _ = reach_cancel_loop(&shared, &reach) => {},
         _ = plan_goal_loop(&shared, &compute) => {},
-        _ = plan_cancel_loop(&compute) => {},
+        _ = plan_cancel_loop(&shared, &compute) => {},
     }
-    // Leave the robot standing, end the running goal.
+    // Stop the planning threads (they would run on to their budget), leave the robot standing,
+    // end the running goal.
+    for g in shared.plan_goals().iter() {
+        g.cancel.store(true, Ordering::SeqCst);
+    }
     let active = {
         let mut core = shared.core();
         core.executor.cancel();
@@ -674,54 +699,101 @@ async fn plan_goal_loop(shared: &Arc<Shared>, server: &Arc<PlanServer>) {
                 continue;
             }
         };
+        let id = exec.goal_id();
+        let cancel = Arc::new(AtomicBool::new(false));
+        let (answered_tx, answered) = oneshot::channel();
+        shared.plan_goals().push(PlanGoal {
+            id,
+            cancel: Arc::clone(&cancel),
+            answered: Some(answered_tx),
+        });
         let shared = Arc::clone(shared);
         let server = Arc::clone(server);
         tokio::spawn(async move {
             let t0 = std::time::Instant::now();
-            let outcome = compute_path(&shared, goal).await;
-            let planning_time = RosDuration::from_secs_f64(t0.elapsed().as_secs_f64());
-            let (status, result) = match outcome {
-                Ok(poses) => {
-                    let full = shared.path_msg(&poses);
-                    let path = Path {
-                        header: full.header.clone(),
-                        poses: shared.core().params.decimate(&full.poses),
-                    };
-                    if let Err(e) = shared.plan.publish(full) {
-                        tracing::debug!("plan not published: {e}");
-                    }
-                    (
-                        GoalEndStatus::Succeeded,
-                        ComputePathToPoseResult {
-                            path,
-                            planning_time,
-                            error_code: 0,
-                            error_msg: String::new(),
-                        },
-                    )
-                }
-                Err(e) => {
-                    tracing::info!("compute_path_to_pose failed ({}): {e}", e.code());
-                    (
-                        GoalEndStatus::Aborted,
-                        ComputePathToPoseResult {
-                            path: Path {
-                                header: Header::new(shared.clock.now(), shared.frame.as_str()),
-                                poses: Vec::new(),
-                            },
-                            planning_time,
-                            error_code: e.code(),
-                            error_msg: e.to_string(),
-                        },
-                    )
-                }
+            let outcome = compute_path(&shared, goal, Arc::clone(&cancel)).await;
+            // Leave the list before reading the flag: a cancel either finds the goal listed (and
+            // sets the flag under the same lock) or is refused because the goal is ending.
+            let canceled = {
+                let mut goals = shared.plan_goals();
+                goals.retain(|g| g.id != id);
+                cancel.load(Ordering::SeqCst)
             };
+            if canceled {
+                // Err: the cancel loop dropped the sender without answering; end anyway.
+                let _ = tokio::time::timeout(CANCEL_ANSWER_WAIT, answered).await;
+            }
+            let planning_time = RosDuration::from_secs_f64(t0.elapsed().as_secs_f64());
+            let (status, result) = plan_result(&shared, outcome, canceled, planning_time);
             send_result(&server, exec, status, result).await;
         });
     }
 }
 
-async fn compute_path(shared: &Arc<Shared>, goal: ComputePathToPoseGoal) -> Result<Vec<[f64; 3]>, PlanError> {
+/// The end status and result of a compute_path_to_pose goal; publishes a successful path on `plan`.
+fn plan_result(
+    shared: &Shared,
+    outcome: Result<Vec<[f64; 3]>, PlanError>,
+    canceled: bool,
+    planning_time: RosDuration,
+) -> (GoalEndStatus, ComputePathToPoseResult) {
+    let empty = || Path {
+        header: Header::new(shared.clock.now(), shared.frame.as_str()),
+        poses: Vec::new(),
+    };
+    if canceled {
+        // As Nav2's planner server: an empty result (error code NONE), status CANCELED.
+        tracing::info!("compute_path_to_pose canceled");
+        return (
+            GoalEndStatus::Canceled,
+            ComputePathToPoseResult {
+                path: empty(),
+                planning_time,
+                error_code: ComputePathToPoseResult::NONE,
+                error_msg: "canceled".into(),
+            },
+        );
+    }
+    match outcome {
+        Ok(poses) => {
+            let full = shared.path_msg(&poses);
+            let path = Path {
+                header: full.header.clone(),
+                poses: shared.core().params.decimate(&full.poses),
+            };
+            if let Err(e) = shared.plan.publish(full) {
+                tracing::debug!("plan not published: {e}");
+            }
+            (
+                GoalEndStatus::Succeeded,
+                ComputePathToPoseResult {
+                    path,
+                    planning_time,
+                    error_code: ComputePathToPoseResult::NONE,
+                    error_msg: String::new(),
+                },
+            )
+        }
+        Err(e) => {
+            tracing::info!("compute_path_to_pose failed ({}): {e}", e.code());
+            (
+                GoalEndStatus::Aborted,
+                ComputePathToPoseResult {
+                    path: empty(),
+                    planning_time,
+                    error_code: e.code(),
+                    error_msg: e.to_string(),
+                },
+            )
+        }
+    }
+}
+
+async fn compute_path(
+    shared: &Arc<Shared>,
+    goal: ComputePathToPoseGoal,
+    cancel: Arc<AtomicBool>,
+) -> Result<Vec<[f64; 3]>, PlanError> {
     let planner = Planner::from_id(&goal.planner_id)?;
     let frame = &shared.frame;
     let in_frame = |f: &str| f.is_empty() || f == frame;
@@ -758,22 +830,95 @@ async fn compute_path(shared: &Arc<Shared>, goal: ComputePathToPoseGoal) -> Resu
     let shared = Arc::clone(shared);
     tokio::task::spawn_blocking(move || {
         let mut c = shared.planner.lock().unwrap_or_else(|e| e.into_inner());
-        plan_path(&mut *c, planner, start, [gx, gy, gyaw], &circles, &settings).map(|p| p.poses)
+        // Canceled while waiting for the planner: do not start (the result is CANCELED anyway).
+        if cancel.load(Ordering::SeqCst) {
+            return Err(PlanError::Unknown("canceled before planning started".into()));
+        }
+        let mut c = Interruptible {
+            inner: &mut *c,
+            cancel: &cancel,
+        };
+        plan_path(&mut c, planner, start, [gx, gy, gyaw], &circles, &settings).map(|p| p.poses)
     })
     .await
     .map_err(|e| PlanError::Unknown(format!("planner task failed: {e}")))?
 }
 
-async fn plan_cancel_loop(server: &PlanServer) {
+/// Accepts cancels of the goals being planned (as Nav2's planner server does): flags them so their
+/// rollout stops at the next step, answers, then lets each goal end CANCELED. Refuses the rest.
+async fn plan_cancel_loop(shared: &Shared, server: &PlanServer) {
     loop {
-        match server.receive_cancel_request().await {
-            // Planning is bounded by planner_time_budget: cancels are refused, the result comes soon.
-            Ok(c) => {
-                if let Err(e) = server.respond_to_cancel_requests(&c, std::iter::empty()).await {
-                    tracing::warn!("cancel response not sent: {e}");
-                }
+        let cancel = match server.receive_cancel_request().await {
+            Ok(c) => c,
+            Err(e) => {
+                tracing::warn!("compute_path_to_pose cancel read error: {e}");
+                continue;
             }
-            Err(e) => tracing::warn!("compute_path_to_pose cancel read error: {e}"),
+        };
+        let (ids, answered): (Vec<GoalId>, Vec<oneshot::Sender<()>>) = {
+            let mut goals = shared.plan_goals();
+            let mut ids = Vec::new();
+            let mut answered = Vec::new();
+            for g in goals.iter_mut().filter(|g| cancel.contains_goal(&g.id)) {
+                g.cancel.store(true, Ordering::SeqCst);
+                ids.push(g.id);
+                answered.extend(g.answered.take());
+            }
+            (ids, answered)
+        };
+        if !ids.is_empty() {
+            tracing::info!("compute_path_to_pose: canceling {ids:?}");
         }
+        if let Err(e) = server.respond_to_cancel_requests(&cancel, ids.into_iter()).await {
+            tracing::warn!("cancel response not sent: {e}");
+        }
+        for a in answered {
+            let _ = a.send(());
+        }
+    }
+}
+
+/// A controller that fails every step at once after a cancel, so that `plan_path`'s rollout
+/// ends within its next `max_consecutive_failures` (cheap) steps instead of running to the goal.
+struct Interruptible<'a> {
+    inner: &'a mut dyn Controller,
+    cancel: &'a AtomicBool,
+}
+
+impl Controller for Interruptible<'_> {
+    fn control(&mut self, state: &[f64; 3], goal: &[f64; 3], circles: &[[f64; 3]]) -> ControlStep {
+        if self.cancel.load(Ordering::SeqCst) {
+            return ControlStep {
+                wheels_rad_s: [0.0; 4],
+                outcome: ControlOutcome::Failed(FailureKind::Other, "canceled".into()),
+                solve_time_s: 0.0,
+                iterations: 0,
+            };
+        }
+        self.inner.control(state, goal, circles)
+    }
+
+    fn prediction(&self) -> Vec<[f64; 3]> {
+        self.inner.prediction()
+    }
+
+    fn reset(&mut self) {
+        self.inner.reset()
+    }
+
+    fn model_step(&self, state: &[f64; 3], wheels_rad_s: &[f64; 4]) -> [f64; 3] {
+        self.inner.model_step(state, wheels_rad_s)
+    }
+
+    fn dt_s(&self) -> f64 {
+        self.inner.dt_s()
+    }
+
+    fn robot_radius_m(&self) -> f64 {
+        self.inner.robot_radius_m()
+    }
+
+    fn geometry(&self) -> MecanumGeometry {
+        self.inner.geometry()
     }
 }
