@@ -3,7 +3,7 @@
 //! and planner settings. A value that any of those would refuse is refused at the parameter, with
 //! the parameter's name and the allowed range.
 
-use super::executor::ExecutorSettings;
+use super::executor::{ExecutorSettings, ExecutorSettingsError};
 use super::planner::PlanSettings;
 use crate::settings::{NmpcSettings, SettingsError, SqpMode};
 use mecanum_base::MecanumGeometry;
@@ -120,6 +120,31 @@ impl Default for NmpcNodeParams {
     }
 }
 
+/// The settings the node builds from its parameters, each checked as its consumer checks it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CheckedSettings {
+    /// For `Nmpc::new` / `Nmpc::set_settings` (passed [`NmpcSettings::validate`]).
+    pub nmpc: NmpcSettings,
+    /// For `Nmpc::new` (passed [`MecanumGeometry::validate`]).
+    pub geometry: MecanumGeometry,
+    /// For `ReachPoseExecutor::new` / `set_settings` (passed [`ExecutorSettings::validate`]).
+    pub executor: ExecutorSettings,
+}
+
+/// The parameter name of an [`ExecutorSettings`] field, for errors.
+fn param_of_executor_setting(field: &str) -> &'static str {
+    match field {
+        "xy_tolerance_m" => "xy_goal_tolerance",
+        "yaw_tolerance_rad" => "yaw_goal_tolerance",
+        "stall_time_s" => "stall_time",
+        "stall_min_progress_m" | "stall_min_progress_rad" => "stall_min_progress",
+        "odom_timeout_s" => "odom_timeout",
+        "max_consecutive_failures" => "max_consecutive_failures",
+        "path_lookahead_m" => "path_lookahead",
+        _ => "executor",
+    }
+}
+
 /// The parameter name of an [`NmpcSettings`] field, for errors.
 fn param_of_setting(field: &str) -> &'static str {
     match field.split('[').next().unwrap_or(field) {
@@ -183,6 +208,31 @@ impl NmpcNodeParams {
             };
             ParamError::invalid(name, e.to_string())
         })
+    }
+
+    /// The NMPC settings, geometry and executor settings, each validated exactly as `Nmpc::new`,
+    /// `Nmpc::set_settings`, `ReachPoseExecutor::new` and `set_settings` validate them (the Clarabel
+    /// set-up itself is not run), so a parameter set that passes here is one they accept. The
+    /// error names the parameter and the allowed range. Part of [`NodeParams::validate`].
+    pub fn checked(&self) -> Result<CheckedSettings, ParamError> {
+        let nmpc = self.nmpc_settings()?;
+        nmpc.validate().map_err(|e| match &e {
+            SettingsError::OutOfRange { field, .. } => ParamError::invalid(param_of_setting(field), e.to_string()),
+            SettingsError::Geometry(_) => ParamError::invalid("wheel_radius", e.to_string()),
+        })?;
+        let geometry = self.geometry()?;
+        let executor = self.executor_settings();
+        executor.validate().map_err(|e| Self::executor_error(&e))?;
+        Ok(CheckedSettings {
+            nmpc,
+            geometry,
+            executor,
+        })
+    }
+
+    /// An executor's refusal as the refusal of the parameter behind the field.
+    pub fn executor_error(e: &ExecutorSettingsError) -> ParamError {
+        ParamError::invalid(param_of_executor_setting(e.field), e.to_string())
     }
 
     /// The executor settings.
@@ -435,12 +485,7 @@ impl NodeParams for NmpcNodeParams {
     }
 
     fn validate(&self) -> Result<(), ParamError> {
-        let s = self.nmpc_settings()?;
-        s.validate().map_err(|e| match &e {
-            SettingsError::OutOfRange { field, .. } => ParamError::invalid(param_of_setting(field), e.to_string()),
-            SettingsError::Geometry(_) => ParamError::invalid("wheel_radius", e.to_string()),
-        })?;
-        self.geometry()?;
+        self.checked()?;
         if !self.known_obstacles.len().is_multiple_of(3) {
             return Err(ParamError::invalid(
                 "known_obstacles",
@@ -546,6 +591,107 @@ mod tests {
         p.safety_radius_m = 0.0;
         p.robot_radius_m = 0.5;
         assert_eq!(p.sensed_circle([0.0, 0.0, 0.2])[2], 0.0, "never a negative radius");
+    }
+
+    #[test]
+    fn validate_refuses_what_the_executor_refuses_naming_the_parameter() {
+        // Values the executor refuses. validate() used to check only the NMPC settings and the
+        // geometry, so these passed it (only the spec ranges stood in the way, and startup's
+        // ReachPoseExecutor::new named `stall_time` whatever the field).
+        type Spoil = fn(&mut NmpcNodeParams);
+        let cases: [(&str, Spoil); 6] = [
+            ("xy_goal_tolerance", |p| p.xy_goal_tolerance_m = 0.0),
+            ("yaw_goal_tolerance", |p| p.yaw_goal_tolerance_rad = f64::NAN),
+            ("stall_min_progress", |p| p.stall_min_progress_m = -0.1),
+            ("odom_timeout", |p| p.odom_timeout_s = 0.0),
+            ("max_consecutive_failures", |p| p.max_consecutive_failures = 0),
+            ("path_lookahead", |p| p.path_lookahead_m = f64::INFINITY),
+        ];
+        for (key, spoil) in cases {
+            let mut p = NmpcNodeParams::default();
+            spoil(&mut p);
+            assert!(
+                p.executor_settings().validate().is_err(),
+                "{key}: the executor refuses it"
+            );
+            let e = p.validate().expect_err(key);
+            assert!(e.to_string().contains(&format!("`{key}`")), "{key}: {e}");
+            assert!(e.to_string().contains("allowed"), "{key}: {e}");
+        }
+        let e = NmpcNodeParams {
+            u_min_rad_s: 0.0,
+            u_max_rad_s: 0.0,
+            ..Default::default()
+        }
+        .validate()
+        .expect_err("u_min = u_max");
+        assert!(
+            e.to_string().contains("`u_min`") && e.to_string().contains("< u_max"),
+            "{e}"
+        );
+    }
+
+    #[test]
+    fn every_set_the_parameters_accept_the_nmpc_and_executor_accept() {
+        // Every single and pair of extreme values: a set that passes the parameter check must be
+        // taken by Nmpc::new, Nmpc::set_settings and the executor (param_loop applies it blind).
+        let (d, i, a) = (
+            ParameterValue::Double,
+            ParameterValue::Integer,
+            ParameterValue::DoubleArray,
+        );
+        let grid: Vec<(&str, Vec<ParameterValue>)> = vec![
+            ("N", vec![i(1), i(2), i(500)]),
+            ("dt", vec![d(0.001), d(10.0)]),
+            ("u_min", vec![d(0.0), d(-1e-300), d(-1000.0)]),
+            ("u_max", vec![d(0.0), d(1e-300), d(1000.0)]),
+            ("wheel_radius", vec![d(1e-4), d(10.0)]),
+            ("lx", vec![d(1e-4), d(10.0)]),
+            ("ly", vec![d(1e-4), d(10.0)]),
+            ("Q", vec![a(vec![0.0; 3]), a(vec![1e9; 3])]),
+            ("P", vec![a(vec![0.0; 3]), a(vec![1e9; 3])]),
+            ("R", vec![a(vec![5e-324; 4]), a(vec![1e9; 4])]),
+            ("max_sqp_iterations", vec![i(1), i(1000)]),
+            ("robot_radius", vec![d(0.0), d(10.0)]),
+            ("safety_radius", vec![d(0.0), d(10.0)]),
+            ("sqp_mode", vec![ParameterValue::String("rti".into())]),
+            ("xy_goal_tolerance", vec![d(1e-4)]),
+            ("stall_min_progress", vec![d(0.0)]),
+            ("max_consecutive_failures", vec![i(1)]),
+        ];
+        let defaults = NmpcNodeParams::default();
+        let (mut accepted, mut refused) = (0, 0);
+        for x in 0..grid.len() {
+            for y in x..grid.len() {
+                for vx in &grid[x].1 {
+                    for vy in &grid[y].1 {
+                        let items = [(grid[x].0.to_string(), vx.clone()), (grid[y].0.to_string(), vy.clone())];
+                        let p = Params::<NmpcNodeParams>::defaults().expect("defaults");
+                        if p.set_many(&items).is_err() {
+                            refused += 1;
+                            continue;
+                        }
+                        accepted += 1;
+                        let c = p.get().checked().expect("checked");
+                        crate::Nmpc::new(c.nmpc.clone(), c.geometry).unwrap_or_else(|e| panic!("{items:?}: new: {e}"));
+                        let mut live = crate::Nmpc::new(
+                            defaults.nmpc_settings().expect("settings"),
+                            defaults.geometry().expect("geometry"),
+                        )
+                        .expect("default nmpc");
+                        live.set_settings(c.nmpc)
+                            .unwrap_or_else(|e| panic!("{items:?}: set: {e}"));
+                        super::super::executor::ReachPoseExecutor::new(c.executor)
+                            .unwrap_or_else(|e| panic!("{items:?}: executor: {e}"));
+                    }
+                }
+            }
+        }
+        // u_min = u_max = 0 (and the like) are refused, most sets pass.
+        assert!(
+            refused > 0 && accepted > 10 * refused,
+            "{accepted} accepted, {refused} refused"
+        );
     }
 
     #[test]

@@ -4,7 +4,7 @@
 //! tasks: ros2-client's `send_result_response` waits for the client's result request). A
 //! canceled compute_path_to_pose stops its rollout at the next control step and ends CANCELED.
 
-use super::config::NmpcNodeParams;
+use super::config::{CheckedSettings, NmpcNodeParams};
 use super::controller::{ControlOutcome, ControlStep, Controller, FailureKind, NmpcController};
 use super::executor::{Feedback, GoalEnd, ReachGoal, ReachPoseError, ReachPoseExecutor, Tick};
 use super::planner::{plan_path, PlanError, Planner};
@@ -178,10 +178,10 @@ pub async fn run_nmpc_controller(config: NodeConfig, shutdown: Shutdown) -> Resu
 /// SIGINT/SIGTERM for a binary) triggers. Commands zero on the way out.
 pub async fn serve(mut rt: NodeRuntime, params: Params<NmpcNodeParams>, shutdown: Shutdown) -> Result<(), NodeError> {
     let p = params.get();
-    let controller = NmpcController::new(new_nmpc(&p)?);
-    let planner = NmpcController::new(new_nmpc(&p)?);
-    let executor =
-        ReachPoseExecutor::new(p.executor_settings()).map_err(|e| ParamError::invalid("stall_time", e.to_string()))?;
+    let checked = p.checked()?;
+    let controller = NmpcController::new(new_nmpc(&checked)?);
+    let planner = NmpcController::new(new_nmpc(&checked)?);
+    let executor = ReachPoseExecutor::new(checked.executor).map_err(|e| NmpcNodeParams::executor_error(&e))?;
     // The type is fixed for the node's life: `enable_stamped_cmd_vel` is read-only after start-up.
     let cmd_vel = if p.enable_stamped_cmd_vel {
         CmdVel::Stamped(rt.publisher::<TwistStamped>("cmd_vel", qos::default())?)
@@ -271,8 +271,8 @@ pub async fn serve(mut rt: NodeRuntime, params: Params<NmpcNodeParams>, shutdown
     Ok(())
 }
 
-fn new_nmpc(p: &NmpcNodeParams) -> Result<Nmpc, ParamError> {
-    Nmpc::new(p.nmpc_settings()?, p.geometry()?).map_err(|e| ParamError::invalid("nmpc", e.to_string()))
+fn new_nmpc(c: &CheckedSettings) -> Result<Nmpc, ParamError> {
+    Nmpc::new(c.nmpc.clone(), c.geometry).map_err(|e| ParamError::invalid("nmpc", e.to_string()))
 }
 
 async fn odom_loop(shared: &Shared, sub: &ros2_client::Subscription<Odometry>) {
@@ -343,35 +343,43 @@ async fn obstacle_loop(shared: &Shared, sub: &ros2_client::Subscription<Obstacle
     }
 }
 
-/// Applies accepted parameter changes (validated by `Params` before they get here).
+/// Applies accepted parameter changes. `Params` already refused every set whose NMPC settings,
+/// geometry or executor settings their consumers would refuse (`NmpcNodeParams::validate` runs
+/// the same checks), so an error here is a gap in that check: logged as a bug, and the part that
+/// refused keeps its previous settings.
 async fn param_loop(shared: &Shared, params: &Params<NmpcNodeParams>) {
     let mut rx = params.subscribe();
     while rx.changed().await.is_ok() {
         let p = params.get();
-        let apply = |c: &mut NmpcController, old: &NmpcNodeParams| -> Result<(), String> {
-            let g = p.geometry().map_err(|e| e.to_string())?;
-            let s = p.nmpc_settings().map_err(|e| e.to_string())?;
-            if g != old.geometry().map_err(|e| e.to_string())? {
-                *c = NmpcController::new(Nmpc::new(s, g).map_err(|e| e.to_string())?);
+        let c = match p.checked() {
+            Ok(c) => c,
+            Err(e) => {
+                tracing::error!("bug: stored parameters fail their own check, not applied: {e}");
+                continue;
+            }
+        };
+        // A new geometry needs a new solver; anything else is updated in the kept one.
+        let apply = |ctl: &mut NmpcController| -> Result<(), String> {
+            if *ctl.nmpc.geometry() != c.geometry {
+                *ctl = NmpcController::new(new_nmpc(&c).map_err(|e| e.to_string())?);
                 Ok(())
             } else {
-                c.nmpc.set_settings(s).map_err(|e| e.to_string())
+                ctl.nmpc.set_settings(c.nmpc.clone()).map_err(|e| e.to_string())
             }
         };
         {
             let mut core = shared.core();
-            let old = core.params.clone();
-            if let Err(e) = apply(&mut core.controller, &old) {
-                tracing::error!("parameters accepted but not applied to the NMPC: {e}");
+            if let Err(e) = apply(&mut core.controller) {
+                tracing::error!("bug: validated parameters refused by the NMPC: {e}");
             }
-            if let Err(e) = core.executor.set_settings(p.executor_settings()) {
-                tracing::error!("parameters accepted but not applied to the executor: {e}");
+            if let Err(e) = core.executor.set_settings(c.executor.clone()) {
+                tracing::error!("bug: validated parameters refused by the executor: {e}");
             }
             core.known = p.known_circles();
             core.params = p.clone();
             let mut planner = shared.planner.lock().unwrap_or_else(|e| e.into_inner());
-            if let Err(e) = apply(&mut planner, &old) {
-                tracing::error!("parameters accepted but not applied to the planner: {e}");
+            if let Err(e) = apply(&mut planner) {
+                tracing::error!("bug: validated parameters refused by the planner's NMPC: {e}");
             }
         }
         tracing::info!("parameters updated (version {})", params.version());
