@@ -200,7 +200,9 @@
     # Margin of the route planner beyond the footprint (m), [0, 10].
     route_margin: 0.1
     # At most this many poses in a compute_path_to_pose result, evenly decimated (count, 0 = all; the plan topic has all), [0, 1e6].
-    result_max_poses: 0
+    # 12 here (the node's own default is 0): rustdds 0.15.1 loses action replies above ~1.4 KB
+    # (~15 poses) to Fast DDS clients, so rclpy / ros2 action clients would never get the result.
+    result_max_poses: 12
 
 # --- behavior_trees: bt_navigator (navigate_to_pose, navigate_through_poses, goal_pose) ------
 /**/bt_navigator:
