@@ -47,10 +47,13 @@ fn factory(log: &Log) -> Factory {
     f
 }
 
-fn tree(xml: &str, log: &Log) -> Tree {
-    factory(log)
+/// A tree of `xml` built by [`factory`], and the log its `Record` nodes write.
+fn tree(xml: &str) -> (Tree, Log) {
+    let log = Log::default();
+    let t = factory(&log)
         .create_tree_from_text(xml, None)
-        .unwrap_or_else(|e| panic!("load failed:\n{e}"))
+        .unwrap_or_else(|e| panic!("load failed:\n{e}"));
+    (t, log)
 }
 
 fn taken(log: &Log) -> Vec<String> {
@@ -95,8 +98,7 @@ fn subtree_port_remapped_to_at_key_reads_the_root_entry() {
     <Record value="{x}"/>
   </BehaviorTree>
 </root>"#;
-    let log = Log::default();
-    let mut t = tree(xml, &log);
+    let (mut t, log) = tree(xml);
     assert_eq!(t.tick_once().unwrap(), Success);
     assert_eq!(taken(&log), ["<none>", "<none>"], "no root entry yet");
     t.set("key", 7_i64);
@@ -143,8 +145,7 @@ fn subtree_port_remapped_to_at_key_writes_the_root_entry() {
     </Sequence>
   </BehaviorTree>
 </root>"#;
-    let log = Log::default();
-    let mut t = tree(xml, &log);
+    let (mut t, log) = tree(xml);
     assert_eq!(t.tick_once().unwrap(), Success);
     assert_eq!(taken(&log), ["42", "43"]);
     assert_eq!(t.get::<i32>("key"), Some(43));
@@ -186,8 +187,7 @@ fn at_key_inside_nested_subtrees_reaches_the_root_without_remapping() {
     </Sequence>
   </BehaviorTree>
 </root>"#;
-    let log = Log::default();
-    let mut t = tree(xml, &log);
+    let (mut t, log) = tree(xml);
     assert_eq!(t.tick_once().unwrap(), Success);
     assert_eq!(
         taken(&log),
@@ -229,8 +229,7 @@ fn subtree_literal_at_key_is_a_plain_string() {
     </Sequence>
   </BehaviorTree>
 </root>"#;
-    let log = Log::default();
-    let mut t = tree(xml, &log);
+    let (mut t, log) = tree(xml);
     assert_eq!(t.tick_once().unwrap(), Success);
     assert_eq!(taken(&log), ["@key", "7"]);
     assert_eq!(root_entries(&t), kv(&[("key", "7")]));
@@ -307,8 +306,7 @@ fn loops_pop_one_item_per_tick_then_return_if_empty() {
             (r#" if_empty="FAILURE""#, Failure),
             (r#" if_empty="SKIPPED""#, Skipped),
         ] {
-            let log = Log::default();
-            let mut t = tree(&loop_tree(id, queue, extra, r#"<Record value="{v}"/>"#), &log);
+            let (mut t, log) = tree(&loop_tree(id, queue, extra, r#"<Record value="{v}"/>"#));
             for run in 0..2 {
                 for (k, item) in items.iter().enumerate() {
                     let got = t.tick_once().unwrap();
@@ -340,8 +338,7 @@ fn loops_over_an_empty_queue_return_if_empty_without_ticking_the_child() {
             (r#" if_empty="FAILURE""#, Failure),
             (r#" if_empty="SKIPPED""#, Skipped),
         ] {
-            let log = Log::default();
-            let mut t = tree(&loop_tree(id, "", extra, r#"<Record value="{v}"/>"#), &log);
+            let (mut t, log) = tree(&loop_tree(id, "", extra, r#"<Record value="{v}"/>"#));
             assert_eq!(t.tick_once().unwrap(), end, "{id}{extra}");
             assert!(taken(&log).is_empty(), "{id}{extra}");
             assert!(
@@ -357,10 +354,9 @@ fn loops_over_an_empty_queue_return_if_empty_without_ticking_the_child() {
 #[test]
 fn loops_keep_the_item_while_the_child_runs_and_stop_on_failure() {
     for (id, queue, items) in LOOPS {
-        let log = Log::default();
         let child =
             r#"<ReactiveSequence><Record value="{v}"/><TestAction name="c" results="R,S,F"/></ReactiveSequence>"#;
-        let mut t = tree(&loop_tree(id, queue, "", child), &log);
+        let (mut t, log) = tree(&loop_tree(id, queue, "", child));
         assert_eq!(t.tick_once().unwrap(), Running, "{id}");
         assert_eq!(t.tick_once().unwrap(), Running, "{id}");
         assert_eq!(taken(&log), [items[0], items[0]], "{id}: popped while the child ran");
@@ -378,9 +374,8 @@ fn loops_keep_the_item_while_the_child_runs_and_stop_on_failure() {
 /// next run resumes, and a consumed queue stays empty (the next run returns `if_empty` at once).
 #[test]
 fn loops_pop_a_blackboard_queue_in_place() {
-    let log = Log::default();
     let child = r#"<Sequence><Record value="{v}"/><ScriptCondition code="v != 2.5"/></Sequence>"#;
-    let mut t = tree(&loop_tree("LoopDouble", "{q}", "", child), &log);
+    let (mut t, log) = tree(&loop_tree("LoopDouble", "{q}", "", child));
     let q = SharedQueue::new([1.0, 2.5, 4.0]);
     t.set("q", q.clone());
     assert_eq!(t.tick_once().unwrap(), Running);
@@ -399,23 +394,17 @@ fn loops_pop_a_blackboard_queue_in_place() {
     assert!(taken(&log).is_empty());
 
     // The same for the other element types.
-    let log = Log::default();
-    let mut t = tree(&loop_tree("LoopInt", "{q}", "", r#"<Record value="{v}"/>"#), &log);
-    let qi = SharedQueue::new([5, 6]);
-    t.set("q", qi.clone());
+    let (mut t, log) = tree(&loop_tree("LoopInt", "{q}", "", r#"<Record value="{v}"/>"#));
+    t.set("q", SharedQueue::new([5, 6]));
     let statuses: Vec<_> = (0..4).map(|_| t.tick_once().unwrap()).collect();
     assert_eq!(statuses, [Running, Running, Success, Success]);
     assert_eq!(taken(&log), ["5", "6"]);
-    let log = Log::default();
-    let mut t = tree(
-        &loop_tree(
-            "LoopString",
-            "{q}",
-            r#" if_empty="FAILURE""#,
-            r#"<Record value="{v}"/>"#,
-        ),
-        &log,
-    );
+    let (mut t, log) = tree(&loop_tree(
+        "LoopString",
+        "{q}",
+        r#" if_empty="FAILURE""#,
+        r#"<Record value="{v}"/>"#,
+    ));
     t.set("q", SharedQueue::new(["a".to_string()]));
     let statuses: Vec<_> = (0..3).map(|_| t.tick_once().unwrap()).collect();
     assert_eq!(statuses, [Running, Failure, Failure]);
@@ -427,14 +416,13 @@ fn loops_pop_a_blackboard_queue_in_place() {
 #[test]
 fn loops_parse_a_string_entry_as_a_queue() {
     for (id, queue, items) in LOOPS {
-        let log = Log::default();
         let xml = format!(
             r#"<root BTCPP_format="4" main_tree_to_execute="Main">
   <BehaviorTree ID="Main"><SubTree ID="S" q="{queue}"/></BehaviorTree>
   <BehaviorTree ID="S"><{id} queue="{{q}}" value="{{v}}"><Record value="{{v}}"/></{id}></BehaviorTree>
 </root>"#
         );
-        let mut t = tree(&xml, &log);
+        let (mut t, log) = tree(&xml);
         for run in 0..2 {
             let statuses: Vec<_> = (0..=items.len()).map(|_| t.tick_once().unwrap()).collect();
             assert_eq!(statuses.last(), Some(&Success), "{id} run {run}: {statuses:?}");
@@ -447,17 +435,16 @@ fn loops_parse_a_string_entry_as_a_queue() {
 /// of another strong type on the same entry is a load error (BT.CPP's `OutputPort<T>("value")`).
 #[test]
 fn loop_value_port_has_the_element_type() {
-    let log = Log::default();
-    let mut t = tree(&loop_tree("LoopInt", "4", "", r#"<Record value="{v}"/>"#), &log);
+    let (mut t, _) = tree(&loop_tree("LoopInt", "4", "", r#"<Record value="{v}"/>"#));
     t.tick_once().unwrap();
     assert_eq!(t.get::<i32>("v"), Some(4));
-    let mut t = tree(&loop_tree("LoopDouble", "0.5", "", r#"<GetDouble value="{v}"/>"#), &log);
+    let (mut t, _) = tree(&loop_tree("LoopDouble", "0.5", "", r#"<GetDouble value="{v}"/>"#));
     t.tick_once().unwrap();
     assert_eq!(t.get::<f64>("v"), Some(0.5));
-    let mut t = tree(&loop_tree("LoopBool", "true", "", r#"<Record value="{v}"/>"#), &log);
+    let (mut t, _) = tree(&loop_tree("LoopBool", "true", "", r#"<Record value="{v}"/>"#));
     t.tick_once().unwrap();
     assert_eq!(t.get::<bool>("v"), Some(true));
-    let mut t = tree(&loop_tree("LoopString", "007", "", r#"<Record value="{v}"/>"#), &log);
+    let (mut t, _) = tree(&loop_tree("LoopString", "007", "", r#"<Record value="{v}"/>"#));
     t.tick_once().unwrap();
     assert_eq!(
         t.get::<String>("v").as_deref(),
@@ -466,7 +453,7 @@ fn loop_value_port_has_the_element_type() {
     );
 
     let clash = loop_tree("LoopInt", "1", "", r#"<GetDouble value="{v}"/>"#);
-    let err = match factory(&log).create_tree_from_text(&clash, None) {
+    let err = match factory(&Log::default()).create_tree_from_text(&clash, None) {
         Ok(_) => panic!("LoopInt value read by a double port loaded"),
         Err(e) => e.to_string(),
     };
