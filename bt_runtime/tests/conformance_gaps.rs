@@ -411,6 +411,32 @@ fn loops_pop_a_blackboard_queue_in_place() {
     assert_eq!(taken(&log), ["a"]);
 }
 
+/// BT.CPP reads the `queue` port again before every pop (not only when the loop starts): a new
+/// queue written into the entry while the loop runs is the one the next item comes from.
+#[test]
+fn loops_pop_from_the_queue_currently_in_the_entry() {
+    const REFILL: &[PortSpec] = &[output_port::<SharedQueue<f64>>("q")];
+    let log = Log::default();
+    let mut f = factory(&log);
+    f.register_sync_action("Refill", REFILL, |ctx| {
+        ctx.set_output("q", SharedQueue::new([10.0, 20.0]))?;
+        Ok(Success)
+    });
+    let xml = r#"<root BTCPP_format="4"><BehaviorTree ID="Main">
+  <LoopDouble queue="{q}" value="{v}">
+    <Sequence>
+      <Record value="{v}"/>
+      <Refill _skipIf="v != 1" q="{q}"/>
+    </Sequence>
+  </LoopDouble>
+</BehaviorTree></root>"#;
+    let mut t = f.create_tree_from_text(xml, None).unwrap();
+    t.set("q", SharedQueue::new([1.0, 2.0, 3.0]));
+    let statuses: Vec<_> = (0..4).map(|_| t.tick_once().unwrap()).collect();
+    assert_eq!(taken(&log), ["1", "10", "20"], "statuses {statuses:?}");
+    assert_eq!(statuses, [Running, Running, Running, Success]);
+}
+
 /// A `queue` entry holding a string (here a SubTree literal, BT.CPP issue #1065) is parsed as a
 /// literal queue, afresh on every run.
 #[test]
@@ -428,6 +454,39 @@ fn loops_parse_a_string_entry_as_a_queue() {
             assert_eq!(statuses.last(), Some(&Success), "{id} run {run}: {statuses:?}");
             assert_eq!(taken(&log), *items, "{id} run {run}");
         }
+    }
+}
+
+/// A `queue` entry that was never written is an error when the loop ticks, not an empty queue
+/// (BT.CPP 4.10, measured: the tick throws "Any::cast failed because it is empty").
+#[test]
+fn loops_over_an_unset_entry_are_an_error() {
+    for (id, _, _) in LOOPS {
+        let (mut t, log) = tree(&loop_tree(
+            id,
+            "{nothing}",
+            r#" if_empty="SUCCESS""#,
+            r#"<Record value="{v}"/>"#,
+        ));
+        let r = t.tick_once();
+        assert!(r.is_err(), "{id}: an unset queue entry gave {r:?}");
+        assert!(taken(&log).is_empty(), "{id}");
+    }
+}
+
+/// `queue` is an untyped port in BT.CPP 4.10 (`BidirectionalPort("queue")`, so that a
+/// `std::vector<T>` entry is accepted too): loops of different element types may name the same
+/// entry without a load-time type error.
+#[test]
+fn loop_queue_port_is_untyped() {
+    let xml = r#"<root BTCPP_format="4"><BehaviorTree ID="Main">
+  <Sequence>
+    <LoopInt queue="{q}" value="{a}"><AlwaysSuccess/></LoopInt>
+    <LoopDouble queue="{q}" value="{b}"><AlwaysSuccess/></LoopDouble>
+  </Sequence>
+</BehaviorTree></root>"#;
+    if let Err(e) = factory(&Log::default()).create_tree_from_text(xml, None) {
+        panic!("two loops sharing a queue entry do not load:\n{e}");
     }
 }
 
