@@ -1,5 +1,7 @@
 //! The `bt_navigator` node (Nav2's BT navigator, in Rust): action servers `navigate_to_pose` and
-//! `navigate_through_poses`, the `goal_pose` topic (RViz's goal tool), a behavior tree ticked
+//! `navigate_through_poses`, the `goal_pose` topic (RViz's goal tool; each message is sent to our
+//! own `navigate_to_pose` as an action goal, as Nav2 does, so it has feedback, status and cancel
+//! like any goal), a behavior tree ticked
 //! every `bt_loop_duration`, Nav2's feedback, cancel (halt, zero `cmd_vel`, CANCELED),
 //! preemption in place (the blackboard `goal` is updated, `GoalUpdated` fires), and the failing
 //! leaf's error code in the result (the lowest non-zero `<prefix>_error_code`, as Nav2 Jazzy).
@@ -18,18 +20,18 @@ use std::time::{Duration, Instant};
 
 use bt_runtime::loggers::{Groot2Error, Groot2Publisher, Groot2Settings};
 use bt_runtime::{Clock, Factory, NodeStatus, ObserverId, Tree};
-use futures::StreamExt;
+use futures::{FutureExt, StreamExt};
 use interfaces::builtin_interfaces::Duration as RosDuration;
 use interfaces::geometry_msgs::{PoseStamped, Twist};
 use interfaces::nav2_msgs::{
     NavigateThroughPoses, NavigateThroughPosesFeedback, NavigateThroughPosesResult, NavigateToPose,
-    NavigateToPoseFeedback, NavigateToPoseResult, WaypointStatus,
+    NavigateToPoseFeedback, NavigateToPoseGoal, NavigateToPoseResult, WaypointStatus,
 };
 use interfaces::nav_msgs::Odometry;
 use interfaces::omninav_msgs::ObstacleArray;
 use interfaces::{GoalId, RosAction};
 use params::{
-    qos, NodeConfig, NodeParams, NodeRuntime, ParamError, ParamSpec, Params, RosClock, RuntimeError, Shutdown,
+    qos, NoParams, NodeConfig, NodeParams, NodeRuntime, ParamError, ParamSpec, Params, RosClock, RuntimeError, Shutdown,
 };
 use ros2_client::action::{AsyncActionServer, ExecutingGoalHandle, GoalEndStatus};
 use ros2_client::Publisher;
@@ -37,6 +39,7 @@ use thiserror::Error;
 use tokio::sync::mpsc;
 
 use crate::nodes::NUMBER_RECOVERIES;
+use crate::ros::ActionClientOf;
 use crate::types::{planar_distance, GoalsPort, Millis, PathPort, PosePort};
 use crate::{register_nodes, trees_dir, NavContext, NavState, RosLink};
 
@@ -318,21 +321,18 @@ type ThroughServer = AsyncActionServer<
 type ToPoseHandle = ExecutingGoalHandle<<NavigateToPose as RosAction>::Goal>;
 type ThroughHandle = ExecutingGoalHandle<<NavigateThroughPoses as RosAction>::Goal>;
 
-/// Who asked for the goal.
+/// Who asked for the goal (a `goal_pose` message arrives as our own NavigateToPose goal).
 #[derive(Clone)]
 enum Origin {
     ToPose(ToPoseHandle),
     Through(ThroughHandle),
-    /// The `goal_pose` topic (no client to answer).
-    Topic,
 }
 
 impl Origin {
-    fn goal_id(&self) -> Option<GoalId> {
+    fn goal_id(&self) -> GoalId {
         match self {
-            Origin::ToPose(h) => Some(h.goal_id()),
-            Origin::Through(h) => Some(h.goal_id()),
-            Origin::Topic => None,
+            Origin::ToPose(h) => h.goal_id(),
+            Origin::Through(h) => h.goal_id(),
         }
     }
     fn is_through(&self) -> bool {
@@ -424,6 +424,8 @@ pub fn start(mut rt: NodeRuntime, params: Params<NavigatorParams>) -> Result<Nav
     let to_pose: Arc<ToPoseServer> = Arc::new(rt.action_server::<NavigateToPose>("navigate_to_pose")?);
     let through: Arc<ThroughServer> = Arc::new(rt.action_server::<NavigateThroughPoses>("navigate_through_poses")?);
     let goal_sub = rt.subscription::<PoseStamped>("goal_pose", qos::default())?;
+    // Nav2's bt_navigator sends itself a NavigateToPose goal for each goal_pose: so do we.
+    let goal_pose_client = GoalPoseClient::new(&rt)?;
     let odom_sub = rt.subscription::<Odometry>(&p.odom_topic, qos::sensor_data())?;
     let obstacles_sub = rt.subscription::<ObstacleArray>(&p.obstacles_topic, qos::sensor_data())?;
     let cmd_vel: Arc<Publisher<Twist>> = Arc::new(rt.publisher::<Twist>(&p.cmd_vel_topic, qos::default())?);
@@ -510,21 +512,15 @@ pub fn start(mut rt: NodeRuntime, params: Params<NavigatorParams>) -> Result<Nav
             }
         }));
     }
-    // goal_pose: starts / preempts a NavigateToPose with the default tree, as Nav2's.
+    // goal_pose: a NavigateToPose goal (default tree) to our own server, as Nav2's, so the run
+    // has feedback and status and `ros2 action` can cancel it. Sent from this task, never the loop.
     {
-        let tx = tx.clone();
         tasks.push(handle.spawn(async move {
             let stream = goal_sub.async_stream();
             futures::pin_mut!(stream);
             while let Some(m) = stream.next().await {
                 match m {
-                    Ok((pose, _)) => {
-                        let _ = tx.send(Msg::Goal {
-                            origin: Origin::Topic,
-                            poses: vec![pose],
-                            behavior_tree: String::new(),
-                        });
-                    }
+                    Ok((pose, _)) => goal_pose_client.send(pose).await,
                     Err(e) => tracing::warn!("goal_pose: {e}"),
                 }
             }
@@ -839,7 +835,7 @@ impl Loop {
             .active
             .as_ref()
             .filter(|a| a.origin.is_through() == through)
-            .and_then(|a| a.origin.goal_id());
+            .map(|a| a.origin.goal_id());
         let accept: Vec<GoalId> = c.goals().filter(|g| Some(*g) == active_id).collect();
         let r = if through {
             self.through
@@ -923,7 +919,6 @@ impl Loop {
                     let _ = tokio::time::timeout(RESULT_WAIT, s.send_result_response(h, status, r)).await;
                 });
             }
-            Origin::Topic => {}
         }
     }
 
@@ -1041,7 +1036,76 @@ impl Loop {
                     let _ = s.publish_feedback(h, fb).await;
                 });
             }
-            Origin::Topic => {}
+        }
+    }
+}
+
+/// How long a `goal_pose` message waits for our own `navigate_to_pose` to match and accept it.
+const GOAL_POSE_SEND_TIMEOUT: Duration = Duration::from_secs(5);
+
+/// The navigator's own NavigateToPose client for `goal_pose` messages, on a node of its own,
+/// `<name>_goal_pose_client` in the navigator's namespace and domain (as Nav2's navigator has a
+/// client node): two nodes on one DDS participant do not reach each other on loopback.
+struct GoalPoseClient {
+    rt: NodeRuntime,
+    client: ActionClientOf<NavigateToPose>,
+}
+
+impl GoalPoseClient {
+    fn new(nav: &NodeRuntime) -> Result<Self, NavigatorError> {
+        let action = nav.resolve("navigate_to_pose")?;
+        let mut config = nav.config().clone();
+        config.name = format!("{}_goal_pose_client", nav.name());
+        // The parameters are the navigator's, and the action name is already resolved.
+        config.param_sources.clear();
+        config.params.clear();
+        config.remaps.clear();
+        let (mut rt, _) = NodeRuntime::new::<NoParams>(config)?;
+        let client = rt.action_client::<NavigateToPose>(&action)?;
+        Ok(GoalPoseClient { rt, client })
+    }
+
+    /// Sends `pose` with the default tree to `navigate_to_pose`: from there it is a goal like any
+    /// client's (feedback, status, cancel, preemption in place). Waits, in 10 ms polls
+    /// (ros2-client's graph waits can miss events), for the server's status and feedback
+    /// publishers and its goal service to match, then for the acceptance, at most
+    /// [`GOAL_POSE_SEND_TIMEOUT`]. Requests no result: nobody reads it, and a ros2-client client
+    /// must not have two result requests outstanding.
+    async fn send(&self, pose: PoseStamped) {
+        let deadline = Instant::now() + GOAL_POSE_SEND_TIMEOUT;
+        let node = self.rt.node();
+        let matched = || {
+            self.client.status_subscription().get_publisher_count(node) > 0
+                && self.client.feedback_subscription().get_publisher_count(node) > 0
+                && self
+                    .client
+                    .goal_client()
+                    .wait_for_service(node)
+                    .now_or_never()
+                    .is_some()
+        };
+        let (x, y, _) = pose.pose.xy_yaw();
+        while !matched() {
+            if Instant::now() >= deadline {
+                tracing::warn!("goal_pose ({x:.2}, {y:.2}) dropped: navigate_to_pose not matched within {GOAL_POSE_SEND_TIMEOUT:?}");
+                return;
+            }
+            tokio::time::sleep(Duration::from_millis(10)).await;
+        }
+        let goal = NavigateToPoseGoal {
+            pose,
+            behavior_tree: String::new(),
+        };
+        let left = deadline.saturating_duration_since(Instant::now());
+        match tokio::time::timeout(left, self.client.async_send_goal(goal)).await {
+            Ok(Ok((id, r))) if r.accepted => {
+                tracing::info!("goal_pose ({x:.2}, {y:.2}) sent as navigate_to_pose goal {id:?}")
+            }
+            Ok(Ok(_)) => tracing::warn!("goal_pose ({x:.2}, {y:.2}): navigate_to_pose rejected the goal"),
+            Ok(Err(e)) => tracing::warn!("goal_pose ({x:.2}, {y:.2}) not sent: {e:?}"),
+            Err(_) => tracing::warn!(
+                "goal_pose ({x:.2}, {y:.2}): no answer from navigate_to_pose within {GOAL_POSE_SEND_TIMEOUT:?}"
+            ),
         }
     }
 }

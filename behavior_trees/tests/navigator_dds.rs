@@ -1,8 +1,8 @@
-//! bt_navigator end to end over DDS on loopback (domains 80..89), with scripted
+//! bt_navigator end to end over DDS on loopback (domains 80..89 and 100..104), with scripted
 //! compute_path_to_pose / reach_pose servers and a user node as the client: success with
 //! feedback, the failing leaf's error code in the result, cancel (CANCELED, zero cmd_vel, goal
 //! canceled on the server), preemption in place, bad tree files, NavigateThroughPoses bounds,
-//! and the goal_pose topic.
+//! and the goal_pose topic (an action goal like any other: status, feedback, cancel).
 
 mod common;
 
@@ -14,13 +14,13 @@ use common::{fake_server, FakeServer, Script, Seen};
 use interfaces::geometry_msgs::{PoseStamped, Twist};
 use interfaces::nav2_msgs::{
     ComputePathToPose, ComputePathToPoseResult, NavigateThroughPoses, NavigateThroughPosesGoal, NavigateToPose,
-    NavigateToPoseGoal, NavigateToPoseResult,
+    NavigateToPoseFeedback, NavigateToPoseGoal, NavigateToPoseResult,
 };
 use interfaces::nav_msgs::{Goals, Path};
 use interfaces::omninav_msgs::{ReachPose, ReachPoseResult};
 use interfaces::{GoalId, GoalStatusEnum, RosAction};
 use params::{qos, NoParams, NodeConfig, NodeRuntime, ParameterValue};
-use ros2_client::ActionClient;
+use ros2_client::{ActionClient, Publisher};
 
 const WAIT: Duration = Duration::from_secs(8);
 
@@ -78,6 +78,69 @@ impl User {
             .unwrap()
             .unwrap()
     }
+
+    /// The first feedback of goal `id` (polled every 10 ms, at most 2 s).
+    async fn feedback(&self, id: GoalId) -> NavigateToPoseFeedback {
+        for _ in 0..200 {
+            if let Ok(Some(fb)) = self.to_pose.receive_feedback(id) {
+                return fb;
+            }
+            tokio::time::sleep(Duration::from_millis(10)).await;
+        }
+        panic!("no feedback for goal {id:?}");
+    }
+
+    /// Cancels `id` through the action's cancel service (asserting it is canceling) and returns
+    /// the status of its result.
+    async fn cancel(&self, id: GoalId) -> GoalStatusEnum {
+        let resp = tokio::time::timeout(
+            WAIT,
+            self.to_pose
+                .async_cancel_goal(id, ros2_client::builtin_interfaces::Time::ZERO),
+        )
+        .await
+        .unwrap()
+        .unwrap();
+        assert_eq!(resp.goals_canceling.len(), 1);
+        self.result(id).await.0
+    }
+}
+
+/// Waits for a goal with `status` on navigate_to_pose's status topic (`id`: that goal, else any).
+async fn goal_with_status(user: &User, id: Option<GoalId>, status: GoalStatusEnum) -> GoalId {
+    let deadline = std::time::Instant::now() + WAIT;
+    loop {
+        assert!(
+            std::time::Instant::now() < deadline,
+            "no goal {id:?} {status:?} on the status topic"
+        );
+        let Ok(Ok(a)) = tokio::time::timeout(Duration::from_millis(200), user.to_pose.async_receive_status()).await
+        else {
+            continue;
+        };
+        let wanted = |s: &&ros2_client::action_msgs::GoalStatus| {
+            s.status == status && id.is_none_or(|id| s.goal_info.goal_id == id)
+        };
+        if let Some(s) = a.status_list.iter().find(wanted) {
+            return s.goal_info.goal_id;
+        }
+    }
+}
+
+/// A `goal_pose` publisher on `rt`, once the navigator's subscriber matched (polled in slices:
+/// see common::wait_service).
+async fn goal_pose_publisher(rt: &mut NodeRuntime) -> Publisher<PoseStamped> {
+    let publisher = rt.publisher::<PoseStamped>("goal_pose", qos::default()).unwrap();
+    for _ in 0..40 {
+        if rt
+            .wait_for_subscriber(&publisher, Duration::from_millis(200))
+            .await
+            .is_ok()
+        {
+            return publisher;
+        }
+    }
+    panic!("goal_pose subscriber not matched");
 }
 
 /// Navigator with fast settings on `domain`.
@@ -135,15 +198,7 @@ async fn navigate_to_pose_succeeds_with_feedback() {
     let nav = navigator(d, "quick.xml", "quick_through.xml");
     let user = User::new(d).await;
     let id = user.send(pose(2.0, 1.0), "").await;
-    let mut feedback = None;
-    for _ in 0..200 {
-        if let Ok(Some(fb)) = user.to_pose.receive_feedback(id) {
-            feedback = Some(fb);
-            break;
-        }
-        tokio::time::sleep(Duration::from_millis(10)).await;
-    }
-    let fb = feedback.expect("feedback while running");
+    let fb = user.feedback(id).await;
     assert!(fb.navigation_time.to_secs_f64() >= 0.0);
     let (status, result) = user.result(id).await;
     assert_eq!(status, GoalStatusEnum::Succeeded);
@@ -196,17 +251,7 @@ async fn cancel_halts_the_tree_zeroes_cmd_vel_and_ends_canceled() {
     }
     let id = user.send(pose(2.0, 1.0), "").await;
     let (reach_id, _) = next_goal(&mut reach).await;
-    let resp = tokio::time::timeout(
-        WAIT,
-        user.to_pose
-            .async_cancel_goal(id, ros2_client::builtin_interfaces::Time::ZERO),
-    )
-    .await
-    .unwrap()
-    .unwrap();
-    assert_eq!(resp.goals_canceling.len(), 1);
-    let (status, _) = user.result(id).await;
-    assert_eq!(status, GoalStatusEnum::Canceled);
+    assert_eq!(user.cancel(id).await, GoalStatusEnum::Canceled);
     match reach.next(WAIT).await {
         Some(Seen::Cancel(ids)) => assert_eq!(ids, vec![reach_id]),
         other => panic!("reach_pose goal not canceled: {other:?}"),
@@ -335,22 +380,41 @@ async fn goal_pose_topic_starts_navigation() {
     });
     let nav = navigator(d, "quick.xml", "quick_through.xml");
     let (mut rt, _) = NodeRuntime::new::<NoParams>(NodeConfig::new("rviz", d)).unwrap();
-    let publisher = rt.publisher::<PoseStamped>("goal_pose", qos::default()).unwrap();
-    let mut matched = false;
-    for _ in 0..40 {
-        if rt
-            .wait_for_subscriber(&publisher, Duration::from_millis(200))
-            .await
-            .is_ok()
-        {
-            matched = true;
-            break;
-        }
-    }
-    assert!(matched, "goal_pose subscriber not matched");
+    let publisher = goal_pose_publisher(&mut rt).await;
     publisher.publish(pose(4.0, -2.0)).unwrap();
     let (_, g) = next_goal(&mut reach).await;
     assert_eq!((g.pose.pose.position.x, g.pose.pose.position.y), (4.0, -2.0));
+    nav.shutdown().await;
+}
+
+/// The goal_pose topic, as RViz's goal tool uses it: the navigator sends itself a NavigateToPose
+/// goal, which a user sees on the action's status topic and in its feedback, and cancels with
+/// the action's cancel service like any goal (CANCELED; the reach_pose goal is canceled too).
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn goal_pose_runs_as_a_navigate_to_pose_goal_with_status_feedback_and_cancel() {
+    let d = 100;
+    let _planner = planner(d, 0);
+    let mut reach = fake_server::<ReachPose, _>(d, "controller", "reach_pose", |_| {
+        Script::Hold(ReachPoseResult::default())
+    });
+    let nav = navigator(d, "quick.xml", "quick_through.xml");
+    let mut user = User::new(d).await;
+    let publisher = goal_pose_publisher(&mut user.rt).await;
+    publisher.publish(pose(4.0, -2.0)).unwrap();
+
+    // The goal appears on navigate_to_pose's status topic, executing.
+    let id = goal_with_status(&user, None, GoalStatusEnum::Executing).await;
+    let (_, g) = next_goal(&mut reach).await;
+    assert_eq!((g.pose.pose.position.x, g.pose.pose.position.y), (4.0, -2.0));
+    user.feedback(id).await;
+
+    // Canceled through the action, as `ros2 action` or RViz's Nav2 panel would.
+    assert_eq!(user.cancel(id).await, GoalStatusEnum::Canceled);
+    goal_with_status(&user, Some(id), GoalStatusEnum::Canceled).await;
+    match reach.next(WAIT).await {
+        Some(Seen::Cancel(ids)) => assert_eq!(ids.len(), 1),
+        other => panic!("reach_pose goal not canceled: {other:?}"),
+    }
     nav.shutdown().await;
 }
 
