@@ -94,6 +94,11 @@
 //!   signal, so `tick_once` is BT.CPP's `tickExactlyOnce`.
 //! * IfThenElse / WhileDoElse whose condition is SKIPPED return SKIPPED (BT.CPP throws).
 //! * Errors BT.CPP throws while ticking are returned as [`TickError`].
+//! * The loops' `queue` port is typed `SharedQueue<T>` as in BT.CPP up to 4.9, so LoopInt and
+//!   LoopDouble naming the same entry is a load error; BT.CPP 4.10 made the port untyped (to take
+//!   `std::vector<T>` entries, its issue #969), which defers that error to the tick.
+//! * A write through an output port remapped to `{@key}` reaches the root blackboard, as BT.CPP
+//!   documents; BT.CPP 4.10 itself writes it to a parent-scope entry named `@key`.
 
 pub mod action;
 pub mod blackboard;

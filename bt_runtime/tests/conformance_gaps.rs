@@ -474,20 +474,23 @@ fn loops_over_an_unset_entry_are_an_error() {
     }
 }
 
-/// `queue` is an untyped port in BT.CPP 4.10 (`BidirectionalPort("queue")`, so that a
-/// `std::vector<T>` entry is accepted too): loops of different element types may name the same
-/// entry without a load-time type error.
+/// `queue` is typed `SharedQueue<T>`, as in BT.CPP up to 4.9 (4.10 made it untyped, see the
+/// crate docs' differences): loops of different element types on one entry are a load error,
+/// located at the second loop.
 #[test]
-fn loop_queue_port_is_untyped() {
+fn loops_of_different_types_on_one_queue_entry_are_a_located_load_error() {
     let xml = r#"<root BTCPP_format="4"><BehaviorTree ID="Main">
   <Sequence>
     <LoopInt queue="{q}" value="{a}"><AlwaysSuccess/></LoopInt>
     <LoopDouble queue="{q}" value="{b}"><AlwaysSuccess/></LoopDouble>
   </Sequence>
 </BehaviorTree></root>"#;
-    if let Err(e) = factory(&Log::default()).create_tree_from_text(xml, None) {
-        panic!("two loops sharing a queue entry do not load:\n{e}");
-    }
+    let err = match factory(&Log::default()).create_tree_from_text(xml, None) {
+        Ok(_) => panic!("two loops of different types sharing a queue entry loaded"),
+        Err(e) => e.to_string(),
+    };
+    assert!(err.starts_with("<string>:4:"), "{err}");
+    assert!(err.contains("`q`") && err.contains("LoopDouble"), "{err}");
 }
 
 /// `value` is an output port of the loop's element type: it is written as that type, and a port

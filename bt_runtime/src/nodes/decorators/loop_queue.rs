@@ -49,23 +49,51 @@ where
 {
     fn tick(&mut self, ctx: &mut TickContext<'_>) -> Result<NodeStatus, TickError> {
         let mut popped = false;
+        let literal = ctx.port_entry("queue").is_none();
         if ctx.status() == NodeStatus::Idle {
             self.child_running = false;
-            // A literal queue is copied afresh for each run; a blackboard queue is shared.
-            self.current = match ctx.input_value("queue") {
-                Some(Value::Str(s)) => Some(SharedQueue::<T>::from_port_str(s).map_err(|m| ctx.error(m))?),
-                Some(v @ Value::Any(_)) => SharedQueue::<T>::from_value(v).map(|q| match ctx.port_entry("queue") {
-                    Some(_) => q,
-                    None => SharedQueue::new(
-                        q.0.lock()
-                            .map(|g| g.iter().cloned().collect::<Vec<_>>())
-                            .unwrap_or_default(),
-                    ),
-                }),
-                _ => None,
-            };
+            self.current = None;
+            // A literal queue is copied afresh for each run.
+            if literal {
+                self.current = match ctx.input_value("queue") {
+                    Some(Value::Str(s)) => Some(SharedQueue::<T>::from_port_str(s).map_err(|m| ctx.error(m))?),
+                    Some(v @ Value::Any(_)) => SharedQueue::<T>::from_value(v).map(|q| {
+                        SharedQueue::new(
+                            q.0.lock()
+                                .map(|g| g.iter().cloned().collect::<Vec<_>>())
+                                .unwrap_or_default(),
+                        )
+                    }),
+                    _ => None,
+                };
+            }
         }
         if !self.child_running {
+            // A blackboard queue is read again before every pop, as BT.CPP does: a child that
+            // replaces the entry's queue redirects the loop. A string entry is parsed once a run.
+            if !literal {
+                match ctx.input_value("queue") {
+                    Some(v @ Value::Any(_)) => match SharedQueue::<T>::from_value(v) {
+                        Some(q) => self.current = Some(q),
+                        None => {
+                            return Err(ctx.error("port `queue`: the entry does not hold a queue of this loop's type"))
+                        }
+                    },
+                    Some(Value::Str(s)) => {
+                        if self.current.is_none() {
+                            self.current = Some(SharedQueue::<T>::from_port_str(s).map_err(|m| ctx.error(m))?);
+                        }
+                    }
+                    Some(Value::Empty) | None => {
+                        return Err(ctx.error("port `queue`: the blackboard entry is empty (never written)"))
+                    }
+                    Some(_) => {
+                        if self.current.is_none() {
+                            return Err(ctx.error("port `queue`: the entry does not hold a queue"));
+                        }
+                    }
+                }
+            }
             if let Some(v) = self.current.as_ref().and_then(SharedQueue::pop_front) {
                 popped = true;
                 ctx.set_output("value", v)?;
