@@ -156,8 +156,9 @@ pub fn saturate_uniform(w: WheelSpeeds, max_abs_rad_s: f64) -> (WheelSpeeds, f64
 }
 
 /// As [`saturate_uniform`] for a box `[min_rad_s, max_rad_s]` that contains zero (the NMPC's
-/// `u_min`/`u_max` need not be symmetric): the largest factor in (0, 1] that brings every wheel
-/// inside. A box without zero, or a bound that is NaN, gives zero speeds and factor 0.
+/// `u_min`/`u_max` need not be symmetric): the largest factor in [0, 1] that brings every wheel
+/// inside (in (0, 1] when `min < 0 < max`; a wheel on the wrong side of a zero bound gives 0).
+/// A box without zero, a NaN bound or a non-finite wheel gives zero speeds and factor 0.
 pub fn saturate_uniform_box(w: WheelSpeeds, min_rad_s: f64, max_rad_s: f64) -> (WheelSpeeds, f64) {
     if !(min_rad_s <= 0.0 && max_rad_s >= 0.0) || w.iter().any(|x| !x.is_finite()) {
         return ([0.0; 4], 0.0);
