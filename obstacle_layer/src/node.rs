@@ -399,7 +399,7 @@ impl Warn {
 /// Runs `obstacle_layer` on `rt` until `rt.shutdown()` fires.
 ///
 /// Topics: subscribes `scan_front` and `scan_rear` (LaserScan, best effort 5), `odom`
-/// (nav_msgs/Odometry: the robot pose in `global_frame`), `known_obstacles` (ObstacleArray:
+/// (nav_msgs/Odometry, best effort 5: the robot pose in `global_frame`), `known_obstacles` (ObstacleArray:
 /// replaces the topic part of the known list; the parameter part stays) and `/tf_static`
 /// (laser mounts); publishes `obstacles` (ObstacleArray in `global_frame`, reliable 10),
 /// `obstacle_markers` (MarkerArray) and `~/published_footprint` (PolygonStamped: the footprint at
@@ -427,7 +427,9 @@ pub async fn run_obstacle_layer(mut rt: NodeRuntime, params: Params<ObstacleLaye
     let mut footprint = p.footprint()?;
     let front = rt.subscription::<LaserScan>("scan_front", qos::sensor_data())?;
     let rear = rt.subscription::<LaserScan>("scan_rear", qos::sensor_data())?;
-    let odom = rt.subscription::<Odometry>("odom", qos::reliable(10))?;
+    // Best effort: matches reliable and best-effort odometry publishers alike (a reliable reader
+    // would never connect to a best-effort source); only the latest pose matters here.
+    let odom = rt.subscription::<Odometry>("odom", qos::sensor_data())?;
     let known_sub = rt.subscription::<ObstacleArray>("known_obstacles", qos::reliable(10))?;
     let tf_static = if p.use_tf_static {
         Some(rt.subscription::<TFMessage>("/tf_static", qos::tf_static())?)

@@ -311,7 +311,8 @@ async fn published_footprint_is_the_radius_polygon_at_the_odometry_pose() {
     let stop = layer_rt.shutdown();
     let layer = tokio::spawn(run_obstacle_layer(layer_rt, layer_p));
     let (mut probe, _) = NodeRuntime::new::<NoParams>(NodeConfig::new("probe", D)).expect("probe");
-    let odom_pub = probe.publisher::<Odometry>("odom", qos::reliable(10)).expect("pub");
+    // A best-effort odometry source (as some drivers publish): the layer's reader must match it.
+    let odom_pub = probe.publisher::<Odometry>("odom", qos::sensor_data()).expect("pub");
     let footprint = probe
         .subscription::<PolygonStamped>("/obstacle_layer/published_footprint", qos::reliable(10))
         .expect("sub");
