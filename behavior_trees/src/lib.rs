@@ -5,6 +5,7 @@
 //! * [`register_nodes`] adds the library to a `bt_runtime::Factory` given a [`NavContext`]
 //!   (the ROS link and the navigator's shared state). Without a ROS link the factory still
 //!   knows every ID and port, which is enough to check trees.
+//! * [`tree_nodes_model_xml`]: the library's TreeNodesModel for Groot2.
 //! * [`trees_dir`]: the shipped trees (`navigate_paper.xml`, `navigate_w_global_route.xml`,
 //!   `navigate_through_poses_paper.xml`).
 //! * `navigator` (feature `node`, default on): the `bt_navigator` node. In-process start:
@@ -65,6 +66,13 @@ pub fn factory(cx: &NavContext) -> Factory {
     let mut f = Factory::new();
     register_nodes(&mut f, cx);
     f
+}
+
+/// The `<TreeNodesModel>` XML of our node library (IDs, kinds, ports with types, defaults and
+/// descriptions) for Groot2's palette; `with_builtins` adds the BT.CPP built-ins. What the
+/// `tree_nodes_model` binary prints and bt_navigator's `tree_nodes_model_file` receives.
+pub fn tree_nodes_model_xml(with_builtins: bool) -> String {
+    factory(&NavContext::offline()).tree_nodes_model_xml(with_builtins)
 }
 
 /// The folder of the shipped trees, found the way an installed ROS 2 package finds its share

@@ -55,6 +55,14 @@ pub enum NavigatorError {
     /// Groot2 monitoring (`enable_groot_monitoring`) could not bind `groot_server_port` (or +1).
     #[error("groot_server_port: {0}")]
     Groot2(#[from] Groot2Error),
+    /// `tree_nodes_model_file` could not be written.
+    #[error("tree_nodes_model_file: cannot write `{path}`: {reason}")]
+    TreeNodesModel {
+        /// The file as given.
+        path: String,
+        /// The OS reason.
+        reason: String,
+    },
 }
 
 /// A tree file as given, or, for a bare file name that does not exist as given, the shipped tree
@@ -80,6 +88,9 @@ pub struct NavigatorParams {
     /// Folder for one Groot2-replayable `.btlog` (BT.CPP FileLogger2) per navigation run,
     /// named `<tree>_<start ns>.btlog`; empty (the default) writes none.
     pub btlog_dir: String,
+    /// File that receives, at start-up, the TreeNodesModel XML of every node we register (what
+    /// the `tree_nodes_model` binary prints) for Groot2's node palette; empty (the default): none.
+    pub tree_nodes_model_file: String,
     /// Serve Groot2's live monitoring (BT.CPP's Groot2Publisher) of the tree being run (Nav2's name).
     pub enable_groot_monitoring: bool,
     /// Groot2 server port (REP), [1, 65534]; the PUB socket takes the next port (Nav2's name, default 1667).
@@ -121,6 +132,7 @@ impl Default for NavigatorParams {
                 .display()
                 .to_string(),
             btlog_dir: String::new(),
+            tree_nodes_model_file: String::new(),
             enable_groot_monitoring: false,
             groot_server_port: 1667,
             bt_loop_duration: 10,
@@ -160,6 +172,13 @@ impl NodeParams for NavigatorParams {
                 |p| &p.btlog_dir,
                 |p| &mut p.btlog_dir,
             ),
+            Self::param(
+                "tree_nodes_model_file",
+                "file for the TreeNodesModel XML of our nodes, written at start-up (empty: none)",
+                |p| &p.tree_nodes_model_file,
+                |p| &mut p.tree_nodes_model_file,
+            )
+            .read_only(),
             Self::param(
                 "enable_groot_monitoring",
                 "serve Groot2 live monitoring on groot_server_port",
@@ -420,6 +439,7 @@ pub async fn run_from_args(args: impl IntoIterator<Item = String>) -> Result<(),
 /// Starts the navigator on an existing runtime (the binary's path; also usable by launchers).
 pub fn start(mut rt: NodeRuntime, params: Params<NavigatorParams>) -> Result<NavigatorHandle, NavigatorError> {
     let p = params.get();
+    write_tree_nodes_model(&p)?;
     let groot = GrootMonitor::bind(&p, rt.config().localhost_only)?;
     let to_pose: Arc<ToPoseServer> = Arc::new(rt.action_server::<NavigateToPose>("navigate_to_pose")?);
     let through: Arc<ThroughServer> = Arc::new(rt.action_server::<NavigateThroughPoses>("navigate_through_poses")?);
@@ -605,6 +625,21 @@ pub fn start(mut rt: NodeRuntime, params: Params<NavigatorParams>) -> Result<Nav
         }
     });
     Ok(NavigatorHandle { shutdown, state, task })
+}
+
+/// Writes [`crate::tree_nodes_model_xml`] (no built-ins, as the `tree_nodes_model` binary) to
+/// `tree_nodes_model_file` when it is set.
+fn write_tree_nodes_model(p: &NavigatorParams) -> Result<(), NavigatorError> {
+    let path = &p.tree_nodes_model_file;
+    if path.is_empty() {
+        return Ok(());
+    }
+    std::fs::write(path, crate::tree_nodes_model_xml(false)).map_err(|e| NavigatorError::TreeNodesModel {
+        path: path.clone(),
+        reason: e.to_string(),
+    })?;
+    tracing::info!("TreeNodesModel of our nodes written to {path}");
+    Ok(())
 }
 
 /// Groot2 live monitoring (`enable_groot_monitoring`): the publisher, bound once at start, and the
@@ -1178,6 +1213,34 @@ mod tests {
         );
         let (_, id_b) = g.watching.clone().unwrap();
         assert!(trees.get_mut(&b).unwrap().remove_observer(id_b).is_some());
+    }
+
+    #[test]
+    fn tree_nodes_model_file_gets_the_binarys_model_or_an_error_naming_it() {
+        let none = NavigatorParams::default();
+        assert!(none.tree_nodes_model_file.is_empty());
+        write_tree_nodes_model(&none).unwrap();
+        let file = std::env::temp_dir().join(format!("omninav_tree_nodes_model_{}.xml", std::process::id()));
+        let p = NavigatorParams {
+            tree_nodes_model_file: file.display().to_string(),
+            ..NavigatorParams::default()
+        };
+        write_tree_nodes_model(&p).unwrap();
+        let xml = std::fs::read_to_string(&file).unwrap();
+        std::fs::remove_file(&file).unwrap();
+        assert_eq!(xml, crate::tree_nodes_model_xml(false));
+        for id in ["ComputePathToPose", "ReachPose", "LoopPoses", "PoseIsFeasible"] {
+            assert!(xml.contains(&format!("ID=\"{id}\"")), "{id} missing:\n{xml}");
+        }
+        let bad = NavigatorParams {
+            tree_nodes_model_file: "/nonexistent/dir/nodes.xml".into(),
+            ..NavigatorParams::default()
+        };
+        let e = write_tree_nodes_model(&bad).unwrap_err().to_string();
+        assert!(
+            e.contains("tree_nodes_model_file") && e.contains("/nonexistent/dir/nodes.xml"),
+            "{e}"
+        );
     }
 
     #[test]

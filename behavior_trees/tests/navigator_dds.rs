@@ -143,16 +143,20 @@ async fn goal_pose_publisher(rt: &mut NodeRuntime) -> Publisher<PoseStamped> {
     panic!("goal_pose subscriber not matched");
 }
 
-/// Navigator with fast settings on `domain`.
-fn navigator(domain: u16, tree: &str, through_tree: &str) -> NavigatorHandle {
-    let cfg = NodeConfig::new("bt_navigator", domain)
+/// Navigator config with fast settings on `domain`.
+fn navigator_config(domain: u16, tree: &str, through_tree: &str) -> NodeConfig {
+    NodeConfig::new("bt_navigator", domain)
         .param("default_nav_to_pose_bt_xml", ParameterValue::String(test_tree(tree)))
         .param(
             "default_nav_through_poses_bt_xml",
             ParameterValue::String(test_tree(through_tree)),
         )
-        .param("default_server_timeout", ParameterValue::Integer(2000));
-    spawn_bt_navigator(cfg).unwrap()
+        .param("default_server_timeout", ParameterValue::Integer(2000))
+}
+
+/// Navigator with fast settings on `domain`.
+fn navigator(domain: u16, tree: &str, through_tree: &str) -> NavigatorHandle {
+    spawn_bt_navigator(navigator_config(domain, tree, through_tree)).unwrap()
 }
 
 fn planner(domain: u16, code: u16) -> FakeServer<ComputePathToPose> {
@@ -418,6 +422,25 @@ async fn goal_pose_runs_as_a_navigate_to_pose_goal_with_status_feedback_and_canc
     nav.shutdown().await;
 }
 
+/// `tree_nodes_model_file`: the navigator writes the TreeNodesModel of our nodes at start-up, and
+/// a file it cannot write stops the start with an error naming it.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn tree_nodes_model_file_is_written_at_start_up() {
+    let d = 101;
+    let file = std::env::temp_dir().join(format!("omninav_nav_nodes_{}.xml", std::process::id()));
+    let cfg = |path: String| {
+        navigator_config(d, "quick.xml", "quick_through.xml")
+            .param("tree_nodes_model_file", ParameterValue::String(path))
+    };
+    let nav = spawn_bt_navigator(cfg(file.display().to_string())).unwrap();
+    let xml = std::fs::read_to_string(&file).unwrap();
+    std::fs::remove_file(&file).unwrap();
+    assert_eq!(xml, behavior_trees::tree_nodes_model_xml(false));
+    nav.shutdown().await;
+    let e = spawn_bt_navigator(cfg("/nonexistent/dir/nodes.xml".into())).unwrap_err();
+    assert!(e.to_string().contains("/nonexistent/dir/nodes.xml"), "{e}");
+}
+
 /// The shipped global-route tree: the direct plan is refused (NO_VALID_PATH), the recovery
 /// switches to route mode, and the route's poses are reached one by one (the start skipped).
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
@@ -471,16 +494,7 @@ async fn btlog_dir_writes_one_replayable_btlog_per_run() {
     let dir = std::env::temp_dir().join(format!("omninav_btlog_{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let _planner = planner(d, ComputePathToPoseResult::GOAL_OCCUPIED);
-    let cfg = NodeConfig::new("bt_navigator", d)
-        .param(
-            "default_nav_to_pose_bt_xml",
-            ParameterValue::String(test_tree("quick.xml")),
-        )
-        .param(
-            "default_nav_through_poses_bt_xml",
-            ParameterValue::String(test_tree("quick_through.xml")),
-        )
-        .param("default_server_timeout", ParameterValue::Integer(2000))
+    let cfg = navigator_config(d, "quick.xml", "quick_through.xml")
         .param("btlog_dir", ParameterValue::String(dir.display().to_string()));
     let nav = spawn_bt_navigator(cfg).unwrap();
     let user = User::new(d).await;

@@ -216,6 +216,8 @@
     # default_nav_through_poses_bt_xml: <prefix>/share/behavior_trees/trees/navigate_through_poses_paper.xml
     # Folder for one Groot2-replayable .btlog per navigation run (path; empty: none; must exist).
     btlog_dir: ""
+    # File written at start-up with the TreeNodesModel XML of all our BT nodes, for Groot2's palette (path; empty: none; read-only).
+    tree_nodes_model_file: ""
     # Serve Groot2's live monitoring of the tree being run, as BT.CPP's Groot2Publisher (bool; read-only).
     enable_groot_monitoring: false
     # Groot2 server port: ZeroMQ REP on it, PUB on the next one (port, [1, 65534]; read-only).

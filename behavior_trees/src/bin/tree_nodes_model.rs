@@ -34,7 +34,7 @@ fn main() -> ExitCode {
             }
         }
     }
-    let xml = behavior_trees::factory(&behavior_trees::NavContext::offline()).tree_nodes_model_xml(builtins);
+    let xml = behavior_trees::tree_nodes_model_xml(builtins);
     match output {
         None => {
             print!("{xml}");
