@@ -5,10 +5,12 @@
   the NMPC alone cannot get around the obstacle circles) or the NMPC's feasibility check already
   refuses the direct path (ComputePathToPose NO_VALID_PATH 208, as in paper_corridor), the
   recovery switches the task to route mode ({use_route}): ComputePathToPose with planner_id="route" asks nmpc_controller for a
-  global route around the (inflated) obstacle circles, and LoopPoses hands its poses one by one
-  to ReachPose, so the robot reaches the goal through intermediate poses. Each waypoint is
-  still guarded by GoalUpdated and PoseIsFeasible (checked on every tick); a new obstacle or
-  goal replans the route. Keys as in navigate_paper.xml, plus {route} and {waypoint}.
+  global route around the (inflated) obstacle circles, and ReachPose drives to the goal along it
+  (path="{route}": the NMPC tracks a pose path_lookahead ahead on the route, the goal itself at
+  the end), still guarded by GoalUpdated and PoseIsFeasible on every tick; a new obstacle or
+  goal replans the route. (Handing the route's 0.1 m-spaced poses one by one to ReachPose made
+  the robot stop at each: 280 s through the corridor against 73 s along the route.) Keys as in
+  navigate_paper.xml, plus {route}.
 -->
 <root BTCPP_format="4" main_tree_to_execute="NavigateWithGlobalRoute">
 
@@ -33,20 +35,18 @@
     <RecoveryNode number_of_retries="3" name="NavigateWithRetries">
       <IfThenElse name="DirectOrRoute">
         <ScriptCondition code="use_route == true"/>
-        <!-- route mode: a global route through intermediate poses -->
+        <!-- route mode: the global route as the reference path to the goal -->
         <Sequence name="FollowRoute">
           <ComputePathToPose goal="{goal}" path="{route}" planner_id="route"
                              error_code_id="{compute_path_error_code}" error_msg="{compute_path_error_msg}"/>
-          <LoopPoses path="{route}" value="{waypoint}" skip_within="0.3">
-            <ReactiveSequence name="ReachWaypointWhileFeasible">
-              <Inverter name="GoalUnchanged" _onFailure="replan := true">
-                <GoalUpdated goal="{goal}"/>
-              </Inverter>
-              <PoseIsFeasible goal="{waypoint}" path="{route}" _onFailure="replan := true"/>
-              <ReachPose goal="{waypoint}"
-                         error_code_id="{reach_pose_error_code}" error_msg="{reach_pose_error_msg}"/>
-            </ReactiveSequence>
-          </LoopPoses>
+          <ReactiveSequence name="FollowRouteWhileFeasible">
+            <Inverter name="GoalUnchanged" _onFailure="replan := true">
+              <GoalUpdated goal="{goal}"/>
+            </Inverter>
+            <PoseIsFeasible goal="{goal}" path="{route}" _onFailure="replan := true"/>
+            <ReachPose goal="{goal}" path="{route}"
+                       error_code_id="{reach_pose_error_code}" error_msg="{reach_pose_error_msg}"/>
+          </ReactiveSequence>
         </Sequence>
         <!-- direct mode: the paper's plan and reach -->
         <Sequence name="PlanAndReach">
