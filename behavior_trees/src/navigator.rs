@@ -1,10 +1,11 @@
 //! The `bt_navigator` node (Nav2's BT navigator, in Rust): action servers `navigate_to_pose` and
 //! `navigate_through_poses`, the `goal_pose` topic (RViz's goal tool; each message is sent to our
 //! own `navigate_to_pose` as an action goal, as Nav2 does, so it has feedback, status and cancel
-//! like any goal), a behavior tree ticked
-//! every `bt_loop_duration`, Nav2's feedback, cancel (halt, zero `cmd_vel`, CANCELED),
-//! preemption in place (the blackboard `goal` is updated, `GoalUpdated` fires), and the failing
-//! leaf's error code in the result (the lowest non-zero `<prefix>_error_code`, as Nav2 Jazzy).
+//! like any goal), a behavior tree ticked every `bt_loop_duration`, Nav2's feedback (with
+//! NavigateThroughPoses' `waypoint_statuses`, followed from the tree's `{waypoint_index}`), cancel
+//! (halt, zero `cmd_vel`, CANCELED), preemption in place (the blackboard `goal` is updated,
+//! `GoalUpdated` fires), and the failing leaf's error code in the result (the lowest non-zero
+//! `<prefix>_error_code`, as Nav2 Jazzy).
 //!
 //! Start it in-process with [`spawn_bt_navigator`] (tests, `omninav demo`) or from a command
 //! line with [`run_from_args`] (the `bt_navigator` binary).
@@ -374,10 +375,89 @@ struct Active {
     origin: Origin,
     tree_file: PathBuf,
     poses: Vec<PoseStamped>,
+    /// Per-pose outcome (NavigateThroughPoses' feedback and result).
+    waypoints: Waypoints,
     start_ns: i64,
     last_feedback: Option<Instant>,
     /// The run's `.btlog` writer, attached to the tree while the run lasts.
     btlog: Option<bt_runtime::ObserverId>,
+}
+
+/// Root blackboard key to which the NavigateThroughPoses trees bind LoopPoses' `index`: the
+/// position in the goal's list of the pose being navigated to (-1 before the first).
+const WAYPOINT_INDEX: &str = "waypoint_index";
+
+/// Per-waypoint outcome of a NavigateThroughPoses goal (nav2_msgs/WaypointStatus, Kilted): every
+/// pose PENDING at the start; when the tree's [`WAYPOINT_INDEX`] moves to a later pose, the one it
+/// left is COMPLETED (LoopPoses moves on only when its child succeeded) and the pending ones before
+/// the new pose are SKIPPED (within `skip_within` of the robot); the end in [`Waypoints::finish`].
+#[derive(Debug, Clone, PartialEq)]
+struct Waypoints {
+    statuses: Vec<WaypointStatus>,
+    /// The pose being navigated to.
+    current: Option<usize>,
+}
+
+impl Waypoints {
+    fn new(poses: &[PoseStamped]) -> Self {
+        let statuses = poses
+            .iter()
+            .enumerate()
+            .map(|(i, p)| WaypointStatus {
+                waypoint_status: WaypointStatus::PENDING,
+                waypoint_index: u32::try_from(i).unwrap_or(u32::MAX),
+                waypoint_pose: p.clone(),
+                ..Default::default()
+            })
+            .collect();
+        Waypoints {
+            statuses,
+            current: None,
+        }
+    }
+
+    /// The tree navigates to pose `index` now (as read from [`WAYPOINT_INDEX`]; out of range or
+    /// none yet: no change).
+    fn advance(&mut self, index: Option<usize>) {
+        let Some(new) = index.filter(|i| *i < self.statuses.len()) else {
+            return;
+        };
+        if let Some(left) = self.current.filter(|c| *c < new) {
+            self.statuses[left].waypoint_status = WaypointStatus::COMPLETED;
+        }
+        for s in &mut self.statuses[..new] {
+            if s.waypoint_status == WaypointStatus::PENDING {
+                s.waypoint_status = WaypointStatus::SKIPPED;
+            }
+        }
+        self.current = Some(new);
+    }
+
+    /// The statuses for the result: on success every pose not SKIPPED is COMPLETED; on a failure
+    /// (non-zero code) the pose being navigated to (none yet: the first pending one) is FAILED with
+    /// the code and message, the poses passed stay COMPLETED and the rest PENDING, as on cancel.
+    fn finish(&self, end: &End) -> Vec<WaypointStatus> {
+        let mut out = self.statuses.clone();
+        match end {
+            End::Succeeded => {
+                for s in out.iter_mut().filter(|s| s.waypoint_status != WaypointStatus::SKIPPED) {
+                    s.waypoint_status = WaypointStatus::COMPLETED;
+                }
+            }
+            End::Aborted(code, msg) if *code != 0 => {
+                let failed = self
+                    .current
+                    .or_else(|| out.iter().position(|s| s.waypoint_status == WaypointStatus::PENDING));
+                if let Some(s) = failed.and_then(|i| out.get_mut(i)) {
+                    s.waypoint_status = WaypointStatus::FAILED;
+                    s.error_code = *code;
+                    s.error_msg = msg.clone();
+                }
+            }
+            End::Aborted(..) | End::Canceled => {}
+        }
+        out
+    }
 }
 
 /// How a goal ended.
@@ -775,15 +855,21 @@ impl Loop {
                     file.display()
                 );
                 tracing::warn!("{msg}");
-                self.send_end(&origin, End::Aborted(Self::load_code(&origin), msg), &poses);
+                self.send_end(
+                    &origin,
+                    End::Aborted(Self::load_code(&origin), msg),
+                    &Waypoints::new(&poses),
+                );
                 return;
             }
             if same_kind && !origin.is_through() {
                 // Preemption in place: the old goal is aborted (as Nav2's action server does),
                 // the blackboard goal changes and GoalUpdated fires.
                 let old = std::mem::replace(&mut self.active.as_mut().expect("active").origin, origin);
-                let old_poses = std::mem::replace(&mut self.active.as_mut().expect("active").poses, poses.clone());
-                self.send_end(&old, End::Aborted(0, "preempted by a new goal".into()), &old_poses);
+                let active = self.active.as_mut().expect("active");
+                active.poses.clone_from(&poses);
+                let old_waypoints = std::mem::replace(&mut active.waypoints, Waypoints::new(&poses));
+                self.send_end(&old, End::Aborted(0, "preempted by a new goal".into()), &old_waypoints);
                 let key = self.params.read().goal_blackboard_id.clone();
                 if let Some(tree) = self.trees.get_mut(&file) {
                     tree.set(&key, PosePort(poses[0].clone()));
@@ -801,7 +887,11 @@ impl Loop {
             if !file.exists() {
                 let msg = format!("behavior tree file {} does not exist", file.display());
                 tracing::warn!("{msg}");
-                self.send_end(&origin, End::Aborted(Self::load_code(&origin), msg), &poses);
+                self.send_end(
+                    &origin,
+                    End::Aborted(Self::load_code(&origin), msg),
+                    &Waypoints::new(&poses),
+                );
                 return;
             }
             match self.factory.create_tree_from_file(&file, None) {
@@ -811,7 +901,11 @@ impl Loop {
                 Err(e) => {
                     let msg = format!("behavior tree {} failed to load:\n{e}", file.display());
                     tracing::warn!("{msg}");
-                    self.send_end(&origin, End::Aborted(Self::load_code(&origin), msg), &poses);
+                    self.send_end(
+                        &origin,
+                        End::Aborted(Self::load_code(&origin), msg),
+                        &Waypoints::new(&poses),
+                    );
                     return;
                 }
             }
@@ -836,6 +930,7 @@ impl Loop {
             tree.set(&format!("{prefix}_error_code"), 0u16);
             tree.set(&format!("{prefix}_error_msg"), String::new());
         }
+        tree.set(WAYPOINT_INDEX, -1i32);
         self.state.set_goal(
             Some(poses[0].clone()),
             if origin.is_through() { poses.clone() } else { Vec::new() },
@@ -858,6 +953,7 @@ impl Loop {
         self.active = Some(Active {
             origin,
             tree_file: file,
+            waypoints: Waypoints::new(&poses),
             poses,
             start_ns,
             last_feedback: None,
@@ -905,10 +1001,10 @@ impl Loop {
             tracing::warn!("zero cmd_vel not published");
         }
         self.state.set_goal(None, Vec::new());
-        self.send_end(&a.origin, end, &a.poses);
+        self.send_end(&a.origin, end, &a.waypoints);
     }
 
-    fn send_end(&self, origin: &Origin, end: End, poses: &[PoseStamped]) {
+    fn send_end(&self, origin: &Origin, end: End, waypoints: &Waypoints) {
         let (status, code, msg) = match &end {
             End::Succeeded => (GoalEndStatus::Succeeded, 0, String::new()),
             End::Aborted(c, m) => (GoalEndStatus::Aborted, *c, m.clone()),
@@ -930,25 +1026,10 @@ impl Loop {
             }
             Origin::Through(h) => {
                 let (s, h) = (self.through.clone(), h.clone());
-                let waypoint_status = if end == End::Succeeded {
-                    WaypointStatus::COMPLETED
-                } else {
-                    WaypointStatus::PENDING
-                };
-                let waypoint_statuses = poses
-                    .iter()
-                    .enumerate()
-                    .map(|(i, p)| WaypointStatus {
-                        waypoint_status,
-                        waypoint_index: u32::try_from(i).unwrap_or(u32::MAX),
-                        waypoint_pose: p.clone(),
-                        ..Default::default()
-                    })
-                    .collect();
                 let r = NavigateThroughPosesResult {
                     error_code: code,
                     error_msg: msg,
-                    waypoint_statuses,
+                    waypoint_statuses: waypoints.finish(&end),
                 };
                 tokio::spawn(async move {
                     let _ = tokio::time::timeout(RESULT_WAIT, s.send_result_response(h, status, r)).await;
@@ -976,6 +1057,12 @@ impl Loop {
         let through = a.origin.is_through();
         let Some(tree) = self.trees.get_mut(&file) else { return };
         let status = tree.tick_once();
+        if through {
+            let index = tree.get::<i32>(WAYPOINT_INDEX).and_then(|i| usize::try_from(i).ok());
+            if let Some(a) = self.active.as_mut() {
+                a.waypoints.advance(index);
+            }
+        }
         match status {
             Ok(NodeStatus::Running) => self.feedback(),
             Ok(NodeStatus::Success) => self.finish(End::Succeeded),
@@ -1029,14 +1116,17 @@ impl Loop {
         };
         let mut poses_remaining = 1usize;
         if a.origin.is_through() {
-            if let Some(g) = &goal {
-                if let Some(i) = a.poses.iter().position(|q| *q == g.0) {
-                    poses_remaining = a.poses.len() - i;
-                    distance += a.poses[i..]
-                        .windows(2)
-                        .map(|w| planar_distance(&w[0], &w[1]))
-                        .sum::<f64>();
-                }
+            // The tree's waypoint index; for a tree that writes none, the goal's place in the list.
+            let current = a
+                .waypoints
+                .current
+                .or_else(|| goal.as_ref().and_then(|g| a.poses.iter().position(|q| *q == g.0)));
+            if let Some(i) = current {
+                poses_remaining = a.poses.len() - i;
+                distance += a.poses[i..]
+                    .windows(2)
+                    .map(|w| planar_distance(&w[0], &w[1]))
+                    .sum::<f64>();
             }
         }
         let eta = if speed > 0.01 { distance / speed } else { 0.0 };
@@ -1064,7 +1154,7 @@ impl Loop {
                     number_of_recoveries: recoveries,
                     distance_remaining: distance as f32,
                     number_of_poses_remaining: i16::try_from(poses_remaining).unwrap_or(i16::MAX),
-                    waypoint_statuses: Vec::new(),
+                    waypoint_statuses: a.waypoints.statuses.clone(),
                 };
                 let (s, h) = (self.through.clone(), h.clone());
                 tokio::spawn(async move {
@@ -1241,6 +1331,47 @@ mod tests {
             e.contains("tree_nodes_model_file") && e.contains("/nonexistent/dir/nodes.xml"),
             "{e}"
         );
+    }
+
+    #[test]
+    fn waypoints_passed_are_completed_jumped_skipped_and_the_failing_one_failed() {
+        let poses: Vec<_> = (0..5).map(|i| pose(f64::from(i), 0.0)).collect();
+        let status = |w: &[WaypointStatus]| w.iter().map(|s| s.waypoint_status).collect::<Vec<_>>();
+        let (p, c, s, f) = (
+            WaypointStatus::PENDING,
+            WaypointStatus::COMPLETED,
+            WaypointStatus::SKIPPED,
+            WaypointStatus::FAILED,
+        );
+        let mut w = Waypoints::new(&poses);
+        assert_eq!(status(&w.statuses), [p; 5]);
+        assert_eq!(w.statuses[3].waypoint_index, 3);
+        assert_eq!(w.statuses[3].waypoint_pose, poses[3]);
+        w.advance(None); // the tree has not handed out a pose yet
+        w.advance(Some(1)); // pose 0 was within skip_within
+        w.advance(Some(1));
+        w.advance(Some(3)); // 1 reached, 2 jumped over
+        assert_eq!(status(&w.statuses), [s, c, s, p, p]);
+        w.advance(Some(9)); // out of range: ignored
+        assert_eq!(w.current, Some(3));
+
+        let failed = w.finish(&End::Aborted(9202, "stalled".into()));
+        assert_eq!(status(&failed), [s, c, s, f, p]);
+        assert_eq!((failed[3].error_code, failed[3].error_msg.as_str()), (9202, "stalled"));
+        assert!(failed
+            .iter()
+            .filter(|x| x.waypoint_index != 3)
+            .all(|x| x.error_code == 0));
+        assert_eq!(status(&w.finish(&End::Canceled)), [s, c, s, p, p]);
+        assert_eq!(status(&w.finish(&End::Aborted(0, "preempted".into()))), [s, c, s, p, p]);
+        assert_eq!(status(&w.finish(&End::Succeeded)), [s, c, s, c, c]);
+        // A global recovery restarts the loop at an earlier pose: what was passed stays passed.
+        w.advance(Some(0));
+        w.advance(Some(4));
+        assert_eq!(status(&w.statuses), [c, c, s, s, p]);
+        // A tree failing before any pose: the first pending pose is the one that failed.
+        let early = Waypoints::new(&poses).finish(&End::Aborted(9101, "load".into()));
+        assert_eq!(status(&early), [f, p, p, p, p]);
     }
 
     #[test]

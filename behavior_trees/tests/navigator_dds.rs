@@ -14,7 +14,7 @@ use common::{fake_server, FakeServer, Script, Seen};
 use interfaces::geometry_msgs::{PoseStamped, Twist};
 use interfaces::nav2_msgs::{
     ComputePathToPose, ComputePathToPoseResult, NavigateThroughPoses, NavigateThroughPosesGoal, NavigateToPose,
-    NavigateToPoseFeedback, NavigateToPoseGoal, NavigateToPoseResult,
+    NavigateToPoseFeedback, NavigateToPoseGoal, NavigateToPoseResult, WaypointStatus,
 };
 use interfaces::nav_msgs::{Goals, Path};
 use interfaces::omninav_msgs::{ReachPose, ReachPoseResult};
@@ -77,6 +77,22 @@ impl User {
             .await
             .unwrap()
             .unwrap()
+    }
+
+    /// Sends a NavigateThroughPoses goal with `poses`: its id and whether it was accepted.
+    async fn send_through(&self, poses: Vec<PoseStamped>) -> (GoalId, bool) {
+        let goal = NavigateThroughPosesGoal {
+            poses: Goals {
+                goals: poses,
+                ..Default::default()
+            },
+            behavior_tree: String::new(),
+        };
+        let (id, resp) = tokio::time::timeout(WAIT, self.through.async_send_goal(goal))
+            .await
+            .unwrap()
+            .unwrap();
+        (id, resp.accepted)
     }
 
     /// The first feedback of goal `id` (polled every 10 ms, at most 2 s).
@@ -336,42 +352,25 @@ async fn navigate_through_poses_visits_each_pose_and_is_bounded() {
     let nav = navigator(d, "quick.xml", "quick_through.xml");
     let user = User::new(d).await;
     let poses: Vec<PoseStamped> = (1..=5).map(|i| pose(f64::from(i), 0.0)).collect();
-    let goal = NavigateThroughPosesGoal {
-        poses: Goals {
-            goals: poses.clone(),
-            ..Default::default()
-        },
-        behavior_tree: String::new(),
-    };
-    let (id, resp) = tokio::time::timeout(WAIT, user.through.async_send_goal(goal))
-        .await
-        .unwrap()
-        .unwrap();
-    assert!(resp.accepted);
+    let (id, accepted) = user.send_through(poses.clone()).await;
+    assert!(accepted);
     let (status, r) = tokio::time::timeout(Duration::from_secs(20), user.through.async_request_result(id))
         .await
         .unwrap()
         .unwrap();
     assert_eq!(status, GoalStatusEnum::Succeeded);
     assert_eq!(r.waypoint_statuses.len(), 5);
+    assert!(r
+        .waypoint_statuses
+        .iter()
+        .all(|w| w.waypoint_status == WaypointStatus::COMPLETED));
     for p in &poses {
         let (_, g) = next_goal(&mut reach).await;
         assert_eq!(g.pose.pose.position.x, p.pose.position.x);
     }
     // six poses exceed max_poses = 5: rejected
     let six: Vec<PoseStamped> = (1..=6).map(|i| pose(f64::from(i), 0.0)).collect();
-    let goal = NavigateThroughPosesGoal {
-        poses: Goals {
-            goals: six,
-            ..Default::default()
-        },
-        behavior_tree: String::new(),
-    };
-    let (_, resp) = tokio::time::timeout(WAIT, user.through.async_send_goal(goal))
-        .await
-        .unwrap()
-        .unwrap();
-    assert!(!resp.accepted);
+    assert!(!user.send_through(six).await.1);
     nav.shutdown().await;
 }
 
@@ -441,10 +440,66 @@ async fn tree_nodes_model_file_is_written_at_start_up() {
     assert!(e.to_string().contains("/nonexistent/dir/nodes.xml"), "{e}");
 }
 
-/// The shipped global-route tree: the direct plan is refused (NO_VALID_PATH), the recovery
-/// switches to route mode, and the route's poses are reached one by one (the start skipped).
+/// NavigateThroughPoses reports each waypoint as Nav2 Kilted does: feedback carries the current
+/// list (the pose passed COMPLETED while the next runs), and the result of a failing pose has the
+/// poses passed COMPLETED, the failing one FAILED with the leaf's error code, the rest PENDING.
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn route_tree_switches_to_the_global_route_and_reaches_its_poses() {
+async fn navigate_through_poses_reports_waypoint_statuses() {
+    let d = 102;
+    let _reach = fake_server::<ReachPose, _>(d, "controller", "reach_pose", |g| {
+        if g.pose.pose.position.x == 2.0 {
+            let r = ReachPoseResult {
+                error_code: ReachPoseResult::STALLED,
+                error_msg: "stalled at 2".into(),
+                ..Default::default()
+            };
+            Script::Abort(Duration::from_millis(300), r)
+        } else {
+            Script::Succeed(Duration::from_millis(300), ReachPoseResult::default())
+        }
+    });
+    let nav = navigator(d, "quick.xml", "quick_through.xml");
+    let user = User::new(d).await;
+    let poses: Vec<PoseStamped> = (1..=3).map(|i| pose(f64::from(i), 0.0)).collect();
+    let (id, accepted) = user.send_through(poses.clone()).await;
+    assert!(accepted);
+    let (pending, completed, failed) = (
+        WaypointStatus::PENDING,
+        WaypointStatus::COMPLETED,
+        WaypointStatus::FAILED,
+    );
+    let statuses = |w: &[WaypointStatus]| w.iter().map(|s| s.waypoint_status).collect::<Vec<_>>();
+    // While the second pose runs, the feedback shows the first one COMPLETED.
+    let mut seen = Vec::new();
+    for _ in 0..300 {
+        if let Ok(Some(fb)) = user.through.receive_feedback(id) {
+            seen = statuses(&fb.waypoint_statuses);
+            if seen.first() == Some(&completed) {
+                break;
+            }
+        }
+        tokio::time::sleep(Duration::from_millis(10)).await;
+    }
+    assert_eq!(seen, [completed, pending, pending], "feedback waypoint_statuses");
+
+    let (status, r) = tokio::time::timeout(Duration::from_secs(20), user.through.async_request_result(id))
+        .await
+        .unwrap()
+        .unwrap();
+    assert_eq!(status, GoalStatusEnum::Aborted);
+    assert_eq!(r.error_code, ReachPoseResult::STALLED);
+    assert_eq!(statuses(&r.waypoint_statuses), [completed, failed, pending]);
+    let w = &r.waypoint_statuses[1];
+    assert_eq!((w.waypoint_index, w.error_code), (1, ReachPoseResult::STALLED));
+    assert_eq!(w.error_msg, "stalled at 2");
+    assert_eq!(w.waypoint_pose, poses[1]);
+    nav.shutdown().await;
+}
+
+/// The shipped global-route tree: the direct plan is refused (NO_VALID_PATH), the recovery
+/// switches to route mode, and ReachPose drives to the goal along the route (its reference path).
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn route_tree_switches_to_the_global_route_and_follows_it() {
     let d = 87;
     let _planner = fake_server::<ComputePathToPose, _>(d, "planner", "compute_path_to_pose", |g| {
         if g.planner_id == "route" {
@@ -481,10 +536,12 @@ async fn route_tree_switches_to_the_global_route_and_reaches_its_poses() {
     assert_eq!(status, GoalStatusEnum::Succeeded, "{r:?}");
     let mut reached = Vec::new();
     while let Some(Seen::Goal(_, g)) = reach.next(Duration::from_millis(200)).await {
-        reached.push((g.pose.pose.position.x, g.pose.pose.position.y));
+        let xy = |p: &PoseStamped| (p.pose.position.x, p.pose.position.y);
+        reached.push((xy(&g.pose), g.path.poses.iter().map(xy).collect::<Vec<_>>()));
     }
-    // No odometry in this test, so nothing is skipped by distance: every route pose is visited.
-    assert_eq!(reached, vec![(0.0, 0.0), (1.0, 1.0), (2.0, 1.0), (3.0, 0.0)]);
+    // One ReachPose goal: the goal itself, with the route as its reference path.
+    let route = vec![(0.0, 0.0), (1.0, 1.0), (2.0, 1.0), (3.0, 0.0)];
+    assert_eq!(reached, vec![((3.0, 0.0), route)]);
     nav.shutdown().await;
 }
 

@@ -4,7 +4,9 @@
 //! poses. Poses within `skip_within` (m) of the robot when they come up are skipped (the route's
 //! first pose is the start). Child FAILURE stops the loop with FAILURE; after the last pose it
 //! returns SUCCESS (`if_empty` when there was nothing to do). `remaining` counts the poses not
-//! yet handed out. Halting resets it: the next run starts again from the first pose.
+//! yet handed out, `index` is the position of `value` in the list (skipped poses counted): the
+//! navigator reads it (bound to `{waypoint_index}`) for NavigateThroughPoses' waypoint statuses.
+//! Halting resets it: the next run starts again from the first pose.
 
 use std::collections::VecDeque;
 
@@ -32,6 +34,7 @@ pub const PORTS: &[PortSpec] = &[
         .describe("Status when there is no pose at all"),
     output_port::<PosePort>("value").describe("The current pose"),
     output_port::<i32>("remaining").describe("Poses not yet handed out"),
+    output_port::<i32>("index").describe("Position of the current pose in the list (0-based, skipped poses counted)"),
 ];
 
 /// The node.
@@ -40,7 +43,8 @@ pub struct LoopPoses {
     state: NavState,
     queue: VecDeque<PoseStamped>,
     child_running: bool,
-    visited: usize,
+    /// Poses taken from the queue so far (handed out or skipped): the next one's index.
+    taken: usize,
 }
 
 impl LoopPoses {
@@ -53,7 +57,7 @@ impl LoopPoses {
                 .unwrap_or_default()
                 .into(),
         };
-        self.visited = 0;
+        self.taken = 0;
         Ok(())
     }
 }
@@ -76,6 +80,7 @@ impl TreeNode for LoopPoses {
                 match (&robot, self.queue.front()) {
                     (Some(r), Some(p)) if planar_distance(r, p) < skip => {
                         self.queue.pop_front();
+                        self.taken += 1;
                     }
                     _ => break,
                 }
@@ -83,9 +88,11 @@ impl TreeNode for LoopPoses {
             let Some(next) = self.queue.pop_front() else {
                 return Ok(NodeStatus::Success);
             };
-            self.visited += 1;
+            let index = self.taken;
+            self.taken += 1;
             ctx.set_output("value", PosePort(next))?;
             set_output_if_bound(ctx, "remaining", i32::try_from(self.queue.len()).unwrap_or(i32::MAX))?;
+            set_output_if_bound(ctx, "index", i32::try_from(index).unwrap_or(i32::MAX))?;
         }
         let s = ctx.tick_child(0)?;
         self.child_running = s == NodeStatus::Running;
@@ -120,7 +127,43 @@ pub fn register(f: &mut Factory, cx: &NavContext) {
             state: state.clone(),
             queue: VecDeque::new(),
             child_running: false,
-            visited: 0,
+            taken: 0,
         }))
     });
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::GoalsPort;
+
+    fn pose(x: f64) -> PoseStamped {
+        PoseStamped::from_xy_yaw("odom", Default::default(), x, 0.0, 0.0)
+    }
+
+    /// `index` is the position in the list of the pose handed out, skipped poses counted.
+    #[test]
+    fn index_counts_skipped_poses() {
+        let cx = NavContext::offline();
+        cx.state.set_robot_pose(pose(0.0));
+        let f = crate::factory(&cx);
+        let xml = r#"<root BTCPP_format="4"><BehaviorTree ID="T">
+            <LoopPoses goals="{goals}" value="{goal}" index="{i}" skip_within="0.5">
+              <Script code="seen := seen * 10 + i + 1"/>
+            </LoopPoses></BehaviorTree></root>"#;
+        let mut tree = f.create_tree_from_text(xml, None).unwrap();
+        // Poses 0 and 1 lie within 0.5 m of the robot: both skipped.
+        tree.set("goals", GoalsPort(vec![pose(0.1), pose(0.2), pose(3.0), pose(4.0)]));
+        tree.set("seen", 0.0f64);
+        let mut status = NodeStatus::Running;
+        for _ in 0..10 {
+            status = tree.tick_once().unwrap();
+            if status != NodeStatus::Running {
+                break;
+            }
+        }
+        assert_eq!(status, NodeStatus::Success);
+        // Digits of `seen` are index + 1 of each pose handed out, in order: 2 and 3.
+        assert_eq!(tree.get::<f64>("seen"), Some(34.0));
+    }
 }
