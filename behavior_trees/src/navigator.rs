@@ -23,7 +23,7 @@ use bt_runtime::loggers::{Groot2Error, Groot2Publisher, Groot2Settings};
 use bt_runtime::{Clock, Factory, NodeStatus, ObserverId, Tree};
 use futures::{FutureExt, StreamExt};
 use interfaces::builtin_interfaces::Duration as RosDuration;
-use interfaces::geometry_msgs::{PoseStamped, Twist};
+use interfaces::geometry_msgs::{PoseStamped, Twist, TwistStamped};
 use interfaces::nav2_msgs::{
     NavigateThroughPoses, NavigateThroughPosesFeedback, NavigateThroughPosesResult, NavigateToPose,
     NavigateToPoseFeedback, NavigateToPoseGoal, NavigateToPoseResult, WaypointStatus,
@@ -43,6 +43,29 @@ use crate::nodes::NUMBER_RECOVERIES;
 use crate::ros::ActionClientOf;
 use crate::types::{planar_distance, GoalsPort, Millis, PathPort, PosePort};
 use crate::{register_nodes, trees_dir, NavContext, NavState, RosLink};
+
+/// The zero-velocity publisher, of the type `enable_stamped_cmd_vel` chose at start-up.
+enum ZeroCmdVel {
+    Plain(Publisher<Twist>),
+    Stamped(Publisher<TwistStamped>, params::RosClock, String),
+}
+
+impl ZeroCmdVel {
+    fn publish_zero(&self) {
+        let sent = match self {
+            ZeroCmdVel::Plain(p) => p.publish(Twist::default()).is_ok(),
+            ZeroCmdVel::Stamped(p, clock, frame) => p
+                .publish(TwistStamped {
+                    header: interfaces::std_msgs::Header::new(clock.now(), frame.clone()),
+                    twist: Twist::default(),
+                })
+                .is_ok(),
+        };
+        if !sent {
+            tracing::warn!("zero cmd_vel not published");
+        }
+    }
+}
 
 /// Why the navigator could not start.
 #[derive(Debug, Error)]
@@ -111,6 +134,10 @@ pub struct NavigatorParams {
     pub obstacles_topic: String,
     /// Velocity topic on which cancel / failure commands zero (geometry_msgs/Twist).
     pub cmd_vel_topic: String,
+    /// `enable_stamped_cmd_vel` (Nav2's name): the zero commands are geometry_msgs/TwistStamped
+    /// (frame `robot_base_frame`), to match an nmpc_controller / base_controller set to stamped.
+    /// Read-only after start-up. Default false.
+    pub enable_stamped_cmd_vel: bool,
     /// Most poses a NavigateThroughPoses goal may carry (the paper: five), [1, 100].
     pub max_poses: i64,
     /// Blackboard keys `<prefix>_error_code` / `<prefix>_error_msg` reset at each goal and read
@@ -143,6 +170,7 @@ impl Default for NavigatorParams {
             odom_topic: "odom".into(),
             obstacles_topic: "obstacles".into(),
             cmd_vel_topic: "cmd_vel".into(),
+            enable_stamped_cmd_vel: false,
             max_poses: 5,
             error_code_name_prefixes: vec!["compute_path".into(), "reach_pose".into()],
             goal_blackboard_id: "goal".into(),
@@ -236,6 +264,13 @@ impl NodeParams for NavigatorParams {
                 "velocity topic for zero commands",
                 |p| &p.cmd_vel_topic,
                 |p| &mut p.cmd_vel_topic,
+            )
+            .read_only(),
+            Self::param(
+                "enable_stamped_cmd_vel",
+                "zero commands as TwistStamped instead of Twist",
+                |p| &p.enable_stamped_cmd_vel,
+                |p| &mut p.enable_stamped_cmd_vel,
             )
             .read_only(),
             Self::param(
@@ -528,19 +563,23 @@ pub fn start(mut rt: NodeRuntime, params: Params<NavigatorParams>) -> Result<Nav
     let goal_pose_client = GoalPoseClient::new(&rt)?;
     let odom_sub = rt.subscription::<Odometry>(&p.odom_topic, qos::sensor_data())?;
     let obstacles_sub = rt.subscription::<ObstacleArray>(&p.obstacles_topic, qos::sensor_data())?;
-    let cmd_vel: Arc<Publisher<Twist>> = Arc::new(rt.publisher::<Twist>(&p.cmd_vel_topic, qos::default())?);
     let clock = rt.clock();
+    let cmd_vel = Arc::new(if p.enable_stamped_cmd_vel {
+        ZeroCmdVel::Stamped(
+            rt.publisher::<TwistStamped>(&p.cmd_vel_topic, qos::default())?,
+            clock.clone(),
+            p.robot_base_frame.clone(),
+        )
+    } else {
+        ZeroCmdVel::Plain(rt.publisher::<Twist>(&p.cmd_vel_topic, qos::default())?)
+    });
     let shutdown = rt.shutdown();
     let handle = tokio::runtime::Handle::current();
     let ros = RosLink::new(rt, handle.clone());
     let state = NavState::new();
     {
         let cmd_vel = cmd_vel.clone();
-        state.set_stop_hook(Arc::new(move || {
-            if cmd_vel.publish(Twist::default()).is_err() {
-                tracing::warn!("zero cmd_vel not published");
-            }
-        }));
+        state.set_stop_hook(Arc::new(move || cmd_vel.publish_zero()));
     }
     let (tx, rx) = mpsc::unbounded_channel();
     let mut tasks = Vec::new();
@@ -786,7 +825,7 @@ struct Loop {
     clock: RosClock,
     to_pose: Arc<ToPoseServer>,
     through: Arc<ThroughServer>,
-    cmd_vel: Arc<Publisher<Twist>>,
+    cmd_vel: Arc<ZeroCmdVel>,
     _ros: RosLink,
 }
 
@@ -997,8 +1036,8 @@ impl Loop {
                 drop(tree.remove_observer(id));
             }
         }
-        if end != End::Succeeded && self.cmd_vel.publish(Twist::default()).is_err() {
-            tracing::warn!("zero cmd_vel not published");
+        if end != End::Succeeded {
+            self.cmd_vel.publish_zero();
         }
         self.state.set_goal(None, Vec::new());
         self.send_end(&a.origin, end, &a.waypoints);

@@ -283,6 +283,44 @@ async fn cancel_halts_the_tree_zeroes_cmd_vel_and_ends_canceled() {
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn with_enable_stamped_cmd_vel_the_cancel_zero_is_a_twist_stamped() {
+    let d = 103;
+    let _planner = planner(d, 0);
+    let mut reach = fake_server::<ReachPose, _>(d, "controller", "reach_pose", |_| {
+        Script::Hold(ReachPoseResult::default())
+    });
+    let nav = spawn_bt_navigator(
+        navigator_config(d, "quick.xml", "quick_through.xml")
+            .param("enable_stamped_cmd_vel", ParameterValue::Boolean(true))
+            .param("robot_base_frame", ParameterValue::String("base_footprint".into())),
+    )
+    .unwrap();
+    let mut user = User::new(d).await;
+    let cmd_vel = user
+        .rt
+        .subscription::<interfaces::geometry_msgs::TwistStamped>("cmd_vel", qos::default())
+        .unwrap();
+    for _ in 0..40 {
+        if user
+            .rt
+            .wait_for_publisher(&cmd_vel, Duration::from_millis(200))
+            .await
+            .is_ok()
+        {
+            break;
+        }
+    }
+    let id = user.send(pose(2.0, 1.0), "").await;
+    next_goal(&mut reach).await;
+    assert_eq!(user.cancel(id).await, GoalStatusEnum::Canceled);
+    let (zero, _) = tokio::time::timeout(WAIT, cmd_vel.async_take()).await.unwrap().unwrap();
+    assert_eq!(zero.twist, Twist::default());
+    assert_eq!(zero.header.frame_id, "base_footprint", "stamped in robot_base_frame");
+    nav.shutdown().await;
+    drop(user);
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn a_new_goal_preempts_in_place() {
     let d = 83;
     let _planner = planner(d, 0);

@@ -236,6 +236,9 @@
     obstacles_topic: obstacles
     # Velocity topic on which cancel and failure command zero (geometry_msgs/Twist) (topic, read-only).
     cmd_vel_topic: cmd_vel
+    # The zero commands as geometry_msgs/TwistStamped (frame robot_base_frame) instead of Twist (bool,
+    # read-only). Set it together with nmpc_controller's enable_stamped_cmd_vel and base_controller's use_stamped.
+    enable_stamped_cmd_vel: false
     # Most poses one NavigateThroughPoses goal may carry (count; the paper: five), [1, 100].
     max_poses: 5
     # Blackboard keys <prefix>_error_code / <prefix>_error_msg reset at each goal and read for the result (names).
