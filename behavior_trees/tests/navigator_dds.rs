@@ -258,17 +258,8 @@ async fn cancel_halts_the_tree_zeroes_cmd_vel_and_ends_canceled() {
     let nav = navigator(d, "quick.xml", "quick_through.xml");
     let mut user = User::new(d).await;
     let cmd_vel = user.rt.subscription::<Twist>("cmd_vel", qos::default()).unwrap();
-    // polled in slices: see common::wait_service
-    for _ in 0..40 {
-        if user
-            .rt
-            .wait_for_publisher(&cmd_vel, Duration::from_millis(200))
-            .await
-            .is_ok()
-        {
-            break;
-        }
-    }
+    // (the runtime's graph waits restart in 200 ms slices; a miss only delays the first zero)
+    let _ = user.rt.wait_for_publisher(&cmd_vel, WAIT).await;
     let id = user.send(pose(2.0, 1.0), "").await;
     let (reach_id, _) = next_goal(&mut reach).await;
     assert_eq!(user.cancel(id).await, GoalStatusEnum::Canceled);
@@ -300,16 +291,8 @@ async fn with_enable_stamped_cmd_vel_the_cancel_zero_is_a_twist_stamped() {
         .rt
         .subscription::<interfaces::geometry_msgs::TwistStamped>("cmd_vel", qos::default())
         .unwrap();
-    for _ in 0..40 {
-        if user
-            .rt
-            .wait_for_publisher(&cmd_vel, Duration::from_millis(200))
-            .await
-            .is_ok()
-        {
-            break;
-        }
-    }
+    // (the runtime's graph waits restart in 200 ms slices; a miss only delays the first zero)
+    let _ = user.rt.wait_for_publisher(&cmd_vel, WAIT).await;
     let id = user.send(pose(2.0, 1.0), "").await;
     next_goal(&mut reach).await;
     assert_eq!(user.cancel(id).await, GoalStatusEnum::Canceled);
