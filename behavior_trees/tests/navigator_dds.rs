@@ -24,6 +24,24 @@ use ros2_client::{ActionClient, Publisher};
 
 const WAIT: Duration = Duration::from_secs(8);
 
+/// Sends a goal request, again when it is not answered within 3 s (at most 3 times): a request
+/// written before the server's reader matched ours is lost, and ros2-client's service wait only
+/// sees our side (the action leaf resends the same way). Returns the goal id and `accepted`.
+async fn resend_until_answered<F, Fut, E>(what: &str, send: F) -> (GoalId, bool)
+where
+    F: Fn() -> Fut,
+    Fut: std::future::Future<Output = Result<(GoalId, ros2_client::action::SendGoalResponse), E>>,
+    E: std::fmt::Debug,
+{
+    for _ in 0..3 {
+        if let Ok(r) = tokio::time::timeout(Duration::from_secs(3), send()).await {
+            let (id, resp) = r.unwrap_or_else(|e| panic!("{what} goal request: {e:?}"));
+            return (id, resp.accepted);
+        }
+    }
+    panic!("{what} never answered the goal request");
+}
+
 fn pose(x: f64, y: f64) -> PoseStamped {
     PoseStamped::from_xy_yaw("odom", Default::default(), x, y, 0.0)
 }
@@ -64,11 +82,9 @@ impl User {
             pose: p,
             behavior_tree: tree.to_string(),
         };
-        let (id, resp) = tokio::time::timeout(WAIT, self.to_pose.async_send_goal(goal))
-            .await
-            .unwrap()
-            .unwrap();
-        assert!(resp.accepted);
+        let (id, accepted) =
+            resend_until_answered("navigate_to_pose", || self.to_pose.async_send_goal(goal.clone())).await;
+        assert!(accepted);
         id
     }
 
@@ -88,11 +104,7 @@ impl User {
             },
             behavior_tree: String::new(),
         };
-        let (id, resp) = tokio::time::timeout(WAIT, self.through.async_send_goal(goal))
-            .await
-            .unwrap()
-            .unwrap();
-        (id, resp.accepted)
+        resend_until_answered("navigate_through_poses", || self.through.async_send_goal(goal.clone())).await
     }
 
     /// The first feedback of goal `id` (polled every 10 ms, at most 2 s).
