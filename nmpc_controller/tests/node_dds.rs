@@ -158,19 +158,23 @@ fn pose(x: f64, y: f64, yaw: f64) -> PoseStamped {
     PoseStamped::from_xy_yaw("odom", Default::default(), x, y, yaw)
 }
 
-/// Sends `goal` and checks it was accepted.
+/// Sends `goal` and checks it was accepted; sends it again when unanswered within 3 s (at most 3
+/// times): a request written before the server's reader matched ours is lost, and ros2-client's
+/// service wait only sees the client side (the ReachPose leaf resends the same way).
 async fn send_goal<G, R, F>(c: &ActionClient<G, R, F>, goal: G) -> interfaces::GoalId
 where
     G: ros2_client::Message + Clone + 'static,
     R: ros2_client::Message + Clone,
     F: ros2_client::Message,
 {
-    let (id, resp) = tokio::time::timeout(T, c.async_send_goal(goal))
-        .await
-        .expect("goal answered")
-        .expect("sent");
-    assert!(resp.accepted, "goal refused");
-    id
+    for _ in 0..3 {
+        if let Ok(r) = tokio::time::timeout(Duration::from_secs(3), c.async_send_goal(goal.clone())).await {
+            let (id, resp) = r.expect("sent");
+            assert!(resp.accepted, "goal refused");
+            return id;
+        }
+    }
+    panic!("the goal request was never answered");
 }
 
 fn fast() -> Vec<(&'static str, ParameterValue)> {
