@@ -85,12 +85,8 @@ pub fn cross_process_lock() -> std::net::UdpSocket {
 
 /// Warnings of our nodes (RUST_LOG overrides); rustdds and ros2-client's shutdown noise off.
 pub fn init_tracing() {
-    let spec = std::env::var("RUST_LOG")
-        .ok()
-        .filter(|s| !s.is_empty())
-        .unwrap_or_else(|| "warn,rustdds=off,ros2_client=off".into());
     let _ = tracing_subscriber::fmt()
-        .with_env_filter(tracing_subscriber::EnvFilter::new(spec))
+        .with_env_filter(omninav::stack::quiet_log_filter())
         .with_test_writer()
         .try_init();
 }

@@ -106,12 +106,8 @@ struct DemoReport<'a> {
 /// Warnings of our nodes on stderr; rustdds and ros2-client are silenced (their shutdown of a
 /// loopback-only participant logs errors that mean nothing). `RUST_LOG` overrides.
 pub fn quiet_tracing() {
-    let spec = std::env::var("RUST_LOG")
-        .ok()
-        .filter(|s| !s.is_empty())
-        .unwrap_or_else(|| "warn,rustdds=off,ros2_client=off".into());
     let _ = tracing_subscriber::fmt()
-        .with_env_filter(tracing_subscriber::EnvFilter::new(spec))
+        .with_env_filter(omninav::stack::quiet_log_filter())
         .with_writer(std::io::stderr)
         .try_init();
 }

@@ -179,6 +179,17 @@ impl StackOptions {
     }
 }
 
+/// The log filter of the in-process stack: `RUST_LOG` when set, else warnings of our nodes with
+/// rustdds and ros2-client silenced (their shutdown of a loopback-only participant logs errors
+/// that mean nothing). Shared by `omninav demo` and the integration tests.
+pub fn quiet_log_filter() -> tracing_subscriber::EnvFilter {
+    let spec = std::env::var("RUST_LOG")
+        .ok()
+        .filter(|s| !s.is_empty())
+        .unwrap_or_else(|| "warn,rustdds=off,ros2_client=off".into());
+    tracing_subscriber::EnvFilter::new(spec)
+}
+
 /// The scenario's values as parameters of `node` (before files and overrides).
 pub fn scenario_params(node: NodeKind, sc: &Scenario, scenario_path: &Path, rtf: f64) -> Vec<(String, ParameterValue)> {
     use ParameterValue::{Boolean, Double, DoubleArray, Integer};
