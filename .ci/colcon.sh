@@ -71,12 +71,12 @@ echo "== colcon build (scratch workspace $ws)"
   # --features node: cargo-ament-build installs a binary with required-features only when the
   # features are named on its command line (it does not know the crates' default features).
   # The cmake args are for the PyPI ROS wheels only (their exported include paths are those of
-  # the machine they were built on; see params/tests/ros_peer/pypi_wheel_includes.cmake).
+  # the machine they were built on; see ros_node/tests/ros_peer/pypi_wheel_includes.cmake).
   colcon --log-base "$ws/log" build --base-paths src --executor sequential \
     --event-handlers console_cohesion+ \
     --cargo-args --features node \
     --cmake-args -DBUILD_TESTING=OFF -DPython3_EXECUTABLE="$peer_venv/bin/python3" \
-    -DCMAKE_PROJECT_INCLUDE="$root/params/tests/ros_peer/pypi_wheel_includes.cmake" \
+    -DCMAKE_PROJECT_INCLUDE="$root/ros_node/tests/ros_peer/pypi_wheel_includes.cmake" \
     > "$ws/colcon_build.log" 2>&1
 ) && ok "colcon build of $pkgs ($(( $(date +%s) - start )) s so far)" || {
   tail -60 "$ws/colcon_build.log"

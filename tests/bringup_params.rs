@@ -10,7 +10,8 @@ use behavior_trees::NavigatorParams;
 use mecanum_base::node::{BaseControllerParams, MecanumSimParams};
 use nmpc_controller::node::NmpcNodeParams;
 use obstacle_layer::node::ObstacleLayerParams;
-use params::{NodeConfig, NodeParams, ParamError, Params};
+use params::{NodeParams, ParamError, Params};
+use ros_node::NodeConfig;
 
 fn bringup_file() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("omninav_bringup/params/omninav.yaml")

@@ -8,47 +8,20 @@
 //! passes, unless `OMNINAV_REQUIRE_PEER` is set (CI), where a missing peer fails it.
 
 use std::io::{BufRead, BufReader};
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::process::{Child, Command, Stdio};
 use std::sync::mpsc;
 use std::time::Duration;
 
-const DOMAIN: &str = "100";
+const DOMAIN: u16 = 100;
 
 fn workspace() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
 
-/// (peer dir, venv python), or None with the reason printed (Err when the peer is required).
-fn peer() -> Option<(PathBuf, PathBuf)> {
-    let dir = std::env::var_os("OMNINAV_PEER_DIR")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| workspace().join("../shared/ros-peer"));
-    let venv = std::env::var_os("OMNINAV_PEER_VENV")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| workspace().join(".venv-ros"));
-    let python = venv.join("bin/python");
-    let required = std::env::var_os("OMNINAV_REQUIRE_PEER").is_some_and(|v| !v.is_empty());
-    let missing = if !dir.join("send_goal.py").is_file() {
-        Some(format!("no ros-peer at {} (set OMNINAV_PEER_DIR)", dir.display()))
-    } else if !python.is_file() {
-        Some(format!(
-            "no peer venv at {} (make it: bash {}/setup.sh {})",
-            venv.display(),
-            dir.display(),
-            venv.display()
-        ))
-    } else {
-        None
-    };
-    match missing {
-        None => Some((dir, python)),
-        Some(why) if required => panic!("OMNINAV_REQUIRE_PEER is set but {why}"),
-        Some(why) => {
-            eprintln!("skipped: {why}");
-            None
-        }
-    }
+/// The peer, or None with the reason printed (a panic when it is required).
+fn peer() -> Option<ros_node::testing::Peer> {
+    ros_node::testing::Peer::find(&["send_goal.py"])
 }
 
 /// `omninav launch` on DOMAIN; kills it (SIGTERM, then SIGKILL) when dropped.
@@ -72,7 +45,7 @@ fn launch() -> Launch {
     let mut child = Command::new(env!("CARGO_BIN_EXE_omninav"))
         .args(["launch", "--real-time-factor", "4"])
         .current_dir(workspace())
-        .env("ROS_DOMAIN_ID", DOMAIN)
+        .env("ROS_DOMAIN_ID", DOMAIN.to_string())
         .env("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
         .env("RUST_LOG", "warn,rustdds=off,ros2_client=off")
         .stdout(Stdio::piped())
@@ -98,13 +71,10 @@ fn launch() -> Launch {
 }
 
 /// Runs send_goal.py with `args`; returns (exit code, stdout).
-fn send_goal(dir: &Path, python: &Path, args: &[&str]) -> (i32, String) {
-    let out = Command::new(python)
-        .arg(dir.join("send_goal.py"))
+fn send_goal(peer: &ros_node::testing::Peer, args: &[&str]) -> (i32, String) {
+    let out = peer
+        .command("send_goal.py", DOMAIN)
         .args(args)
-        .env("ROS_DOMAIN_ID", DOMAIN)
-        .env("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
-        .env("RMW_IMPLEMENTATION", "rmw_fastrtps_cpp")
         .output()
         .expect("send_goal.py runs");
     let stdout = String::from_utf8_lossy(&out.stdout).into_owned();
@@ -121,13 +91,12 @@ fn results(out: &str) -> Vec<&str> {
 
 #[test]
 fn a_ros2_user_sends_cancels_and_preempts_navigate_to_pose_goals() {
-    let Some((dir, python)) = peer() else { return };
+    let Some(peer) = peer() else { return };
     let _launch = launch();
 
     // Goal: accepted, feedback, SUCCEEDED.
     let (code, out) = send_goal(
-        &dir,
-        &python,
+        &peer,
         &[
             "2.52",
             "0.79",
@@ -152,8 +121,7 @@ fn a_ros2_user_sends_cancels_and_preempts_navigate_to_pose_goals() {
 
     // Cancel 2 s after acceptance: CANCELED (exit 0 with --cancel-after).
     let (code, out) = send_goal(
-        &dir,
-        &python,
+        &peer,
         &["2.6", "-1.2", "0.5", "odom", "--cancel-after", "2", "--timeout", "60"],
     );
     let r = results(&out);
@@ -162,8 +130,7 @@ fn a_ros2_user_sends_cancels_and_preempts_navigate_to_pose_goals() {
 
     // Preempt 2 s after acceptance: goal 1 ends without success, goal 2 SUCCEEDED.
     let (code, out) = send_goal(
-        &dir,
-        &python,
+        &peer,
         &[
             "0.3",
             "-1.3",

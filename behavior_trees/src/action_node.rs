@@ -8,11 +8,11 @@
 //! A concrete leaf implements [`ActionLeaf`]: its action type, XML ID, default server name, its
 //! own ports, goal-from-ports, result-to-ports and error-code extraction.
 //!
-//! Goal lifecycle (one tokio task per goal, see `goal_worker`):
-//! 1. wait until the server is discovered (status and feedback publishers matched), at most
-//!    `server_timeout`;
-//! 2. send the goal; with no answer after [`RESEND_AFTER`] send it again (a request written
-//!    before the server's reader matched is lost on a volatile topic) until `server_timeout`;
+//! Goal lifecycle (one tokio task per goal, see `goal_worker`), on `ros_node`'s
+//! [`GoalClient`]:
+//! 1. wait until the server is discovered (status and feedback publishers matched);
+//! 2. send the goal, resent while unanswered ([`GoalClient::send_goal`]); 1 and 2 together at
+//!    most `server_timeout`;
 //! 3. accepted: request the result, forward feedback; every [`LIVENESS_PERIOD`] check that the
 //!    server is still discovered (a dead server fails the leaf with the timeout code instead of
 //!    leaving it RUNNING forever);
@@ -20,8 +20,7 @@
 //!    still unacknowledged), then ends. A re-send drops the old task's command channel: the old
 //!    goal is abandoned to the server's preemption, as Nav2 does.
 //!
-//! Only one call is ever live per ros2-client service client of a leaf (ros2-client's calls on
-//! one client steal each other's responses), which is why every leaf instance owns its client.
+//! Every leaf instance owns its client, so its calls never wait behind another leaf's.
 
 use std::marker::PhantomData;
 use std::sync::Arc;
@@ -29,17 +28,15 @@ use std::time::{Duration, Instant};
 
 use bt_runtime::ports::{input_port, output_port};
 use bt_runtime::{NodeStatus, PortSpec, PortValue, StatefulAction, TickContext, TickError};
-use futures::StreamExt;
 use interfaces::{GoalId, GoalStatusEnum, RosAction};
+use ros_node::{ActionError, GoalClient};
 use tokio::sync::{mpsc, oneshot};
 
-use crate::ros::{ActionClientOf, RosLink};
+use crate::ros::RosLink;
 use crate::types::Millis;
 
 /// Default `server_timeout` when neither the port nor the blackboard `server_timeout` is set.
 pub const DEFAULT_SERVER_TIMEOUT: Duration = Duration::from_millis(1000);
-/// A goal request without an answer after this long is sent again (until `server_timeout`).
-pub const RESEND_AFTER: Duration = Duration::from_millis(400);
 /// How often a running goal checks that its server is still discovered.
 pub const LIVENESS_PERIOD: Duration = Duration::from_millis(100);
 
@@ -153,7 +150,7 @@ struct InFlight<A: RosAction> {
 pub struct RosActionNode<L: ActionLeaf> {
     leaf: L,
     ros: Option<RosLink>,
-    client: Option<(String, Arc<ActionClientOf<L::Action>>)>,
+    client: Option<(String, Arc<GoalClient<L::Action>>)>,
     sent_goal: Option<<L::Action as RosAction>::Goal>,
     in_flight: Option<InFlight<L::Action>>,
     _marker: PhantomData<L>,
@@ -173,7 +170,7 @@ impl<L: ActionLeaf> RosActionNode<L> {
         }
     }
 
-    fn client_for(&mut self, ctx: &TickContext<'_>) -> Result<Arc<ActionClientOf<L::Action>>, LeafError> {
+    fn client_for(&mut self, ctx: &TickContext<'_>) -> Result<Arc<GoalClient<L::Action>>, LeafError> {
         let name = ctx
             .try_input::<String>("server_name")
             .map_err(|e| LeafError {
@@ -376,18 +373,10 @@ impl<L: ActionLeaf> Drop for RosActionNode<L> {
     }
 }
 
-/// Waits `d` or until the command channel fires; true when a cancel (or abandon) came.
-async fn sleep_or_cancel(d: Duration, cancel: &mut oneshot::Receiver<()>) -> Option<bool> {
-    tokio::select! {
-        _ = tokio::time::sleep(d) => None,
-        r = cancel => Some(r.is_ok()),
-    }
-}
-
-/// Drives one goal: discovery wait, send (with resends), result, feedback, liveness, cancel.
+/// Drives one goal: send (with resends), result, feedback, liveness, cancel.
 async fn goal_worker<A: RosAction>(
     ros: RosLink,
-    client: Arc<ActionClientOf<A>>,
+    client: Arc<GoalClient<A>>,
     goal: A::Goal,
     timeout: Duration,
     tx: mpsc::UnboundedSender<Event<A>>,
@@ -395,74 +384,64 @@ async fn goal_worker<A: RosAction>(
 ) {
     let name = client.name().to_string();
     let deadline = Instant::now() + timeout;
-    // 1. Discovery.
-    while !ros.action_server_present::<A>(&client) {
+    // 1. Discovery (a goal sent before it is resent anyway, but a slow first answer would then
+    //    send the goal twice).
+    while !ros.action_server_present(&client) {
         if Instant::now() >= deadline {
             let _ = tx.send(Event::Timeout(format!(
                 "action server {name} not available after {timeout:?}"
             )));
             return;
         }
-        if sleep_or_cancel(Duration::from_millis(5), &mut cancel).await.is_some() {
-            return; // nothing was sent: nothing to cancel
+        tokio::select! {
+            _ = tokio::time::sleep(Duration::from_millis(5)) => {}
+            _ = &mut cancel => return, // nothing was sent: nothing to cancel
         }
     }
-    // 2. Send, resending while unanswered.
+    // 2. Send, resent while unanswered, until server_timeout.
     let mut cancel_requested = false;
-    let (goal_id, accepted) = 'send: loop {
-        let (req_id, goal_id) = match client.send_goal(goal.clone()) {
-            Ok(ids) => ids,
-            Err(e) => {
-                let _ = tx.send(Event::Failed(format!("sending the goal to {name}: {e:?}")));
-                return;
-            }
-        };
-        let _ = tx.send(Event::Sent(goal_id));
-        loop {
-            let now = Instant::now();
-            if now >= deadline {
-                let _ = tx.send(Event::Timeout(format!(
-                    "timed out after {timeout:?} waiting for action server {name} to acknowledge the goal"
-                )));
-                return;
-            }
-            let wait = (deadline - now).min(RESEND_AFTER);
-            let response = client.goal_client().async_receive_response(req_id);
-            tokio::select! {
-                r = tokio::time::timeout(wait, response) => match r {
-                    Ok(Ok(resp)) => break 'send (goal_id, resp.accepted),
-                    Ok(Err(e)) => {
-                        let _ = tx.send(Event::Failed(format!("goal response from {name}: {e}")));
-                        return;
-                    }
-                    // Halted before the answer: keep waiting for it (no resend) until the deadline.
-                    Err(_) if cancel_requested => continue,
-                    Err(_) => continue 'send,
-                },
-                r = &mut cancel, if !cancel_requested => {
-                    if r.is_err() {
-                        return; // abandoned
-                    }
-                    // Halted before the acknowledgement: wait for it (bounded), then cancel.
-                    cancel_requested = true;
+    let sent = client.send_goal(goal, deadline.saturating_duration_since(Instant::now()));
+    let mut sent = std::pin::pin!(sent);
+    let goal_id = loop {
+        tokio::select! {
+            r = &mut sent => match r {
+                Ok(id) => break id,
+                Err(ActionError::Rejected { .. }) => {
+                    let _ = tx.send(Event::Rejected);
+                    return;
                 }
+                Err(ActionError::Timeout { .. }) => {
+                    let _ = tx.send(Event::Timeout(format!(
+                        "timed out after {timeout:?} waiting for action server {name} to acknowledge the goal"
+                    )));
+                    return;
+                }
+                Err(e) => {
+                    let _ = tx.send(Event::Failed(e.to_string()));
+                    return;
+                }
+            },
+            r = &mut cancel, if !cancel_requested => {
+                if r.is_err() {
+                    return; // abandoned
+                }
+                // Halted before the acknowledgement: wait for it (bounded), then cancel.
+                cancel_requested = true;
             }
         }
     };
-    if !accepted {
-        let _ = tx.send(Event::Rejected);
-        return;
-    }
+    let _ = tx.send(Event::Sent(goal_id));
     if cancel_requested {
-        send_cancel::<A>(&client, goal_id, timeout).await;
+        send_cancel(&client, goal_id, timeout).await;
         return;
     }
     let _ = tx.send(Event::Accepted);
     // 3. Result, feedback, liveness.
-    let result = client.async_request_result(goal_id);
-    let feedback = client.feedback_stream(goal_id);
-    futures::pin_mut!(result);
-    futures::pin_mut!(feedback);
+    let feedback_tx = tx.clone();
+    let result = client.result(goal_id, None, move |fb| {
+        let _ = feedback_tx.send(Event::Feedback(fb));
+    });
+    let mut result = std::pin::pin!(result);
     let mut liveness = tokio::time::interval(LIVENESS_PERIOD);
     liveness.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Delay);
     loop {
@@ -470,23 +449,18 @@ async fn goal_worker<A: RosAction>(
             r = &mut result => {
                 match r {
                     Ok((status, res)) => { let _ = tx.send(Event::Result(status, res)); }
-                    Err(e) => { let _ = tx.send(Event::Failed(format!("result from {name}: {e:?}"))); }
+                    Err(e) => { let _ = tx.send(Event::Failed(e.to_string())); }
                 }
                 return;
             }
-            fb = feedback.next() => {
-                if let Some(Ok(fb)) = fb {
-                    let _ = tx.send(Event::Feedback(fb));
-                }
-            }
             r = &mut cancel => {
                 if r.is_ok() {
-                    send_cancel::<A>(&client, goal_id, timeout).await;
+                    send_cancel(&client, goal_id, timeout).await;
                 }
                 return;
             }
             _ = liveness.tick() => {
-                if !ros.action_server_present::<A>(&client) {
+                if !ros.action_server_present(&client) {
                     let _ = tx.send(Event::Lost);
                     return;
                 }
@@ -495,16 +469,9 @@ async fn goal_worker<A: RosAction>(
     }
 }
 
-async fn send_cancel<A: RosAction>(client: &ActionClientOf<A>, goal_id: GoalId, timeout: Duration) {
-    let zero = ros2_client::builtin_interfaces::Time::ZERO;
-    match tokio::time::timeout(
-        timeout.max(Duration::from_millis(200)),
-        client.async_cancel_goal(goal_id, zero),
-    )
-    .await
-    {
-        Ok(Ok(resp)) => tracing::debug!("cancel of {goal_id:?} on {}: {:?}", client.name(), resp.return_code),
-        Ok(Err(e)) => tracing::warn!("cancel of a goal on {}: {e:?}", client.name()),
-        Err(_) => tracing::warn!("cancel of a goal on {}: no answer within {timeout:?}", client.name()),
+async fn send_cancel<A: RosAction>(client: &GoalClient<A>, goal_id: GoalId, timeout: Duration) {
+    match client.cancel(goal_id, timeout.max(Duration::from_millis(200))).await {
+        Ok(resp) => tracing::debug!("cancel of {goal_id:?} on {}: {:?}", client.name(), resp.return_code),
+        Err(e) => tracing::warn!("cancel of a goal: {e}"),
     }
 }

@@ -11,16 +11,19 @@
 //! * `navigator` (feature `node`, default on): the `bt_navigator` node. In-process start:
 //!
 //! ```no_run
-//! # async fn demo() -> Result<(), behavior_trees::NavigatorError> {
-//! use params::{NodeConfig, ParameterValue};
-//! let nav = behavior_trees::spawn_bt_navigator(
+//! # async fn demo() -> Result<(), Box<dyn std::error::Error>> {
+//! use params::ParamValue;
+//! use ros_node::NodeConfig;
+//! let nav = ros_node::spawn::<behavior_trees::Navigator>(
 //!     NodeConfig::new("bt_navigator", 42) // own Context, loopback only, domain 42
-//!         .param("bt_loop_duration", ParameterValue::Integer(10)),
+//!         .param("bt_loop_duration", ParamValue::Integer(10)),
 //! )?;
 //! // ... send nav2_msgs/NavigateToPose goals to `navigate_to_pose` over DDS ...
-//! nav.shutdown().await;
+//! nav.stop(std::time::Duration::from_secs(5)).await?;
 //! # Ok(()) }
 //! ```
+
+#![warn(missing_docs)]
 
 pub mod action_node;
 #[cfg(feature = "node")]
@@ -35,7 +38,7 @@ use std::path::PathBuf;
 use bt_runtime::Factory;
 
 #[cfg(feature = "node")]
-pub use navigator::{run_from_args, spawn_bt_navigator, start, NavigatorError, NavigatorHandle, NavigatorParams};
+pub use navigator::{Navigator, NavigatorError, NavigatorParams};
 pub use ros::RosLink;
 pub use state::NavState;
 pub use types::{GoalsPort, Millis, PathPort, PosePort};

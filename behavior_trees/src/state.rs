@@ -1,6 +1,7 @@
 //! The navigator's shared state that tree nodes read without DDS calls: the latest robot pose,
-//! the latest obstacle circles, the current navigation goal(s) and a zero-velocity command hook.
-//! The navigator (or a test) writes it from its subscriptions; nodes read it on every tick.
+//! the latest obstacle circles and a zero-velocity command hook. The navigator (or a test) writes
+//! it from its subscriptions; nodes read it on every tick. (The goal is not here: the navigator's
+//! goal session owns it and writes it to the blackboard.)
 
 use std::sync::{Arc, Mutex, MutexGuard};
 
@@ -19,12 +20,6 @@ pub struct NavStateData {
     pub robot_speed_m_s: f64,
     /// Latest obstacle circles (`radius` includes the safety radius).
     pub obstacles: Option<ObstacleArray>,
-    /// The goal of the active navigation (NavigateToPose, or the current pose of NavigateThroughPoses).
-    pub goal: Option<PoseStamped>,
-    /// All poses of an active NavigateThroughPoses goal (empty otherwise).
-    pub goals: Vec<PoseStamped>,
-    /// Incremented every time the navigator accepts a goal or a preemption.
-    pub goal_seq: u64,
 }
 
 impl std::fmt::Debug for NavStateData {
@@ -32,9 +27,6 @@ impl std::fmt::Debug for NavStateData {
         f.debug_struct("NavStateData")
             .field("robot_pose", &self.robot_pose.as_ref().map(|p| p.pose.xy_yaw()))
             .field("obstacles", &self.obstacles.as_ref().map(|o| o.obstacles.len()))
-            .field("goal", &self.goal.as_ref().map(|p| p.pose.xy_yaw()))
-            .field("goals", &self.goals.len())
-            .field("goal_seq", &self.goal_seq)
             .finish()
     }
 }
@@ -76,14 +68,6 @@ impl NavState {
     /// Sets the obstacles.
     pub fn set_obstacles(&self, o: ObstacleArray) {
         self.lock().obstacles = Some(o);
-    }
-
-    /// Sets the active goal(s) and bumps `goal_seq`.
-    pub fn set_goal(&self, goal: Option<PoseStamped>, goals: Vec<PoseStamped>) {
-        let mut d = self.lock();
-        d.goal = goal;
-        d.goals = goals;
-        d.goal_seq += 1;
     }
 
     /// Installs the zero-velocity hook.

@@ -14,7 +14,8 @@ use interfaces::geometry_msgs::PoseStamped;
 use interfaces::nav2_msgs::{ComputePathToPose, ComputePathToPoseResult};
 use interfaces::nav_msgs::Path;
 use interfaces::omninav_msgs::{ReachPose, ReachPoseFeedback, ReachPoseResult};
-use params::{NoParams, NodeConfig, NodeRuntime};
+use params::NoParams;
+use ros_node::{NodeConfig, NodeRuntime};
 
 const LIMIT: Duration = Duration::from_secs(8);
 
@@ -239,11 +240,11 @@ async fn clear_entire_costmap_calls_the_service_and_times_out_without_it() {
         .unwrap();
     let (seen_tx, mut seen) = tokio::sync::mpsc::unbounded_channel();
     let task = tokio::spawn(async move {
-        while let Ok((id, _)) = server.async_receive_request().await {
+        use futures::StreamExt;
+        let mut requests = std::pin::pin!(server.requests());
+        while let Some((id, _)) = requests.next().await {
             let _ = seen_tx.send(());
-            let _ = server
-                .async_send_response(id, ClearEntireCostmapResponse::default())
-                .await;
+            server.reply(id, ClearEntireCostmapResponse::default());
         }
     });
     tree.set("t", behavior_trees::Millis::from_ms(3000));

@@ -4,43 +4,28 @@
 //! canceled on the server), preemption in place, bad tree files, NavigateThroughPoses bounds,
 //! and the goal_pose topic (an action goal like any other: status, feedback, cancel).
 
+#![allow(clippy::unwrap_used, reason = "test helpers: a failed unwrap is a failed test")]
+
 mod common;
 
 use std::path::PathBuf;
 use std::time::Duration;
 
-use behavior_trees::{spawn_bt_navigator, NavigatorHandle};
+use behavior_trees::Navigator;
 use common::{fake_server, FakeServer, Script, Seen};
 use interfaces::geometry_msgs::{PoseStamped, Twist};
 use interfaces::nav2_msgs::{
-    ComputePathToPose, ComputePathToPoseResult, NavigateThroughPoses, NavigateThroughPosesGoal, NavigateToPose,
-    NavigateToPoseFeedback, NavigateToPoseGoal, NavigateToPoseResult, WaypointStatus,
+    ComputePathToPose, ComputePathToPoseResult, NavigateThroughPosesResult, NavigateToPoseFeedback,
+    NavigateToPoseResult, WaypointStatus,
 };
-use interfaces::nav_msgs::{Goals, Path};
+use interfaces::nav_msgs::Path;
 use interfaces::omninav_msgs::{ReachPose, ReachPoseResult};
 use interfaces::{GoalId, GoalStatusEnum, RosAction};
-use params::{qos, NoParams, NodeConfig, NodeRuntime, ParameterValue};
-use ros2_client::{ActionClient, Publisher};
+use params::{NoParams, ParamValue};
+use ros_node::testing::NavClient;
+use ros_node::{qos, ActionError, NodeConfig, NodeHandle, NodeRuntime, Publisher};
 
 const WAIT: Duration = Duration::from_secs(8);
-
-/// Sends a goal request, again when it is not answered within 3 s (at most 3 times): a request
-/// written before the server's reader matched ours is lost, and ros2-client's service wait only
-/// sees our side (the action leaf resends the same way). Returns the goal id and `accepted`.
-async fn resend_until_answered<F, Fut, E>(what: &str, send: F) -> (GoalId, bool)
-where
-    F: Fn() -> Fut,
-    Fut: std::future::Future<Output = Result<(GoalId, ros2_client::action::SendGoalResponse), E>>,
-    E: std::fmt::Debug,
-{
-    for _ in 0..3 {
-        if let Ok(r) = tokio::time::timeout(Duration::from_secs(3), send()).await {
-            let (id, resp) = r.unwrap_or_else(|e| panic!("{what} goal request: {e:?}"));
-            return (id, resp.accepted);
-        }
-    }
-    panic!("{what} never answered the goal request");
-}
 
 fn pose(x: f64, y: f64) -> PoseStamped {
     PoseStamped::from_xy_yaw("odom", Default::default(), x, y, 0.0)
@@ -54,137 +39,101 @@ fn test_tree(name: &str) -> String {
         .to_string()
 }
 
-type Client<A> = ActionClient<<A as RosAction>::Goal, <A as RosAction>::Result, <A as RosAction>::Feedback>;
-
-struct User {
-    rt: NodeRuntime,
-    to_pose: Client<NavigateToPose>,
-    through: Client<NavigateThroughPoses>,
+/// The user: a client node on `domain` once the navigator's servers are matched.
+async fn user(domain: u16) -> NavClient {
+    let u = NavClient::new("user", domain).unwrap();
+    u.wait_ready(WAIT).await.unwrap();
+    u
 }
 
-impl User {
-    async fn new(domain: u16) -> User {
-        let (mut rt, _) = NodeRuntime::new::<NoParams>(NodeConfig::new("user", domain)).unwrap();
-        let to_pose = rt.action_client::<NavigateToPose>("navigate_to_pose").unwrap();
-        let through = rt
-            .action_client::<NavigateThroughPoses>("navigate_through_poses")
-            .unwrap();
-        common::wait_service(&rt, to_pose.goal_client(), WAIT).await;
-        common::wait_service(&rt, through.goal_client(), WAIT).await;
-        common::wait_service(&rt, to_pose.result_client(), WAIT).await;
-        common::wait_service(&rt, through.result_client(), WAIT).await;
-        common::wait_service(&rt, to_pose.cancel_client(), WAIT).await;
-        User { rt, to_pose, through }
-    }
+/// Sends a NavigateToPose goal (resent until acknowledged) that must be accepted.
+async fn send(u: &NavClient, p: PoseStamped, tree: &str) -> GoalId {
+    u.send_pose(p, tree, WAIT)
+        .await
+        .expect("navigate_to_pose accepts the goal")
+}
 
-    async fn send(&self, p: PoseStamped, tree: &str) -> GoalId {
-        let goal = NavigateToPoseGoal {
-            pose: p,
-            behavior_tree: tree.to_string(),
-        };
-        let (id, accepted) =
-            resend_until_answered("navigate_to_pose", || self.to_pose.async_send_goal(goal.clone())).await;
-        assert!(accepted);
-        id
-    }
+/// Sends a NavigateThroughPoses goal with `poses`.
+async fn send_through(u: &NavClient, poses: Vec<PoseStamped>) -> Result<GoalId, ActionError> {
+    u.send_poses(poses, "", WAIT).await
+}
 
-    async fn result(&self, id: GoalId) -> (GoalStatusEnum, NavigateToPoseResult) {
-        tokio::time::timeout(Duration::from_secs(20), self.to_pose.async_request_result(id))
-            .await
-            .unwrap()
-            .unwrap()
-    }
-
-    /// Sends a NavigateThroughPoses goal with `poses`: its id and whether it was accepted.
-    async fn send_through(&self, poses: Vec<PoseStamped>) -> (GoalId, bool) {
-        let goal = NavigateThroughPosesGoal {
-            poses: Goals {
-                goals: poses,
-                ..Default::default()
-            },
-            behavior_tree: String::new(),
-        };
-        resend_until_answered("navigate_through_poses", || self.through.async_send_goal(goal.clone())).await
-    }
-
-    /// The first feedback of goal `id` (polled every 10 ms, at most 2 s).
-    async fn feedback(&self, id: GoalId) -> NavigateToPoseFeedback {
-        for _ in 0..200 {
-            if let Ok(Some(fb)) = self.to_pose.receive_feedback(id) {
-                return fb;
-            }
-            tokio::time::sleep(Duration::from_millis(10)).await;
-        }
-        panic!("no feedback for goal {id:?}");
-    }
-
-    /// Cancels `id` through the action's cancel service (asserting it is canceling) and returns
-    /// the status of its result.
-    async fn cancel(&self, id: GoalId) -> GoalStatusEnum {
-        let resp = tokio::time::timeout(
-            WAIT,
-            self.to_pose
-                .async_cancel_goal(id, ros2_client::builtin_interfaces::Time::ZERO),
-        )
+async fn result(u: &NavClient, id: GoalId) -> (GoalStatusEnum, NavigateToPoseResult) {
+    u.to_pose
+        .result(id, Some(Duration::from_secs(20)), |_| {})
         .await
         .unwrap()
-        .unwrap();
-        assert_eq!(resp.goals_canceling.len(), 1);
-        self.result(id).await.0
+}
+
+async fn through_result(u: &NavClient, id: GoalId) -> (GoalStatusEnum, NavigateThroughPosesResult) {
+    u.through
+        .result(id, Some(Duration::from_secs(20)), |_| {})
+        .await
+        .unwrap()
+}
+
+/// The first feedback of goal `id` (polled every 10 ms, at most 2 s).
+async fn feedback(u: &NavClient, id: GoalId) -> NavigateToPoseFeedback {
+    for _ in 0..200 {
+        if let Ok(Some(fb)) = u.to_pose.raw().receive_feedback(id) {
+            return fb;
+        }
+        tokio::time::sleep(Duration::from_millis(10)).await;
     }
+    panic!("no feedback for goal {id:?}");
+}
+
+/// Cancels `id` through the action's cancel service (asserting it is canceling) and returns
+/// the status of its result.
+async fn cancel(u: &NavClient, id: GoalId) -> GoalStatusEnum {
+    let resp = u.to_pose.cancel(id, WAIT).await.unwrap();
+    assert_eq!(resp.goals_canceling.len(), 1);
+    result(u, id).await.0
 }
 
 /// Waits for a goal with `status` on navigate_to_pose's status topic (`id`: that goal, else any).
-async fn goal_with_status(user: &User, id: Option<GoalId>, status: GoalStatusEnum) -> GoalId {
+async fn goal_with_status(user: &NavClient, id: Option<GoalId>, status: GoalStatusEnum) -> GoalId {
     let deadline = std::time::Instant::now() + WAIT;
     loop {
         assert!(
             std::time::Instant::now() < deadline,
             "no goal {id:?} {status:?} on the status topic"
         );
-        let Ok(Ok(a)) = tokio::time::timeout(Duration::from_millis(200), user.to_pose.async_receive_status()).await
+        let Ok(Ok(a)) =
+            tokio::time::timeout(Duration::from_millis(200), user.to_pose.raw().async_receive_status()).await
         else {
             continue;
         };
-        let wanted = |s: &&ros2_client::action_msgs::GoalStatus| {
-            s.status == status && id.is_none_or(|id| s.goal_info.goal_id == id)
-        };
+        let wanted = |s: &&ros_node::GoalStatus| s.status == status && id.is_none_or(|id| s.goal_info.goal_id == id);
         if let Some(s) = a.status_list.iter().find(wanted) {
             return s.goal_info.goal_id;
         }
     }
 }
 
-/// A `goal_pose` publisher on `rt`, once the navigator's subscriber matched (polled in slices:
-/// see common::wait_service).
+/// A `goal_pose` publisher on `rt`, once the navigator's subscriber matched.
 async fn goal_pose_publisher(rt: &mut NodeRuntime) -> Publisher<PoseStamped> {
     let publisher = rt.publisher::<PoseStamped>("goal_pose", qos::default()).unwrap();
-    for _ in 0..40 {
-        if rt
-            .wait_for_subscriber(&publisher, Duration::from_millis(200))
-            .await
-            .is_ok()
-        {
-            return publisher;
-        }
-    }
-    panic!("goal_pose subscriber not matched");
+    rt.wait_for_subscriber(&publisher, WAIT)
+        .await
+        .expect("goal_pose subscriber matched");
+    publisher
 }
 
 /// Navigator config with fast settings on `domain`.
 fn navigator_config(domain: u16, tree: &str, through_tree: &str) -> NodeConfig {
     NodeConfig::new("bt_navigator", domain)
-        .param("default_nav_to_pose_bt_xml", ParameterValue::String(test_tree(tree)))
+        .param("default_nav_to_pose_bt_xml", ParamValue::String(test_tree(tree)))
         .param(
             "default_nav_through_poses_bt_xml",
-            ParameterValue::String(test_tree(through_tree)),
+            ParamValue::String(test_tree(through_tree)),
         )
-        .param("default_server_timeout", ParameterValue::Integer(2000))
+        .param("default_server_timeout", ParamValue::Integer(2000))
 }
 
 /// Navigator with fast settings on `domain`.
-fn navigator(domain: u16, tree: &str, through_tree: &str) -> NavigatorHandle {
-    spawn_bt_navigator(navigator_config(domain, tree, through_tree)).unwrap()
+fn navigator(domain: u16, tree: &str, through_tree: &str) -> NodeHandle {
+    ros_node::spawn::<Navigator>(navigator_config(domain, tree, through_tree)).unwrap()
 }
 
 fn planner(domain: u16, code: u16) -> FakeServer<ComputePathToPose> {
@@ -228,14 +177,14 @@ async fn navigate_to_pose_succeeds_with_feedback() {
         Script::Succeed(Duration::from_millis(600), ReachPoseResult::default())
     });
     let nav = navigator(d, "quick.xml", "quick_through.xml");
-    let user = User::new(d).await;
-    let id = user.send(pose(2.0, 1.0), "").await;
-    let fb = user.feedback(id).await;
+    let user = user(d).await;
+    let id = send(&user, pose(2.0, 1.0), "").await;
+    let fb = feedback(&user, id).await;
     assert!(fb.navigation_time.to_secs_f64() >= 0.0);
-    let (status, result) = user.result(id).await;
+    let (status, result) = result(&user, id).await;
     assert_eq!(status, GoalStatusEnum::Succeeded);
     assert_eq!(result.error_code, 0);
-    nav.shutdown().await;
+    nav.stop(WAIT).await.unwrap();
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
@@ -245,9 +194,9 @@ async fn failing_leaf_code_is_the_result_code_and_behavior_tree_selects_the_file
     // The default tree (the shipped paper tree) would need a reach_pose server; the goal's
     // behavior_tree picks quick.xml.
     let nav = navigator(d, "../../trees/navigate_paper.xml", "quick_through.xml");
-    let user = User::new(d).await;
-    let id = user.send(pose(2.0, 1.0), &test_tree("quick.xml")).await;
-    let (status, result) = user.result(id).await;
+    let user = user(d).await;
+    let id = send(&user, pose(2.0, 1.0), &test_tree("quick.xml")).await;
+    let (status, result) = result(&user, id).await;
     assert_eq!(status, GoalStatusEnum::Aborted);
     assert_eq!(result.error_code, ComputePathToPoseResult::GOAL_OCCUPIED);
     assert_eq!(result.error_msg, "code 206");
@@ -257,7 +206,7 @@ async fn failing_leaf_code_is_the_result_code_and_behavior_tree_selects_the_file
         plans += 1;
     }
     assert_eq!(plans, 2);
-    nav.shutdown().await;
+    nav.stop(WAIT).await.unwrap();
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
@@ -268,20 +217,20 @@ async fn cancel_halts_the_tree_zeroes_cmd_vel_and_ends_canceled() {
         Script::Hold(ReachPoseResult::default())
     });
     let nav = navigator(d, "quick.xml", "quick_through.xml");
-    let mut user = User::new(d).await;
+    let mut user = user(d).await;
     let cmd_vel = user.rt.subscription::<Twist>("cmd_vel", qos::default()).unwrap();
     // (the runtime's graph waits restart in 200 ms slices; a miss only delays the first zero)
     let _ = user.rt.wait_for_publisher(&cmd_vel, WAIT).await;
-    let id = user.send(pose(2.0, 1.0), "").await;
+    let id = send(&user, pose(2.0, 1.0), "").await;
     let (reach_id, _) = next_goal(&mut reach).await;
-    assert_eq!(user.cancel(id).await, GoalStatusEnum::Canceled);
+    assert_eq!(cancel(&user, id).await, GoalStatusEnum::Canceled);
     match reach.next(WAIT).await {
         Some(Seen::Cancel(ids)) => assert_eq!(ids, vec![reach_id]),
         other => panic!("reach_pose goal not canceled: {other:?}"),
     }
     let (twist, _) = tokio::time::timeout(WAIT, cmd_vel.async_take()).await.unwrap().unwrap();
     assert_eq!(twist, Twist::default());
-    nav.shutdown().await;
+    nav.stop(WAIT).await.unwrap();
     drop(user);
 }
 
@@ -292,26 +241,26 @@ async fn with_enable_stamped_cmd_vel_the_cancel_zero_is_a_twist_stamped() {
     let mut reach = fake_server::<ReachPose, _>(d, "controller", "reach_pose", |_| {
         Script::Hold(ReachPoseResult::default())
     });
-    let nav = spawn_bt_navigator(
+    let nav = ros_node::spawn::<Navigator>(
         navigator_config(d, "quick.xml", "quick_through.xml")
-            .param("enable_stamped_cmd_vel", ParameterValue::Boolean(true))
-            .param("robot_base_frame", ParameterValue::String("base_footprint".into())),
+            .param("enable_stamped_cmd_vel", ParamValue::Boolean(true))
+            .param("robot_base_frame", ParamValue::String("base_footprint".into())),
     )
     .unwrap();
-    let mut user = User::new(d).await;
+    let mut user = user(d).await;
     let cmd_vel = user
         .rt
         .subscription::<interfaces::geometry_msgs::TwistStamped>("cmd_vel", qos::default())
         .unwrap();
     // (the runtime's graph waits restart in 200 ms slices; a miss only delays the first zero)
     let _ = user.rt.wait_for_publisher(&cmd_vel, WAIT).await;
-    let id = user.send(pose(2.0, 1.0), "").await;
+    let id = send(&user, pose(2.0, 1.0), "").await;
     next_goal(&mut reach).await;
-    assert_eq!(user.cancel(id).await, GoalStatusEnum::Canceled);
+    assert_eq!(cancel(&user, id).await, GoalStatusEnum::Canceled);
     let (zero, _) = tokio::time::timeout(WAIT, cmd_vel.async_take()).await.unwrap().unwrap();
     assert_eq!(zero.twist, Twist::default());
     assert_eq!(zero.header.frame_id, "base_footprint", "stamped in robot_base_frame");
-    nav.shutdown().await;
+    nav.stop(WAIT).await.unwrap();
     drop(user);
 }
 
@@ -323,12 +272,12 @@ async fn a_new_goal_preempts_in_place() {
         Script::Hold(ReachPoseResult::default())
     });
     let nav = navigator(d, "quick.xml", "quick_through.xml");
-    let user = User::new(d).await;
-    let first = user.send(pose(2.0, 1.0), "").await;
+    let user = user(d).await;
+    let first = send(&user, pose(2.0, 1.0), "").await;
     let (_, g1) = next_goal(&mut reach).await;
     assert_eq!(g1.pose.pose.position.x, 2.0);
-    let second = user.send(pose(-1.0, 3.0), "").await;
-    let (status, _) = user.result(first).await;
+    let second = send(&user, pose(-1.0, 3.0), "").await;
+    let (status, _) = result(&user, first).await;
     assert_eq!(status, GoalStatusEnum::Aborted, "the preempted goal ends, as Nav2's");
     let (_, g2) = next_goal(&mut reach).await;
     assert_eq!(
@@ -339,28 +288,25 @@ async fn a_new_goal_preempts_in_place() {
     // Replanned, not only re-targeted: the path sent with the new goal is the new plan's.
     let end = g2.path.poses.last().map(|p| (p.pose.position.x, p.pose.position.y));
     assert_eq!(end, Some((-1.0, 3.0)), "ReachPose got the new plan's path");
-    let _ = user
-        .to_pose
-        .async_cancel_goal(second, ros2_client::builtin_interfaces::Time::ZERO)
-        .await;
-    let (status, _) = user.result(second).await;
+    let _ = user.to_pose.cancel(second, WAIT).await;
+    let (status, _) = result(&user, second).await;
     assert_eq!(status, GoalStatusEnum::Canceled);
-    nav.shutdown().await;
+    nav.stop(WAIT).await.unwrap();
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn bad_tree_files_abort_with_nav2s_code_and_located_errors() {
     let d = 84;
     let nav = navigator(d, "quick.xml", "quick_through.xml");
-    let user = User::new(d).await;
-    let id = user.send(pose(1.0, 0.0), "/nonexistent/tree.xml").await;
-    let (status, r) = user.result(id).await;
+    let user = user(d).await;
+    let id = send(&user, pose(1.0, 0.0), "/nonexistent/tree.xml").await;
+    let (status, r) = result(&user, id).await;
     assert_eq!(status, GoalStatusEnum::Aborted);
     assert_eq!(r.error_code, NavigateToPoseResult::FAILED_TO_LOAD_BEHAVIOR_TREE);
     assert!(r.error_msg.contains("does not exist"), "{}", r.error_msg);
 
-    let id = user.send(pose(1.0, 0.0), &test_tree("bad.xml")).await;
-    let (status, r) = user.result(id).await;
+    let id = send(&user, pose(1.0, 0.0), &test_tree("bad.xml")).await;
+    let (status, r) = result(&user, id).await;
     assert_eq!(status, GoalStatusEnum::Aborted);
     assert_eq!(r.error_code, NavigateToPoseResult::FAILED_TO_LOAD_BEHAVIOR_TREE);
     assert!(
@@ -373,7 +319,7 @@ async fn bad_tree_files_abort_with_nav2s_code_and_located_errors() {
         "unknown node located: {}",
         r.error_msg
     );
-    nav.shutdown().await;
+    nav.stop(WAIT).await.unwrap();
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
@@ -383,14 +329,10 @@ async fn navigate_through_poses_visits_each_pose_and_is_bounded() {
         Script::Succeed(Duration::from_millis(30), ReachPoseResult::default())
     });
     let nav = navigator(d, "quick.xml", "quick_through.xml");
-    let user = User::new(d).await;
+    let user = user(d).await;
     let poses: Vec<PoseStamped> = (1..=5).map(|i| pose(f64::from(i), 0.0)).collect();
-    let (id, accepted) = user.send_through(poses.clone()).await;
-    assert!(accepted);
-    let (status, r) = tokio::time::timeout(Duration::from_secs(20), user.through.async_request_result(id))
-        .await
-        .unwrap()
-        .unwrap();
+    let id = send_through(&user, poses.clone()).await.unwrap();
+    let (status, r) = through_result(&user, id).await;
     assert_eq!(status, GoalStatusEnum::Succeeded);
     assert_eq!(r.waypoint_statuses.len(), 5);
     assert!(r
@@ -403,8 +345,11 @@ async fn navigate_through_poses_visits_each_pose_and_is_bounded() {
     }
     // six poses exceed max_poses = 5: rejected
     let six: Vec<PoseStamped> = (1..=6).map(|i| pose(f64::from(i), 0.0)).collect();
-    assert!(!user.send_through(six).await.1);
-    nav.shutdown().await;
+    assert!(matches!(
+        send_through(&user, six).await,
+        Err(ActionError::Rejected { .. })
+    ));
+    nav.stop(WAIT).await.unwrap();
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
@@ -420,7 +365,7 @@ async fn goal_pose_topic_starts_navigation() {
     publisher.publish(pose(4.0, -2.0)).unwrap();
     let (_, g) = next_goal(&mut reach).await;
     assert_eq!((g.pose.pose.position.x, g.pose.pose.position.y), (4.0, -2.0));
-    nav.shutdown().await;
+    nav.stop(WAIT).await.unwrap();
 }
 
 /// The goal_pose topic, as RViz's goal tool uses it: the navigator sends itself a NavigateToPose
@@ -434,7 +379,7 @@ async fn goal_pose_runs_as_a_navigate_to_pose_goal_with_status_feedback_and_canc
         Script::Hold(ReachPoseResult::default())
     });
     let nav = navigator(d, "quick.xml", "quick_through.xml");
-    let mut user = User::new(d).await;
+    let mut user = user(d).await;
     let publisher = goal_pose_publisher(&mut user.rt).await;
     publisher.publish(pose(4.0, -2.0)).unwrap();
 
@@ -442,16 +387,16 @@ async fn goal_pose_runs_as_a_navigate_to_pose_goal_with_status_feedback_and_canc
     let id = goal_with_status(&user, None, GoalStatusEnum::Executing).await;
     let (_, g) = next_goal(&mut reach).await;
     assert_eq!((g.pose.pose.position.x, g.pose.pose.position.y), (4.0, -2.0));
-    user.feedback(id).await;
+    feedback(&user, id).await;
 
     // Canceled through the action, as `ros2 action` or RViz's Nav2 panel would.
-    assert_eq!(user.cancel(id).await, GoalStatusEnum::Canceled);
+    assert_eq!(cancel(&user, id).await, GoalStatusEnum::Canceled);
     goal_with_status(&user, Some(id), GoalStatusEnum::Canceled).await;
     match reach.next(WAIT).await {
         Some(Seen::Cancel(ids)) => assert_eq!(ids.len(), 1),
         other => panic!("reach_pose goal not canceled: {other:?}"),
     }
-    nav.shutdown().await;
+    nav.stop(WAIT).await.unwrap();
 }
 
 /// `tree_nodes_model_file`: the navigator writes the TreeNodesModel of our nodes at start-up, and
@@ -461,15 +406,14 @@ async fn tree_nodes_model_file_is_written_at_start_up() {
     let d = 101;
     let file = std::env::temp_dir().join(format!("omninav_nav_nodes_{}.xml", std::process::id()));
     let cfg = |path: String| {
-        navigator_config(d, "quick.xml", "quick_through.xml")
-            .param("tree_nodes_model_file", ParameterValue::String(path))
+        navigator_config(d, "quick.xml", "quick_through.xml").param("tree_nodes_model_file", ParamValue::String(path))
     };
-    let nav = spawn_bt_navigator(cfg(file.display().to_string())).unwrap();
+    let nav = ros_node::spawn::<Navigator>(cfg(file.display().to_string())).unwrap();
     let xml = std::fs::read_to_string(&file).unwrap();
     std::fs::remove_file(&file).unwrap();
     assert_eq!(xml, behavior_trees::tree_nodes_model_xml(false));
-    nav.shutdown().await;
-    let e = spawn_bt_navigator(cfg("/nonexistent/dir/nodes.xml".into())).unwrap_err();
+    nav.stop(WAIT).await.unwrap();
+    let e = ros_node::spawn::<Navigator>(cfg("/nonexistent/dir/nodes.xml".into())).unwrap_err();
     assert!(e.to_string().contains("/nonexistent/dir/nodes.xml"), "{e}");
 }
 
@@ -492,10 +436,9 @@ async fn navigate_through_poses_reports_waypoint_statuses() {
         }
     });
     let nav = navigator(d, "quick.xml", "quick_through.xml");
-    let user = User::new(d).await;
+    let user = user(d).await;
     let poses: Vec<PoseStamped> = (1..=3).map(|i| pose(f64::from(i), 0.0)).collect();
-    let (id, accepted) = user.send_through(poses.clone()).await;
-    assert!(accepted);
+    let id = send_through(&user, poses.clone()).await.unwrap();
     let (pending, completed, failed) = (
         WaypointStatus::PENDING,
         WaypointStatus::COMPLETED,
@@ -505,7 +448,7 @@ async fn navigate_through_poses_reports_waypoint_statuses() {
     // While the second pose runs, the feedback shows the first one COMPLETED.
     let mut seen = Vec::new();
     for _ in 0..300 {
-        if let Ok(Some(fb)) = user.through.receive_feedback(id) {
+        if let Ok(Some(fb)) = user.through.raw().receive_feedback(id) {
             seen = statuses(&fb.waypoint_statuses);
             if seen.first() == Some(&completed) {
                 break;
@@ -515,10 +458,7 @@ async fn navigate_through_poses_reports_waypoint_statuses() {
     }
     assert_eq!(seen, [completed, pending, pending], "feedback waypoint_statuses");
 
-    let (status, r) = tokio::time::timeout(Duration::from_secs(20), user.through.async_request_result(id))
-        .await
-        .unwrap()
-        .unwrap();
+    let (status, r) = through_result(&user, id).await;
     assert_eq!(status, GoalStatusEnum::Aborted);
     assert_eq!(r.error_code, ReachPoseResult::STALLED);
     assert_eq!(statuses(&r.waypoint_statuses), [completed, failed, pending]);
@@ -526,7 +466,7 @@ async fn navigate_through_poses_reports_waypoint_statuses() {
     assert_eq!((w.waypoint_index, w.error_code), (1, ReachPoseResult::STALLED));
     assert_eq!(w.error_msg, "stalled at 2");
     assert_eq!(w.waypoint_pose, poses[1]);
-    nav.shutdown().await;
+    nav.stop(WAIT).await.unwrap();
 }
 
 /// The shipped global-route tree: the direct plan is refused (NO_VALID_PATH), the recovery
@@ -559,13 +499,13 @@ async fn route_tree_switches_to_the_global_route_and_follows_it() {
         Script::Succeed(Duration::from_millis(30), ReachPoseResult::default())
     });
     let nav = navigator(d, "quick.xml", "quick_through.xml");
-    let user = User::new(d).await;
+    let user = user(d).await;
     let shipped = behavior_trees::trees_dir()
         .join("navigate_w_global_route.xml")
         .display()
         .to_string();
-    let id = user.send(pose(3.0, 0.0), &shipped).await;
-    let (status, r) = user.result(id).await;
+    let id = send(&user, pose(3.0, 0.0), &shipped).await;
+    let (status, r) = result(&user, id).await;
     assert_eq!(status, GoalStatusEnum::Succeeded, "{r:?}");
     let mut reached = Vec::new();
     while let Some(Seen::Goal(_, g)) = reach.next(Duration::from_millis(200)).await {
@@ -575,7 +515,7 @@ async fn route_tree_switches_to_the_global_route_and_follows_it() {
     // One ReachPose goal: the goal itself, with the route as its reference path.
     let route = vec![(0.0, 0.0), (1.0, 1.0), (2.0, 1.0), (3.0, 0.0)];
     assert_eq!(reached, vec![((3.0, 0.0), route)]);
-    nav.shutdown().await;
+    nav.stop(WAIT).await.unwrap();
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
@@ -585,13 +525,13 @@ async fn btlog_dir_writes_one_replayable_btlog_per_run() {
     std::fs::create_dir_all(&dir).unwrap();
     let _planner = planner(d, ComputePathToPoseResult::GOAL_OCCUPIED);
     let cfg = navigator_config(d, "quick.xml", "quick_through.xml")
-        .param("btlog_dir", ParameterValue::String(dir.display().to_string()));
-    let nav = spawn_bt_navigator(cfg).unwrap();
-    let user = User::new(d).await;
-    let id = user.send(pose(2.0, 1.0), "").await;
-    let (status, _) = user.result(id).await;
+        .param("btlog_dir", ParamValue::String(dir.display().to_string()));
+    let nav = ros_node::spawn::<Navigator>(cfg).unwrap();
+    let user = user(d).await;
+    let id = send(&user, pose(2.0, 1.0), "").await;
+    let (status, _) = result(&user, id).await;
     assert_eq!(status, GoalStatusEnum::Aborted);
-    nav.shutdown().await;
+    nav.stop(WAIT).await.unwrap();
     let logs: Vec<_> = std::fs::read_dir(&dir)
         .unwrap()
         .filter_map(|e| e.ok().map(|e| e.path()))

@@ -43,10 +43,6 @@ fn a_misspelt_node_is_reported_with_file_line_and_column() {
 fn paper_tree_retries_then_fails_when_nothing_answers() {
     for t in &TREES[..2] {
         let cx = NavContext::offline();
-        cx.state.set_goal(
-            Some(PoseStamped::from_xy_yaw("map", Default::default(), 1.0, 0.0, 0.0)),
-            Vec::new(),
-        );
         let mut f = factory(&cx);
         let clock = ManualClock::new();
         f.set_clock(Arc::new(clock.clone()));

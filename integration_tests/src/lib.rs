@@ -2,6 +2,8 @@
 //! helpers: the scenario paths, one stack at a time per test process (each test on its own DDS
 //! domain, in 90..139), the stack + client start-up and the checks on what the robot did.
 
+#![warn(missing_docs)]
+
 use omninav::stack::client::NavClient;
 use omninav::stack::recorder::RunLog;
 use omninav::stack::{Stack, StackOptions};

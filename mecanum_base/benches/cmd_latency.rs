@@ -8,8 +8,9 @@
 use futures::StreamExt;
 use interfaces::geometry_msgs::Twist;
 use interfaces::sensor_msgs::JointState;
-use mecanum_base::node::{run_base_controller, BaseControllerParams};
-use params::{qos, NoParams, NodeConfig, NodeRuntime};
+use mecanum_base::node::{BaseController, BaseControllerParams};
+use params::NoParams;
+use ros_node::{qos, NodeConfig, NodeRuntime};
 use std::time::{Duration, Instant};
 
 const D: u16 = 35;
@@ -26,7 +27,7 @@ async fn measure<M: 'static, S>(
     matches: impl Fn(&M, f64) -> bool,
 ) -> Vec<f64>
 where
-    S: futures::Stream<Item = Result<(M, ros2_client::MessageInfo), ros2_client::ReadError>> + Unpin,
+    S: futures::Stream<Item = Result<(M, ros_node::MessageInfo), ros_node::ReadError>> + Unpin,
 {
     let mut out = Vec::with_capacity(N);
     let mut lost = 0;
@@ -61,8 +62,7 @@ where
 async fn main() {
     // ours: probe -> cmd_vel -> base_controller -> wheel_commands -> probe
     let (rt, p) = NodeRuntime::new::<BaseControllerParams>(NodeConfig::new("base_controller", D)).expect("node");
-    let stop = rt.shutdown();
-    let node = tokio::spawn(run_base_controller(rt, p));
+    let node = ros_node::spawn_on::<BaseController>(rt, p).expect("node");
     let (mut probe, _) = NodeRuntime::new::<NoParams>(NodeConfig::new("probe", D)).expect("probe");
     let cmd = std::sync::Arc::new(probe.publisher::<Twist>("cmd_vel", qos::reliable(10)).expect("pub"));
     let wheels = probe
@@ -97,8 +97,7 @@ async fn main() {
         },
     )
     .await;
-    stop.trigger();
-    let _ = node.await;
+    let _ = node.stop(Duration::from_secs(5)).await;
 
     // baseline: one plain DDS hop probe -> listener
     let (mut listener, _) = NodeRuntime::new::<NoParams>(NodeConfig::new("listener", D)).expect("listener");

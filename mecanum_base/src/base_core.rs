@@ -19,11 +19,7 @@ pub struct BaseSettings {
 impl Default for BaseSettings {
     fn default() -> Self {
         Self {
-            geometry: MecanumGeometry {
-                wheel_radius_m: 0.1,
-                half_wheelbase_m: 0.3,
-                half_track_m: 0.2,
-            },
+            geometry: MecanumGeometry::PAPER,
             max_wheel_speed_rad_s: 4.0,
             cmd_timeout_s: 0.5,
         }

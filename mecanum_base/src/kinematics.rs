@@ -74,6 +74,14 @@ pub struct MecanumGeometry {
 }
 
 impl MecanumGeometry {
+    /// The robot of the paper (Bernardo et al. 2023): r = 0.1 m, lx = 0.3 m, ly = 0.2 m; the
+    /// default of every node and example.
+    pub const PAPER: MecanumGeometry = MecanumGeometry {
+        wheel_radius_m: 0.1,
+        half_wheelbase_m: 0.3,
+        half_track_m: 0.2,
+    };
+
     /// Makes a geometry, checking every length is finite and positive.
     pub fn new(wheel_radius_m: f64, half_wheelbase_m: f64, half_track_m: f64) -> Result<Self, GeometryError> {
         let g = Self {
@@ -184,7 +192,7 @@ mod tests {
 
     #[test]
     fn twist_wheels_drop_the_null_space_part_and_keep_the_twist() {
-        let g = MecanumGeometry::new(0.1, 0.3, 0.2).expect("valid");
+        let g = MecanumGeometry::PAPER;
         let w = [1.31, 4.0, 4.0, 1.35];
         let t = g.twist_wheels(&w);
         let (a, b) = (g.forward(&w), g.forward(&t));
@@ -211,7 +219,7 @@ mod tests {
 
     #[test]
     fn round_trip_on_paper_geometry() {
-        let g = MecanumGeometry::new(0.1, 0.3, 0.2).expect("valid");
+        let g = MecanumGeometry::PAPER;
         let v = BodyTwist {
             vx_m_s: 0.3,
             vy_m_s: -0.2,

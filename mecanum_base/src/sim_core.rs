@@ -18,53 +18,7 @@ use rand::SeedableRng;
 use rand_distr::{Distribution, Normal};
 use thiserror::Error;
 
-/// A planar pose: position (m) and yaw (rad).
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct Pose2D {
-    /// x (m).
-    pub x_m: f64,
-    /// y (m).
-    pub y_m: f64,
-    /// Yaw (rad), counter-clockwise.
-    pub yaw_rad: f64,
-}
-
-impl Pose2D {
-    /// Makes a pose.
-    pub fn new(x_m: f64, y_m: f64, yaw_rad: f64) -> Self {
-        Self { x_m, y_m, yaw_rad }
-    }
-
-    /// `self ∘ other`: `other` expressed in the frame of `self`, brought to the parent frame.
-    pub fn compose(&self, other: &Pose2D) -> Pose2D {
-        let (s, c) = self.yaw_rad.sin_cos();
-        Pose2D {
-            x_m: self.x_m + c * other.x_m - s * other.y_m,
-            y_m: self.y_m + s * other.x_m + c * other.y_m,
-            yaw_rad: wrap_angle(self.yaw_rad + other.yaw_rad),
-        }
-    }
-
-    /// A point given in this pose's frame, in the parent frame.
-    pub fn transform_point(&self, x_m: f64, y_m: f64) -> (f64, f64) {
-        let (s, c) = self.yaw_rad.sin_cos();
-        (self.x_m + c * x_m - s * y_m, self.y_m + s * x_m + c * y_m)
-    }
-
-    /// True when every field is finite.
-    pub fn is_finite(&self) -> bool {
-        self.x_m.is_finite() && self.y_m.is_finite() && self.yaw_rad.is_finite()
-    }
-}
-
-/// Wraps an angle to (-pi, pi].
-pub fn wrap_angle(a: f64) -> f64 {
-    let mut r = a.rem_euclid(2.0 * std::f64::consts::PI);
-    if r > std::f64::consts::PI {
-        r -= 2.0 * std::f64::consts::PI;
-    }
-    r
-}
+pub use crate::geometry::Pose2D;
 
 /// A circular obstacle in the world frame.
 #[derive(Debug, Clone, PartialEq)]
@@ -203,11 +157,7 @@ pub struct SimSettings {
 impl Default for SimSettings {
     fn default() -> Self {
         Self {
-            geometry: MecanumGeometry {
-                wheel_radius_m: 0.1,
-                half_wheelbase_m: 0.3,
-                half_track_m: 0.2,
-            },
+            geometry: MecanumGeometry::PAPER,
             max_wheel_speed_rad_s: 4.0,
             lasers: vec![LaserSettings::front(), LaserSettings::rear()],
         }

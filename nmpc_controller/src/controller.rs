@@ -2,7 +2,10 @@
 //! Clarabel QP, with warm start by shifting, typed failures and a safe fallback command.
 
 // Small fixed-size matrix code reads best with explicit indices.
-#![allow(clippy::needless_range_loop)]
+#![allow(
+    clippy::needless_range_loop,
+    reason = "small fixed-size matrix code reads best with explicit indices"
+)]
 
 use crate::model::{discrete_step_jac, stage_cost, terminal_cost, wrap_angle};
 use crate::obstacles::{keep_outs, tangent_half_plane, KeepOut, Obstacles};
@@ -35,7 +38,7 @@ pub enum SolveError {
     #[error("invalid input: {0}")]
     InvalidInput(String),
     /// The goal position violates an obstacle constraint by more than
-    /// [`GOAL_OVERLAP_TOLERANCE_M`] (it can never be reached).
+    /// `GOAL_OVERLAP_TOLERANCE_M` (it can never be reached).
     #[error("goal lies inside an obstacle (clearance {clearance_m:.3} m)")]
     GoalInObstacle {
         /// Signed distance (m) of the goal to the nearest keep-out disc (< 0).

@@ -65,7 +65,7 @@
 //! ```
 //! use nmpc_controller::{Nmpc, NmpcSettings, Obstacles, Circle, plant_step};
 //! use mecanum_base::MecanumGeometry;
-//! let g = MecanumGeometry::new(0.1, 0.3, 0.2).unwrap();
+//! let g = MecanumGeometry::PAPER;
 //! let s = NmpcSettings::default();
 //! let mut nmpc = Nmpc::new(s.clone(), g).unwrap();
 //! let obstacles = Obstacles { circles: vec![Circle { x_m: 1.0, y_m: 0.0, radius_m: 1.0 }], points: vec![] };
@@ -76,6 +76,8 @@
 //!     x = plant_step(&g, s.integrator, s.dt_s, &x, &r.command_rad_s);
 //! }
 //! ```
+
+#![warn(missing_docs)]
 
 mod controller;
 pub mod model;

@@ -4,25 +4,17 @@
 //! same function the controller predicts with.
 
 // Small fixed-size matrix code reads best with explicit indices.
-#![allow(clippy::needless_range_loop)]
+#![allow(
+    clippy::needless_range_loop,
+    reason = "small fixed-size matrix code reads best with explicit indices"
+)]
 
 use crate::settings::{Integrator, NmpcSettings};
 use mecanum_base::MecanumGeometry;
+#[cfg(test)]
 use std::f64::consts::PI;
 
-/// Wraps an angle (rad) into `[-pi, pi]`. Non-finite input is returned unchanged.
-pub fn wrap_angle(a: f64) -> f64 {
-    if !a.is_finite() {
-        return a;
-    }
-    let w = (a + PI).rem_euclid(2.0 * PI) - PI;
-    // rem_euclid maps +pi to -pi; keep +pi for inputs that were exactly +pi.
-    if w == -PI && a > 0.0 {
-        PI
-    } else {
-        w
-    }
-}
+pub use mecanum_base::geometry::wrap_angle;
 
 /// The tracking error `x - goal` with the yaw component wrapped to `[-pi, pi]`.
 pub fn state_error(state: &[f64; 3], goal: &[f64; 3]) -> [f64; 3] {

@@ -11,7 +11,7 @@ use nmpc_controller::{
 };
 
 fn paper_geometry() -> MecanumGeometry {
-    MecanumGeometry::new(0.1, 0.3, 0.2).expect("valid")
+    MecanumGeometry::PAPER
 }
 
 fn field_of(e: SettingsError) -> String {

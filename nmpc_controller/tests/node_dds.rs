@@ -4,21 +4,18 @@
 //! commands zero at once, a canceled ComputePathToPose stops planning and ends CANCELED, a
 //! refused parameter set keeps the old value, and `enable_stamped_cmd_vel` publishes TwistStamped.
 
+#![allow(clippy::unwrap_used, reason = "test helpers: a failed unwrap is a failed test")]
+
 use futures::StreamExt;
-use interfaces::geometry_msgs::{PoseStamped, PoseWithCovariance, Twist, TwistStamped};
+use interfaces::geometry_msgs::{PoseStamped, PoseWithCovariance, Twist};
 use interfaces::nav2_msgs::{ComputePathToPose, ComputePathToPoseGoal, ComputePathToPoseResult};
 use interfaces::nav_msgs::{Odometry, Path};
 use interfaces::omninav_msgs::{ReachPose, ReachPoseGoal, ReachPoseResult};
 use interfaces::std_msgs::Header;
 use interfaces::{GoalStatusEnum, RosAction};
-use nmpc_controller::node::run_nmpc_controller;
-use params::{call_service, qos, NoParams, NodeConfig, NodeRuntime, ParameterValue, Shutdown};
-use ros2_client::action::ActionClient;
-use ros2_client::parameters::raw;
-use ros2_client::rcl_interfaces::{
-    GetParametersRequest, GetParametersResponse, SetParametersRequest, SetParametersResponse,
-};
-use ros2_client::{Client, ServiceMapping, ServiceTypeName};
+use nmpc_controller::node::NmpcControllerNode;
+use params::{NoParams, ParamValue};
+use ros_node::{qos, CmdVelSubscription, GoalClient, NodeConfig, NodeHandle, NodeRuntime, ParamClient, Shutdown};
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
@@ -37,6 +34,7 @@ struct PlantLog {
 
 struct Stack {
     shutdown: Shutdown,
+    node: NodeHandle,
     client: NodeRuntime,
     log: Arc<Mutex<PlantLog>>,
     tasks: Vec<tokio::task::JoinHandle<()>>,
@@ -45,6 +43,10 @@ struct Stack {
 impl Stack {
     async fn stop(self) {
         self.shutdown.trigger();
+        self.node
+            .stop(Duration::from_secs(5))
+            .await
+            .expect("the node stops cleanly");
         for t in self.tasks {
             let _ = tokio::time::timeout(Duration::from_secs(5), t).await;
         }
@@ -53,24 +55,19 @@ impl Stack {
 
 /// Starts the node with `params`, a plant at `start` integrating cmd_vel every 10 ms and
 /// publishing odom, and a client node; all on `domain`.
-async fn start(domain: u16, params: &[(&str, ParameterValue)], start: [f64; 3]) -> Stack {
+async fn start(domain: u16, params: &[(&str, ParamValue)], start: [f64; 3]) -> Stack {
     start_plant(domain, params, start, false).await
 }
 
 /// As [`start`]; the plant reads cmd_vel as TwistStamped when `stamped`.
-async fn start_plant(domain: u16, params: &[(&str, ParameterValue)], start: [f64; 3], stamped: bool) -> Stack {
-    params::init_tracing(None, &[]);
+async fn start_plant(domain: u16, params: &[(&str, ParamValue)], start: [f64; 3], stamped: bool) -> Stack {
+    ros_node::init_tracing(None, &[]);
     let shutdown = Shutdown::new();
     let mut cfg = NodeConfig::new("nmpc_controller", domain);
     for (k, v) in params {
         cfg = cfg.param(k, v.clone());
     }
-    let sd = shutdown.clone();
-    let node = tokio::spawn(async move {
-        if let Err(e) = run_nmpc_controller(cfg, sd).await {
-            panic!("node failed: {e}");
-        }
-    });
+    let node = ros_node::spawn::<NmpcControllerNode>(cfg).expect("node starts");
 
     let log = Arc::new(Mutex::new(PlantLog {
         pose: start,
@@ -80,26 +77,13 @@ async fn start_plant(domain: u16, params: &[(&str, ParameterValue)], start: [f64
     let odom_pub = plant
         .publisher::<Odometry>("odom", qos::reliable(5))
         .expect("odom publisher");
-    let (plain_sub, stamped_sub) = if stamped {
-        let s = plant.subscription::<TwistStamped>("cmd_vel", qos::default());
-        (None, Some(s.expect("cmd_vel subscription")))
-    } else {
-        let s = plant.subscription::<Twist>("cmd_vel", qos::default());
-        (Some(s.expect("cmd_vel subscription")), None)
-    };
+    let cmd_vel = CmdVelSubscription::new(&mut plant, "cmd_vel", stamped).expect("cmd_vel subscription");
     let plant_log = Arc::clone(&log);
     let sd = shutdown.clone();
     let plant_task = tokio::spawn(async move {
         let _keep = &plant;
         // One stream of (header if stamped, twist), whichever type is subscribed.
-        let mut cmds = match (&plain_sub, &stamped_sub) {
-            (Some(s), _) => s.async_stream().map(|r| r.map(|(t, _)| (None, t))).boxed(),
-            (_, Some(s)) => s
-                .async_stream()
-                .map(|r| r.map(|(t, _)| (Some(t.header), t.twist)))
-                .boxed(),
-            _ => futures::stream::pending().boxed(),
-        };
+        let mut cmds = std::pin::pin!(cmd_vel.stream());
         let mut tick = tokio::time::interval(Duration::from_millis(10));
         let mut twist = Twist::default();
         loop {
@@ -136,21 +120,16 @@ async fn start_plant(domain: u16, params: &[(&str, ParameterValue)], start: [f64
     let (client, _) = NodeRuntime::new::<NoParams>(NodeConfig::new("test_client", domain)).expect("client node");
     Stack {
         shutdown,
+        node,
         client,
         log,
-        tasks: vec![node, plant_task],
+        tasks: vec![plant_task],
     }
 }
 
-async fn action_client<A: RosAction>(rt: &mut NodeRuntime, name: &str) -> ActionClient<A::Goal, A::Result, A::Feedback>
-where
-    A::Goal: 'static,
-    A::Result: 'static,
-{
-    let c = rt.action_client::<A>(name).expect("action client");
-    rt.wait_for_service(c.goal_client(), T).await.expect("goal service");
-    rt.wait_for_service(c.result_client(), T).await.expect("result service");
-    rt.wait_for_service(c.cancel_client(), T).await.expect("cancel service");
+async fn action_client<A: RosAction>(rt: &mut NodeRuntime, name: &str) -> GoalClient<A> {
+    let c = GoalClient::<A>::new(rt, name).expect("action client");
+    c.wait_for_server(rt, T).await.expect("action server");
     c
 }
 
@@ -158,32 +137,25 @@ fn pose(x: f64, y: f64, yaw: f64) -> PoseStamped {
     PoseStamped::from_xy_yaw("odom", Default::default(), x, y, yaw)
 }
 
-/// Sends `goal` and checks it was accepted; sends it again when unanswered within 3 s (at most 3
-/// times): a request written before the server's reader matched ours is lost, and ros2-client's
-/// service wait only sees the client side (the ReachPose leaf resends the same way).
-async fn send_goal<G, R, F>(c: &ActionClient<G, R, F>, goal: G) -> interfaces::GoalId
-where
-    G: ros2_client::Message + Clone + 'static,
-    R: ros2_client::Message + Clone,
-    F: ros2_client::Message,
-{
-    for _ in 0..3 {
-        if let Ok(r) = tokio::time::timeout(Duration::from_secs(3), c.async_send_goal(goal.clone())).await {
-            let (id, resp) = r.expect("sent");
-            assert!(resp.accepted, "goal refused");
-            return id;
-        }
-    }
-    panic!("the goal request was never answered");
+/// Sends `goal` (resent until acknowledged) and checks it was accepted.
+async fn send_goal<A: RosAction>(c: &GoalClient<A>, goal: A::Goal) -> interfaces::GoalId {
+    c.send_goal(goal, T).await.expect("goal accepted")
 }
 
-fn fast() -> Vec<(&'static str, ParameterValue)> {
+/// The node's parameter services, matched.
+async fn param_client(rt: &mut NodeRuntime) -> ParamClient {
+    let pc = ParamClient::new(rt, "/nmpc_controller", T).expect("parameter client");
+    pc.wait(rt).await.expect("parameter services");
+    pc
+}
+
+fn fast() -> Vec<(&'static str, ParamValue)> {
     vec![
-        ("dt", ParameterValue::Double(0.1)),
-        ("N", ParameterValue::Integer(20)),
-        ("R", ParameterValue::DoubleArray(vec![1.0; 4])),
-        ("u_min", ParameterValue::Double(-10.0)),
-        ("u_max", ParameterValue::Double(10.0)),
+        ("dt", ParamValue::Double(0.1)),
+        ("N", ParamValue::Integer(20)),
+        ("R", ParamValue::DoubleArray(vec![1.0; 4])),
+        ("u_min", ParamValue::Double(-10.0)),
+        ("u_max", ParamValue::Double(10.0)),
     ]
 }
 
@@ -203,21 +175,15 @@ async fn reach_pose_succeeds_near_the_goal_and_stops() {
     let mut solve_times = Vec::new();
     let mut distances = Vec::new();
     let (status, result): (GoalStatusEnum, ReachPoseResult) = {
-        let mut fb = std::pin::pin!(c.feedback_stream(id));
-        let mut res = std::pin::pin!(c.async_request_result(id));
-        tokio::time::timeout(T, async {
-            loop {
-                tokio::select! {
-                    r = &mut res => break r.expect("result"),
-                    Some(Ok(f)) = fb.next() => {
-                        solve_times.push(f.solve_time as f64);
-                        distances.push(f.distance_remaining as f64);
-                    }
-                }
-            }
-        })
-        .await
-        .unwrap_or_else(|_| {
+        let outcome = tokio::time::timeout(
+            T,
+            c.result(id, None, |f| {
+                solve_times.push(f.solve_time as f64);
+                distances.push(f.distance_remaining as f64);
+            }),
+        )
+        .await;
+        outcome.map(|r| r.expect("result")).unwrap_or_else(|_| {
             let msg = {
                 let l = s.log.lock().unwrap();
                 format!(
@@ -263,20 +229,17 @@ async fn reach_pose_succeeds_near_the_goal_and_stops() {
 }
 
 async fn plan(
-    c: &ActionClient<ComputePathToPoseGoal, ComputePathToPoseResult, <ComputePathToPose as RosAction>::Feedback>,
+    c: &GoalClient<ComputePathToPose>,
     goal: ComputePathToPoseGoal,
 ) -> (GoalStatusEnum, ComputePathToPoseResult) {
     let id = send_goal(c, goal).await;
-    tokio::time::timeout(T, c.async_request_result(id))
-        .await
-        .expect("result in time")
-        .expect("result")
+    c.result(id, Some(T), |_| {}).await.expect("result in time")
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 4)]
 async fn compute_path_to_pose_has_nav2_codes() {
     let mut p = fast();
-    p.push(("known_obstacles", ParameterValue::DoubleArray(vec![1.0, -0.1, 0.3])));
+    p.push(("known_obstacles", ParamValue::DoubleArray(vec![1.0, -0.1, 0.3])));
     let mut s = start(51, &p, [0.0, 0.0, 0.0]).await;
     let plan_sub = s
         .client
@@ -348,7 +311,7 @@ async fn compute_path_to_pose_has_nav2_codes() {
 async fn cancel_commands_zero_at_once_and_nothing_else_after() {
     let dt_s = 0.25;
     let mut p = fast();
-    p[0] = ("dt", ParameterValue::Double(dt_s));
+    p[0] = ("dt", ParamValue::Double(dt_s));
     let mut s = start(52, &p, [0.0, 0.0, 0.0]).await;
     let c = action_client::<ReachPose>(&mut s.client, "reach_pose").await;
     let goal = ReachPoseGoal {
@@ -356,7 +319,7 @@ async fn cancel_commands_zero_at_once_and_nothing_else_after() {
         ..Default::default()
     };
     let id = send_goal(&c, goal).await;
-    let result = c.async_request_result(id);
+    let result = c.result(id, Some(T), |_| {});
     // Let it drive for a while.
     tokio::time::timeout(T, async {
         loop {
@@ -370,15 +333,10 @@ async fn cancel_commands_zero_at_once_and_nothing_else_after() {
     .await
     .expect("the robot drives");
     let t_cancel = Instant::now();
-    let cancel = tokio::time::timeout(T, c.async_cancel_goal(id, ros2_client::builtin_interfaces::Time::ZERO))
-        .await
-        .expect("cancel answered");
+    let cancel = c.cancel(id, T).await;
     let t_answered = Instant::now();
-    assert!(cancel.is_ok());
-    let (status, r) = tokio::time::timeout(T, result)
-        .await
-        .expect("result in time")
-        .expect("result");
+    assert!(cancel.is_ok(), "cancel answered: {cancel:?}");
+    let (status, r) = result.await.expect("result in time");
     assert_eq!(status, GoalStatusEnum::Canceled, "{r:?}");
     tokio::time::sleep(Duration::from_secs_f64(2.0 * dt_s)).await;
     let after: Vec<(Instant, Twist)> = s
@@ -416,87 +374,40 @@ async fn cancel_commands_zero_at_once_and_nothing_else_after() {
     s.stop().await;
 }
 
-fn param_client<Req: ros2_client::Message + Clone + 'static, Resp: ros2_client::Message + 'static>(
-    rt: &mut NodeRuntime,
-    service: &str,
-    type_name: &str,
-) -> Client<Req, Resp> {
-    let name = ros2_client::Name::parse(&format!("/nmpc_controller/{service}")).expect("name");
-    rt.node_mut()
-        .create_client(
-            ServiceMapping::Enhanced,
-            &name,
-            &ServiceTypeName::new("rcl_interfaces", type_name),
-            qos::services(),
-            qos::services(),
-        )
-        .expect("client")
-}
-
 #[tokio::test(flavor = "multi_thread", worker_threads = 4)]
 async fn refused_parameter_set_keeps_the_old_value() {
     let mut s = start(53, &[], [0.0, 0.0, 0.0]).await;
-    let set: Client<SetParametersRequest, SetParametersResponse> =
-        param_client(&mut s.client, "set_parameters", "SetParameters");
-    let get: Client<GetParametersRequest, GetParametersResponse> =
-        param_client(&mut s.client, "get_parameters", "GetParameters");
-    s.client.wait_for_service(&set, T).await.expect("set service");
-    s.client.wait_for_service(&get, T).await.expect("get service");
-    let set_one = |name: &str, v: ParameterValue| SetParametersRequest {
-        parameter: vec![raw::Parameter {
-            name: name.into(),
-            value: v.into(),
-        }],
-    };
+    let pc = param_client(&mut s.client).await;
     // Accepted: new weights.
-    let r = call_service(
-        &set,
-        set_one("Q", ParameterValue::DoubleArray(vec![100.0, 100.0, 500.0])),
-        T,
-    )
-    .await
-    .expect("set");
-    assert!(r.results[0].successful, "{}", r.results[0].reason);
+    let r = pc
+        .set("Q", ParamValue::DoubleArray(vec![100.0, 100.0, 500.0]))
+        .await
+        .expect("set answered");
+    assert_eq!(r, Ok(()));
     // Refused: horizon 0, a Q of the wrong length, a positive lower wheel limit.
     for (name, v, says) in [
-        ("N", ParameterValue::Integer(0), "`N`"),
-        ("Q", ParameterValue::DoubleArray(vec![1.0, 2.0]), "`Q`"),
-        ("u_min", ParameterValue::Double(2.0), "u_min"),
+        ("N", ParamValue::Integer(0), "`N`"),
+        ("Q", ParamValue::DoubleArray(vec![1.0, 2.0]), "`Q`"),
+        ("u_min", ParamValue::Double(2.0), "u_min"),
     ] {
-        let r = call_service(&set, set_one(name, v), T).await.expect("set");
-        assert!(!r.results[0].successful, "{name} accepted");
-        assert!(r.results[0].reason.contains(says), "{name}: {}", r.results[0].reason);
+        let reason = pc.set(name, v).await.expect("set answered").expect_err("refused");
+        assert!(reason.contains(says), "{name}: {reason}");
     }
-    let got = call_service(
-        &get,
-        GetParametersRequest {
-            names: vec!["N".into(), "Q".into(), "u_min".into()],
-        },
-        T,
-    )
-    .await
-    .expect("get");
-    let values: Vec<ParameterValue> = got.values.into_iter().map(ParameterValue::from).collect();
+    let values = pc.get(&["N", "Q", "u_min"]).await.expect("get");
     assert_eq!(
         values,
         vec![
-            ParameterValue::Integer(20),
-            ParameterValue::DoubleArray(vec![100.0, 100.0, 500.0]),
-            ParameterValue::Double(-4.0)
+            ParamValue::Integer(20),
+            ParamValue::DoubleArray(vec![100.0, 100.0, 500.0]),
+            ParamValue::Double(-4.0)
         ]
     );
     s.stop().await;
 }
 
-async fn reach(
-    c: &ActionClient<ReachPoseGoal, ReachPoseResult, <ReachPose as RosAction>::Feedback>,
-    goal: ReachPoseGoal,
-) -> (GoalStatusEnum, ReachPoseResult) {
+async fn reach(c: &GoalClient<ReachPose>, goal: ReachPoseGoal) -> (GoalStatusEnum, ReachPoseResult) {
     let id = send_goal(c, goal).await;
-    tokio::time::timeout(T, c.async_request_result(id))
-        .await
-        .expect("result in time")
-        .expect("result")
+    c.result(id, Some(T), |_| {}).await.expect("result in time")
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 4)]
@@ -510,17 +421,14 @@ async fn preemption_invalid_goals_and_stale_odometry_abort_with_codes() {
         ..Default::default()
     };
     let far_id = send_goal(&c, far).await;
-    let far_result = c.async_request_result(far_id);
+    let far_result = c.result(far_id, Some(T), |_| {});
     tokio::time::sleep(Duration::from_millis(300)).await;
     let near = ReachPoseGoal {
         pose: pose(0.2, 0.3, 0.0),
         ..Default::default()
     };
     let (near_status, near_r) = reach(&c, near).await;
-    let (far_status, far_r) = tokio::time::timeout(T, far_result)
-        .await
-        .expect("far result")
-        .expect("far");
+    let (far_status, far_r) = far_result.await.expect("far result");
     assert_eq!(far_status, GoalStatusEnum::Aborted, "{far_r:?}");
     assert!(far_r.error_msg.contains("preempted"), "{}", far_r.error_msg);
     assert_eq!(near_status, GoalStatusEnum::Succeeded, "{near_r:?}");
@@ -586,7 +494,7 @@ async fn preemption_invalid_goals_and_stale_odometry_abort_with_codes() {
 #[tokio::test(flavor = "multi_thread", worker_threads = 4)]
 async fn enable_stamped_cmd_vel_publishes_twist_stamped() {
     let mut p = fast();
-    p.push(("enable_stamped_cmd_vel", ParameterValue::Boolean(true)));
+    p.push(("enable_stamped_cmd_vel", ParamValue::Boolean(true)));
     let mut s = start_plant(105, &p, [0.0, 0.0, 0.0], true).await;
     let c = action_client::<ReachPose>(&mut s.client, "reach_pose").await;
     let goal = ReachPoseGoal {
@@ -617,23 +525,13 @@ async fn enable_stamped_cmd_vel_publishes_twist_stamped() {
             .all(|w| w[1].stamp.to_nanos() >= w[0].stamp.to_nanos()));
     }
     // Start-up only: a live set is refused with the reason, the value stays.
-    let set: Client<SetParametersRequest, SetParametersResponse> =
-        param_client(&mut s.client, "set_parameters", "SetParameters");
-    s.client.wait_for_service(&set, T).await.expect("set service");
-    let r = call_service(
-        &set,
-        SetParametersRequest {
-            parameter: vec![raw::Parameter {
-                name: "enable_stamped_cmd_vel".into(),
-                value: ParameterValue::Boolean(false).into(),
-            }],
-        },
-        T,
-    )
-    .await
-    .expect("set");
-    assert!(!r.results[0].successful);
-    assert!(r.results[0].reason.contains("read-only"), "{}", r.results[0].reason);
+    let pc = param_client(&mut s.client).await;
+    let reason = pc
+        .set("enable_stamped_cmd_vel", ParamValue::Boolean(false))
+        .await
+        .expect("set answered")
+        .expect_err("refused");
+    assert!(reason.contains("read-only"), "{reason}");
     s.stop().await;
 }
 
@@ -644,11 +542,11 @@ async fn cancel_stops_a_running_compute_path_to_pose() {
     let mut p = fast();
     p.retain(|(k, _)| !["dt", "u_min", "u_max"].contains(k));
     p.extend([
-        ("dt", ParameterValue::Double(0.01)),
-        ("u_min", ParameterValue::Double(-1.0)),
-        ("u_max", ParameterValue::Double(1.0)),
-        ("planner_time_budget", ParameterValue::Double(600.0)),
-        ("planner_max_sim_time", ParameterValue::Double(3600.0)),
+        ("dt", ParamValue::Double(0.01)),
+        ("u_min", ParamValue::Double(-1.0)),
+        ("u_max", ParamValue::Double(1.0)),
+        ("planner_time_budget", ParamValue::Double(600.0)),
+        ("planner_max_sim_time", ParamValue::Double(3600.0)),
     ]);
     let mut s = start(106, &p, [0.0, 0.0, 0.0]).await;
     let c = action_client::<ComputePathToPose>(&mut s.client, "compute_path_to_pose").await;
@@ -659,26 +557,17 @@ async fn cancel_stops_a_running_compute_path_to_pose() {
         ..Default::default()
     };
     let id = send_goal(&c, far).await;
-    let result = c.async_request_result(id);
+    let result = c.result(id, Some(T), |_| {});
     // Let the rollout run.
     tokio::time::sleep(Duration::from_millis(500)).await;
     let t_cancel = Instant::now();
-    let cancel = tokio::time::timeout(T, c.async_cancel_goal(id, ros2_client::builtin_interfaces::Time::ZERO))
-        .await
-        .expect("cancel answered")
-        .expect("cancel response");
-    assert_eq!(
-        cancel.return_code,
-        ros2_client::action_msgs::CancelGoalResponseEnum::None
-    );
+    let cancel = c.cancel(id, T).await.expect("cancel answered");
+    assert_eq!(cancel.return_code, ros_node::CancelGoalResponseEnum::None);
     assert_eq!(
         cancel.goals_canceling.iter().map(|g| g.goal_id).collect::<Vec<_>>(),
         vec![id]
     );
-    let (status, r) = tokio::time::timeout(T, result)
-        .await
-        .expect("result in time")
-        .expect("result");
+    let (status, r) = result.await.expect("result in time");
     eprintln!(
         "compute_path_to_pose cancel -> result: {:.1} ms",
         t_cancel.elapsed().as_secs_f64() * 1e3

@@ -4,6 +4,8 @@
 //! guarantee (every kept scan point lies within the safety radius R of a published circle's
 //! centre unless the `max_circles` bound was hit).
 
+#![warn(missing_docs)]
+
 pub mod baseline;
 pub mod footprint;
 pub mod geometry;

@@ -7,13 +7,10 @@
 //!
 //! ```no_run
 //! # async fn demo() -> Result<(), Box<dyn std::error::Error>> {
-//! use obstacle_layer::node::{run_obstacle_layer, ObstacleLayerParams};
-//! use params::{NodeConfig, NodeRuntime};
-//! let (rt, params) = NodeRuntime::new::<ObstacleLayerParams>(NodeConfig::new("obstacle_layer", 32))?;
-//! let stop = rt.shutdown();
-//! let task = tokio::spawn(run_obstacle_layer(rt, params));
-//! stop.trigger();
-//! task.await??;
+//! use obstacle_layer::node::ObstacleLayerNode;
+//! use ros_node::NodeConfig;
+//! let node = ros_node::spawn::<ObstacleLayerNode>(NodeConfig::new("obstacle_layer", 32))?;
+//! node.stop(std::time::Duration::from_secs(5)).await?;
 //! # Ok(()) }
 //! ```
 
@@ -29,7 +26,8 @@ use interfaces::sensor_msgs::LaserScan;
 use interfaces::std_msgs::{ColorRGBA, Header};
 use interfaces::tf2_msgs::TFMessage;
 use interfaces::visualization_msgs::{Marker, MarkerArray};
-use params::{qos, NodeParams, NodeRuntime, ParamError, ParamSpec, Params};
+use params::{NodeParams, ParamError, ParamSpec, Params};
+use ros_node::{qos, Node, NodeRuntime};
 use std::collections::HashMap;
 use std::time::{Duration, Instant};
 use thiserror::Error;
@@ -39,7 +37,7 @@ use thiserror::Error;
 pub enum NodeError {
     /// The runtime could not create an endpoint.
     #[error(transparent)]
-    Runtime(#[from] params::RuntimeError),
+    Runtime(#[from] ros_node::RuntimeError),
     /// The parameters do not make a valid layer (names the field).
     #[error("invalid settings: {0}")]
     Settings(#[from] LayerError),
@@ -396,6 +394,36 @@ impl Warn {
     }
 }
 
+/// The `obstacle_layer` node: the layer (its detections and mounts) outlives one participant.
+#[derive(Debug)]
+pub struct ObstacleLayerNode {
+    layer: ObstacleLayer,
+}
+
+impl Node for ObstacleLayerNode {
+    const NAME: &'static str = "obstacle_layer";
+    type Params = ObstacleLayerParams;
+    type Error = NodeError;
+
+    fn configure(params: &Params<ObstacleLayerParams>) -> Result<Self, NodeError> {
+        let p = params.get();
+        let mut layer = ObstacleLayer::new(p.settings())?;
+        for (i, f) in p.laser_frames.iter().enumerate() {
+            let m = &p.laser_poses[3 * i..3 * i + 3];
+            layer.set_mount(f, Pose2D::new(m[0], m[1], m[2]))?;
+        }
+        Ok(ObstacleLayerNode { layer })
+    }
+
+    fn run(
+        &mut self,
+        rt: NodeRuntime,
+        params: Params<ObstacleLayerParams>,
+    ) -> impl std::future::Future<Output = Result<(), NodeError>> + Send + '_ {
+        run_obstacle_layer(&mut self.layer, rt, params)
+    }
+}
+
 /// Runs `obstacle_layer` on `rt` until `rt.shutdown()` fires.
 ///
 /// Topics: subscribes `scan_front` and `scan_rear` (LaserScan, best effort 5), `odom`
@@ -409,13 +437,12 @@ impl Warn {
 /// detection and publishes at once. Scans are stamped with the node clock at arrival (so decay
 /// works whatever the sender's clock); a scan before any odometry, or in a frame with no known
 /// mount, is dropped with a (throttled) warning.
-pub async fn run_obstacle_layer(mut rt: NodeRuntime, params: Params<ObstacleLayerParams>) -> Result<(), NodeError> {
+async fn run_obstacle_layer(
+    layer: &mut ObstacleLayer,
+    mut rt: NodeRuntime,
+    params: Params<ObstacleLayerParams>,
+) -> Result<(), NodeError> {
     let mut p = params.get();
-    let mut layer = ObstacleLayer::new(p.settings())?;
-    for (i, f) in p.laser_frames.iter().enumerate() {
-        let m = &p.laser_poses[3 * i..3 * i + 3];
-        layer.set_mount(f, Pose2D::new(m[0], m[1], m[2]))?;
-    }
     let clock = rt.clock();
     let mut known_param = p.known();
     let mut known_topic: Vec<[f64; 3]> = Vec::new();
@@ -457,7 +484,7 @@ pub async fn run_obstacle_layer(mut rt: NodeRuntime, params: Params<ObstacleLaye
         Some(s) => s.async_stream().boxed(),
         None => futures::stream::pending().boxed(),
     };
-    let mut clear_s = std::pin::pin!(clear.receive_request_stream());
+    let mut clear_s = std::pin::pin!(clear.requests());
     let mut rate = clock.rate(Duration::from_secs_f64(1.0 / p.publish_rate_hz));
     let mut version = params.version();
 
@@ -526,15 +553,12 @@ pub async fn run_obstacle_layer(mut rt: NodeRuntime, params: Params<ObstacleLaye
             }
             r = clear_s.next() => {
                 match r {
-                    Some(Ok((id, _req))) => {
+                    Some((id, _req)) => {
                         let n = layer.clear_scan_obstacles();
                         tracing::info!("clear_entirely_obstacle_layer: {n} detections forgotten");
-                        if let Err(e) = clear.async_send_response(id, ClearEntireCostmapResponse::default()).await {
-                            tracing::warn!("clear response: {e}");
-                        }
+                        clear.reply(id, ClearEntireCostmapResponse::default());
                         publish = true;
                     }
-                    Some(Err(e)) => tracing::warn!("clear request: {e}"),
                     None => break,
                 }
                 None

@@ -14,9 +14,10 @@ use interfaces::omninav_msgs::{Obstacle, ObstacleArray};
 use interfaces::sensor_msgs::LaserScan;
 use interfaces::std_msgs::Header;
 use interfaces::visualization_msgs::{Marker, MarkerArray};
-use mecanum_base::node::{run_mecanum_sim, MecanumSimParams};
-use obstacle_layer::node::{run_obstacle_layer, ObstacleLayerParams};
-use params::{call_service, qos, NoParams, NodeConfig, NodeRuntime, ParameterValue, Scenario};
+use mecanum_base::node::{MecanumSim, MecanumSimParams};
+use obstacle_layer::node::{ObstacleLayerNode, ObstacleLayerParams};
+use params::{NoParams, ParamValue, Scenario};
+use ros_node::{qos, NodeConfig, NodeRuntime};
 use std::path::PathBuf;
 use std::time::Duration;
 
@@ -25,7 +26,7 @@ const TOL_M: f64 = 1e-3;
 
 async fn next<M: 'static, S>(s: &mut S, what: &str) -> M
 where
-    S: futures::Stream<Item = Result<(M, ros2_client::MessageInfo), ros2_client::ReadError>> + Unpin,
+    S: futures::Stream<Item = Result<(M, ros_node::MessageInfo), ros_node::ReadError>> + Unpin,
 {
     tokio::time::timeout(T, async {
         loop {
@@ -97,18 +98,18 @@ async fn circles_cover_the_corridor_scans() {
     // a pose where both lasers see walls and obstacles within d_max
     let (sim_rt, sim_p) = NodeRuntime::new::<MecanumSimParams>(
         NodeConfig::new("mecanum_sim", D)
-            .param("scenario", ParameterValue::String(scenario_path.display().to_string()))
-            .param("start_pose", ParameterValue::DoubleArray(vec![2.6, 1.0, 0.3])),
+            .param("scenario", ParamValue::String(scenario_path.display().to_string()))
+            .param("start_pose", ParamValue::DoubleArray(vec![2.6, 1.0, 0.3])),
     )
     .expect("sim");
     let (layer_rt, layer_p) = NodeRuntime::new::<ObstacleLayerParams>(
-        NodeConfig::new("obstacle_layer", D).param("known_obstacles", ParameterValue::DoubleArray(known)),
+        NodeConfig::new("obstacle_layer", D).param("known_obstacles", ParamValue::DoubleArray(known)),
     )
     .expect("layer");
     let settings = layer_p.get();
     let (stop_sim, stop_layer) = (sim_rt.shutdown(), layer_rt.shutdown());
-    let sim = tokio::spawn(run_mecanum_sim(sim_rt, sim_p));
-    let layer = tokio::spawn(run_obstacle_layer(layer_rt, layer_p));
+    let sim = ros_node::spawn_on::<MecanumSim>(sim_rt, sim_p).expect("sim");
+    let layer = ros_node::spawn_on::<ObstacleLayerNode>(layer_rt, layer_p).expect("layer");
 
     let (mut probe, _) = NodeRuntime::new::<NoParams>(NodeConfig::new("probe", D)).expect("probe");
     let obstacles = probe
@@ -208,8 +209,8 @@ async fn circles_cover_the_corridor_scans() {
 
     stop_sim.trigger();
     stop_layer.trigger();
-    let _ = tokio::time::timeout(T, sim).await;
-    let _ = tokio::time::timeout(T, layer).await;
+    sim.stop(T).await.expect("sim stops");
+    layer.stop(T).await.expect("layer stops");
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
@@ -217,12 +218,12 @@ async fn clear_service_empties_and_unknown_frames_add_nothing() {
     const D: u16 = 33;
     let (layer_rt, layer_p) = NodeRuntime::new::<ObstacleLayerParams>(
         NodeConfig::new("obstacle_layer", D)
-            .param("decay_s", ParameterValue::Double(60.0))
-            .param("use_tf_static", ParameterValue::Boolean(false)),
+            .param("decay_s", ParamValue::Double(60.0))
+            .param("use_tf_static", ParamValue::Boolean(false)),
     )
     .expect("layer");
     let stop = layer_rt.shutdown();
-    let layer = tokio::spawn(run_obstacle_layer(layer_rt, layer_p));
+    let layer = ros_node::spawn_on::<ObstacleLayerNode>(layer_rt, layer_p).expect("layer");
     let (mut probe, _) = NodeRuntime::new::<NoParams>(NodeConfig::new("probe", D)).expect("probe");
     let odom_pub = probe.publisher::<Odometry>("odom", qos::reliable(10)).expect("pub");
     let scan_pub = probe
@@ -271,8 +272,9 @@ async fn clear_service_empties_and_unknown_frames_add_nothing() {
     .expect("wall never seen");
 
     // clear (decay is 60 s, so only the service can empty it now)
-    probe.wait_for_service(&clear, T).await.expect("clear service");
-    call_service(&clear, ClearEntireCostmapRequest::default(), T)
+    probe.wait_for_service(clear.raw(), T).await.expect("clear service");
+    clear
+        .call(ClearEntireCostmapRequest::default(), T)
         .await
         .expect("clear");
     tokio::time::timeout(T, async {
@@ -294,7 +296,7 @@ async fn clear_service_empties_and_unknown_frames_add_nothing() {
         assert_eq!(n_scan(&next(&mut obstacles, "obstacles").await), 0);
     }
     stop.trigger();
-    let _ = tokio::time::timeout(T, layer).await;
+    layer.stop(T).await.expect("layer stops");
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
@@ -302,14 +304,14 @@ async fn published_footprint_is_the_radius_polygon_at_the_odometry_pose() {
     const D: u16 = 60;
     let (layer_rt, layer_p) = NodeRuntime::new::<ObstacleLayerParams>(
         NodeConfig::new("obstacle_layer", D)
-            .param("robot_radius", ParameterValue::Double(0.3))
-            .param("global_frame", ParameterValue::String("world".into()))
-            .param("use_tf_static", ParameterValue::Boolean(false)),
+            .param("robot_radius", ParamValue::Double(0.3))
+            .param("global_frame", ParamValue::String("world".into()))
+            .param("use_tf_static", ParamValue::Boolean(false)),
     )
     .expect("layer");
     let tune = layer_p.clone();
     let stop = layer_rt.shutdown();
-    let layer = tokio::spawn(run_obstacle_layer(layer_rt, layer_p));
+    let layer = ros_node::spawn_on::<ObstacleLayerNode>(layer_rt, layer_p).expect("layer");
     let (mut probe, _) = NodeRuntime::new::<NoParams>(NodeConfig::new("probe", D)).expect("probe");
     // A best-effort odometry source (as some drivers publish): the layer's reader must match it.
     let odom_pub = probe.publisher::<Odometry>("odom", qos::sensor_data()).expect("pub");
@@ -349,8 +351,7 @@ async fn published_footprint_is_the_radius_polygon_at_the_odometry_pose() {
     assert!((pts[0].x as f64 - (x + 0.3 * c)).abs() < 1e-5 && (pts[0].y as f64 - (y + 0.3 * s)).abs() < 1e-5);
 
     // a radius set at run time is in the next polygons
-    tune.set("robot_radius", &ParameterValue::Double(0.45))
-        .expect("in range");
+    tune.set("robot_radius", &ParamValue::Double(0.45)).expect("in range");
     tokio::time::timeout(T, async {
         loop {
             let p: PolygonStamped = next(&mut footprint, "footprint").await;
@@ -362,12 +363,9 @@ async fn published_footprint_is_the_radius_polygon_at_the_odometry_pose() {
     })
     .await
     .expect("robot_radius 0.45 never applied");
-    let bad = tune.set(
-        "footprint_points",
-        &ParameterValue::DoubleArray(vec![0.0, 0.0, 1.0, 0.0]),
-    );
+    let bad = tune.set("footprint_points", &ParamValue::DoubleArray(vec![0.0, 0.0, 1.0, 0.0]));
     assert!(bad.unwrap_err().to_string().contains("footprint_points"));
 
     stop.trigger();
-    let _ = tokio::time::timeout(T, layer).await;
+    layer.stop(T).await.expect("layer stops");
 }

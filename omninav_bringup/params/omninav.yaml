@@ -30,8 +30,9 @@
     publish_rate_hz: 50.0
     # Also publish wheel_commands at once on every accepted cmd_vel (bool).
     publish_on_command: true
-    # Subscribe cmd_vel as geometry_msgs/TwistStamped instead of Twist (bool, read-only after start-up).
-    use_stamped: false
+    # Subscribe cmd_vel as geometry_msgs/TwistStamped instead of Twist (bool, read-only after start-up;
+    # Nav2's name, formerly use_stamped). Set it alike on every node that publishes or reads cmd_vel.
+    enable_stamped_cmd_vel: false
     # Wheel joint names in wheel_commands (sensor_msgs/JointState), order front-left, front-right, rear-left, rear-right.
     joint_names: [wheel_front_left_joint, wheel_front_right_joint, wheel_rear_left_joint, wheel_rear_right_joint]
     # Header frame of wheel_commands (frame id).
@@ -189,10 +190,12 @@
     obstacle_timeout: 2.0
     # Frame of odometry, obstacles and goals (frame id, REP-105 odom; read-only).
     global_frame: odom
-    # Publish cmd_vel as geometry_msgs/TwistStamped (header frame base_link, node clock stamp)
+    # Publish cmd_vel as geometry_msgs/TwistStamped (header frame robot_base_frame, node clock stamp)
     # instead of Twist, Nav2 Kilted's controller_server parameter (bool, read-only after start-up).
-    # Pair it with base_controller's use_stamped: both true or both false.
+    # Set it alike on every node that publishes or reads cmd_vel.
     enable_stamped_cmd_vel: false
+    # Header frame of stamped cmd_vel (frame id, read-only).
+    robot_base_frame: base_link
     # Wall-time budget of one compute_path_to_pose (s), [0.001, 600].
     planner_time_budget: 5.0
     # Simulated time a planning rollout may take to reach the goal (s), [0.01, 3600].
@@ -237,7 +240,7 @@
     # Velocity topic on which cancel and failure command zero (geometry_msgs/Twist) (topic, read-only).
     cmd_vel_topic: cmd_vel
     # The zero commands as geometry_msgs/TwistStamped (frame robot_base_frame) instead of Twist (bool,
-    # read-only). Set it together with nmpc_controller's enable_stamped_cmd_vel and base_controller's use_stamped.
+    # read-only). Set it alike on every node that publishes or reads cmd_vel.
     enable_stamped_cmd_vel: false
     # Most poses one NavigateThroughPoses goal may carry (count; the paper: five), [1, 100].
     max_poses: 5

@@ -2,8 +2,8 @@
 //! `-e`, the rosout/stdout log flags, several `--ros-args` sections each ended by `--`.
 
 use crate::names::RemapRule;
+use crate::value::ParamValue;
 use crate::yaml::{self, YamlError};
-use ros2_client::ParameterValue;
 use std::path::PathBuf;
 use thiserror::Error;
 
@@ -81,7 +81,7 @@ pub enum ParamSource {
         /// Parameter name.
         name: String,
         /// Typed value.
-        value: ParameterValue,
+        value: ParamValue,
     },
 }
 
@@ -289,12 +289,12 @@ mod tests {
                 ParamSource::Value {
                     node: None,
                     name: "rate_hz".into(),
-                    value: ParameterValue::Integer(50)
+                    value: ParamValue::Integer(50)
                 },
                 ParamSource::Value {
                     node: Some("ctl2".into()),
                     name: "names".into(),
-                    value: ParameterValue::StringArray(vec!["a".into(), "b".into()])
+                    value: ParamValue::StringArray(vec!["a".into(), "b".into()])
                 },
                 ParamSource::File("/tmp/p.yaml".into()),
             ]

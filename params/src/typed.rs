@@ -2,12 +2,13 @@
 //! (name, type, default, description, range), start-up validation and the shared live value
 //! the node reads each cycle ([`Params`]).
 
-use ros2_client::parameters::ParameterType;
-use ros2_client::ParameterValue;
-use std::sync::atomic::{AtomicBool, Ordering};
-use std::sync::{Arc, RwLock, RwLockReadGuard};
+use crate::value::{ParamType, ParamValue};
+use std::future::Future;
+use std::pin::Pin;
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
+use std::sync::{Arc, Mutex, RwLock, RwLockReadGuard};
+use std::task::{Context, Poll, Waker};
 use thiserror::Error;
-use tokio::sync::watch;
 
 /// A parameter value that is refused; the message names the key and, for ranges, the range.
 #[derive(Debug, Clone, PartialEq, Error)]
@@ -60,6 +61,14 @@ pub enum ParamError {
         /// The refusal.
         source: Box<ParamError>,
     },
+    /// A parameter renamed since: the message gives the new name.
+    #[error("parameter `{old}` was renamed `{new}`: use `{new}`")]
+    Renamed {
+        /// The old key, as given.
+        old: String,
+        /// Its name now.
+        new: String,
+    },
     /// Read-only parameters cannot change after start-up.
     #[error("parameter `{name}` is read-only after start-up")]
     ReadOnly {
@@ -79,31 +88,20 @@ impl ParamError {
 }
 
 /// Describes a value for error messages (`double 1.5`).
-pub fn describe_value(v: &ParameterValue) -> String {
-    match v {
-        ParameterValue::NotSet => "not set".into(),
-        ParameterValue::Boolean(b) => format!("bool {b}"),
-        ParameterValue::Integer(i) => format!("integer {i}"),
-        ParameterValue::Double(d) => format!("double {d}"),
-        ParameterValue::String(s) => format!("string {s:?}"),
-        ParameterValue::ByteArray(a) => format!("byte array of {}", a.len()),
-        ParameterValue::BooleanArray(a) => format!("bool array {a:?}"),
-        ParameterValue::IntegerArray(a) => format!("integer array {a:?}"),
-        ParameterValue::DoubleArray(a) => format!("double array {a:?}"),
-        ParameterValue::StringArray(a) => format!("string array {a:?}"),
-    }
+pub fn describe_value(v: &ParamValue) -> String {
+    v.describe()
 }
 
 /// A Rust type a parameter can have, with its ROS parameter type.
 pub trait ParamKind: Clone + Send + Sync + 'static {
     /// ROS parameter type.
-    const TYPE: ParameterType;
+    const TYPE: ParamType;
     /// Human name for errors.
     const TYPE_NAME: &'static str;
     /// To the wire value.
-    fn to_value(&self) -> ParameterValue;
+    fn to_value(&self) -> ParamValue;
     /// From a wire value (`None` = wrong type).
-    fn from_value(v: &ParameterValue) -> Option<Self>;
+    fn from_value(v: &ParamValue) -> Option<Self>;
     /// The numbers to range-check (scalars: itself; arrays: every element).
     fn numbers(&self) -> Vec<f64> {
         Vec::new()
@@ -111,15 +109,15 @@ pub trait ParamKind: Clone + Send + Sync + 'static {
 }
 
 impl ParamKind for f64 {
-    const TYPE: ParameterType = ParameterType::Double;
+    const TYPE: ParamType = ParamType::Double;
     const TYPE_NAME: &'static str = "double";
-    fn to_value(&self) -> ParameterValue {
-        ParameterValue::Double(*self)
+    fn to_value(&self) -> ParamValue {
+        ParamValue::Double(*self)
     }
-    fn from_value(v: &ParameterValue) -> Option<Self> {
+    fn from_value(v: &ParamValue) -> Option<Self> {
         match v {
-            ParameterValue::Double(d) => Some(*d),
-            ParameterValue::Integer(i) => Some(*i as f64),
+            ParamValue::Double(d) => Some(*d),
+            ParamValue::Integer(i) => Some(*i as f64),
             _ => None,
         }
     }
@@ -131,14 +129,14 @@ impl ParamKind for f64 {
 macro_rules! int_kind {
     ($($t:ty),*) => {$(
         impl ParamKind for $t {
-            const TYPE: ParameterType = ParameterType::Integer;
+            const TYPE: ParamType = ParamType::Integer;
             const TYPE_NAME: &'static str = concat!("integer (", stringify!($t), ")");
-            fn to_value(&self) -> ParameterValue {
-                ParameterValue::Integer(i64::try_from(*self).unwrap_or(i64::MAX))
+            fn to_value(&self) -> ParamValue {
+                ParamValue::Integer(i64::try_from(*self).unwrap_or(i64::MAX))
             }
-            fn from_value(v: &ParameterValue) -> Option<Self> {
+            fn from_value(v: &ParamValue) -> Option<Self> {
                 match v {
-                    ParameterValue::Integer(i) => <$t>::try_from(*i).ok(),
+                    ParamValue::Integer(i) => <$t>::try_from(*i).ok(),
                     _ => None,
                 }
             }
@@ -151,54 +149,47 @@ macro_rules! int_kind {
 int_kind!(i64, i32, u32, u16, u8, usize);
 
 impl ParamKind for bool {
-    const TYPE: ParameterType = ParameterType::Bool;
+    const TYPE: ParamType = ParamType::Bool;
     const TYPE_NAME: &'static str = "bool";
-    fn to_value(&self) -> ParameterValue {
-        ParameterValue::Boolean(*self)
+    fn to_value(&self) -> ParamValue {
+        ParamValue::Boolean(*self)
     }
-    fn from_value(v: &ParameterValue) -> Option<Self> {
+    fn from_value(v: &ParamValue) -> Option<Self> {
         match v {
-            ParameterValue::Boolean(b) => Some(*b),
+            ParamValue::Boolean(b) => Some(*b),
             _ => None,
         }
     }
 }
 
 impl ParamKind for String {
-    const TYPE: ParameterType = ParameterType::String;
+    const TYPE: ParamType = ParamType::String;
     const TYPE_NAME: &'static str = "string";
-    fn to_value(&self) -> ParameterValue {
-        ParameterValue::String(self.clone())
+    fn to_value(&self) -> ParamValue {
+        ParamValue::String(self.clone())
     }
-    fn from_value(v: &ParameterValue) -> Option<Self> {
+    fn from_value(v: &ParamValue) -> Option<Self> {
         match v {
-            ParameterValue::String(s) => Some(s.clone()),
+            ParamValue::String(s) => Some(s.clone()),
             _ => None,
         }
     }
 }
 
-fn is_empty_array(v: &ParameterValue) -> bool {
-    match v {
-        ParameterValue::ByteArray(a) => a.is_empty(),
-        ParameterValue::BooleanArray(a) => a.is_empty(),
-        ParameterValue::IntegerArray(a) => a.is_empty(),
-        ParameterValue::DoubleArray(a) => a.is_empty(),
-        ParameterValue::StringArray(a) => a.is_empty(),
-        _ => false,
-    }
+fn is_empty_array(v: &ParamValue) -> bool {
+    v.is_empty_array()
 }
 
 impl ParamKind for Vec<f64> {
-    const TYPE: ParameterType = ParameterType::DoubleArray;
+    const TYPE: ParamType = ParamType::DoubleArray;
     const TYPE_NAME: &'static str = "double array";
-    fn to_value(&self) -> ParameterValue {
-        ParameterValue::DoubleArray(self.clone())
+    fn to_value(&self) -> ParamValue {
+        ParamValue::DoubleArray(self.clone())
     }
-    fn from_value(v: &ParameterValue) -> Option<Self> {
+    fn from_value(v: &ParamValue) -> Option<Self> {
         match v {
-            ParameterValue::DoubleArray(a) => Some(a.clone()),
-            ParameterValue::IntegerArray(a) => Some(a.iter().map(|i| *i as f64).collect()),
+            ParamValue::DoubleArray(a) => Some(a.clone()),
+            ParamValue::IntegerArray(a) => Some(a.iter().map(|i| *i as f64).collect()),
             v if is_empty_array(v) => Some(Vec::new()),
             _ => None,
         }
@@ -209,14 +200,14 @@ impl ParamKind for Vec<f64> {
 }
 
 impl ParamKind for Vec<i64> {
-    const TYPE: ParameterType = ParameterType::IntegerArray;
+    const TYPE: ParamType = ParamType::IntegerArray;
     const TYPE_NAME: &'static str = "integer array";
-    fn to_value(&self) -> ParameterValue {
-        ParameterValue::IntegerArray(self.clone())
+    fn to_value(&self) -> ParamValue {
+        ParamValue::IntegerArray(self.clone())
     }
-    fn from_value(v: &ParameterValue) -> Option<Self> {
+    fn from_value(v: &ParamValue) -> Option<Self> {
         match v {
-            ParameterValue::IntegerArray(a) => Some(a.clone()),
+            ParamValue::IntegerArray(a) => Some(a.clone()),
             v if is_empty_array(v) => Some(Vec::new()),
             _ => None,
         }
@@ -227,14 +218,14 @@ impl ParamKind for Vec<i64> {
 }
 
 impl ParamKind for Vec<String> {
-    const TYPE: ParameterType = ParameterType::StringArray;
+    const TYPE: ParamType = ParamType::StringArray;
     const TYPE_NAME: &'static str = "string array";
-    fn to_value(&self) -> ParameterValue {
-        ParameterValue::StringArray(self.clone())
+    fn to_value(&self) -> ParamValue {
+        ParamValue::StringArray(self.clone())
     }
-    fn from_value(v: &ParameterValue) -> Option<Self> {
+    fn from_value(v: &ParamValue) -> Option<Self> {
         match v {
-            ParameterValue::StringArray(a) => Some(a.clone()),
+            ParamValue::StringArray(a) => Some(a.clone()),
             v if is_empty_array(v) => Some(Vec::new()),
             _ => None,
         }
@@ -242,22 +233,22 @@ impl ParamKind for Vec<String> {
 }
 
 impl ParamKind for Vec<bool> {
-    const TYPE: ParameterType = ParameterType::BoolArray;
+    const TYPE: ParamType = ParamType::BoolArray;
     const TYPE_NAME: &'static str = "bool array";
-    fn to_value(&self) -> ParameterValue {
-        ParameterValue::BooleanArray(self.clone())
+    fn to_value(&self) -> ParamValue {
+        ParamValue::BooleanArray(self.clone())
     }
-    fn from_value(v: &ParameterValue) -> Option<Self> {
+    fn from_value(v: &ParamValue) -> Option<Self> {
         match v {
-            ParameterValue::BooleanArray(a) => Some(a.clone()),
+            ParamValue::BooleanArray(a) => Some(a.clone()),
             v if is_empty_array(v) => Some(Vec::new()),
             _ => None,
         }
     }
 }
 
-type Getter<P> = Box<dyn Fn(&P) -> ParameterValue + Send + Sync>;
-type Setter<P> = Box<dyn Fn(&mut P, &ParameterValue, Option<(f64, f64)>) -> Result<(), ParamError> + Send + Sync>;
+type Getter<P> = Box<dyn Fn(&P) -> ParamValue + Send + Sync>;
+type Setter<P> = Box<dyn Fn(&mut P, &ParamValue, Option<(f64, f64)>) -> Result<(), ParamError> + Send + Sync>;
 
 /// One declared parameter of the struct `P`.
 pub struct ParamSpec<P> {
@@ -266,7 +257,7 @@ pub struct ParamSpec<P> {
     /// What it does, with its unit.
     pub description: &'static str,
     /// ROS type.
-    pub param_type: ParameterType,
+    pub param_type: ParamType,
     /// Human type name.
     pub type_name: &'static str,
     /// Inclusive numeric range (for arrays: of every element).
@@ -333,12 +324,12 @@ impl<P: 'static> ParamSpec<P> {
     }
 
     /// The current value in `p`.
-    pub fn get(&self, p: &P) -> ParameterValue {
+    pub fn get(&self, p: &P) -> ParamValue {
         (self.get)(p)
     }
 
     /// Type-checks, range-checks and stores `v` into `p` (no cross-field check).
-    pub fn set(&self, p: &mut P, v: &ParameterValue) -> Result<(), ParamError> {
+    pub fn set(&self, p: &mut P, v: &ParamValue) -> Result<(), ParamError> {
         (self.set)(p, v, self.range)
     }
 
@@ -366,6 +357,11 @@ pub trait NodeParams: Clone + Default + Send + Sync + 'static {
     ) -> ParamSpec<Self> {
         ParamSpec::new(name, description, get, get_mut)
     }
+    /// Old names of renamed parameters, `(old, new)`: giving an old name is refused with the new
+    /// one in the message (one name per concept; no silent alias).
+    fn renamed() -> &'static [(&'static str, &'static str)] {
+        &[]
+    }
     /// Cross-field rules (each field's own range is already checked). Name the key in the error.
     fn validate(&self) -> Result<(), ParamError> {
         Ok(())
@@ -382,11 +378,33 @@ impl NodeParams for NoParams {
     }
 }
 
+/// The error for a name `P` does not declare: renamed (with the new name) or unknown.
+fn unknown_param<P: NodeParams>(specs: &[ParamSpec<P>], name: &str, origin: &str) -> ParamError {
+    if let Some((old, new)) = P::renamed().iter().find(|(old, _)| *old == name) {
+        return ParamError::Renamed {
+            old: old.to_string(),
+            new: new.to_string(),
+        };
+    }
+    ParamError::Unknown {
+        name: name.to_string(),
+        origin: origin.to_string(),
+        known: specs
+            .iter()
+            .map(|s| s.name)
+            .chain(BUILTIN_PARAMS.iter().copied())
+            .collect::<Vec<_>>()
+            .join(", "),
+    }
+}
+
 struct Inner<P> {
     specs: Vec<ParamSpec<P>>,
     value: RwLock<P>,
     started: AtomicBool,
-    version: watch::Sender<u64>,
+    version: AtomicU64,
+    /// Tasks waiting in [`Params::changed`].
+    waiters: Mutex<Vec<Waker>>,
 }
 
 /// The live, validated parameters of a node; cheap to clone, shared with the parameter services.
@@ -418,7 +436,7 @@ pub const BUILTIN_PARAMS: &[&str] = &["use_sim_time"];
 impl<P: NodeParams> Params<P> {
     /// Defaults, then `overrides` `(name, value, origin)` in order, then `validate`.
     /// Unknown keys, wrong types and out-of-range values are errors naming the key.
-    pub fn with_overrides(overrides: &[(String, ParameterValue, String)]) -> Result<Self, ParamError> {
+    pub fn with_overrides(overrides: &[(String, ParamValue, String)]) -> Result<Self, ParamError> {
         let specs = P::specs();
         let mut p = P::default();
         for (name, value, origin) in overrides {
@@ -428,29 +446,20 @@ impl<P: NodeParams> Params<P> {
             let spec = specs
                 .iter()
                 .find(|s| s.name == name)
-                .ok_or_else(|| ParamError::Unknown {
-                    name: name.clone(),
-                    origin: origin.clone(),
-                    known: specs
-                        .iter()
-                        .map(|s| s.name)
-                        .chain(BUILTIN_PARAMS.iter().copied())
-                        .collect::<Vec<_>>()
-                        .join(", "),
-                })?;
+                .ok_or_else(|| unknown_param(&specs, name, origin))?;
             spec.set(&mut p, value).map_err(|e| ParamError::At {
                 origin: origin.clone(),
                 source: Box::new(e),
             })?;
         }
         p.validate()?;
-        let (version, _) = watch::channel(0);
         Ok(Params {
             inner: Arc::new(Inner {
                 specs,
                 value: RwLock::new(p),
                 started: AtomicBool::new(false),
-                version,
+                version: AtomicU64::new(0),
+                waiters: Mutex::new(Vec::new()),
             }),
         })
     }
@@ -472,12 +481,13 @@ impl<P: NodeParams> Params<P> {
 
     /// Increases by one on every accepted change.
     pub fn version(&self) -> u64 {
-        *self.inner.version.borrow()
+        self.inner.version.load(Ordering::SeqCst)
     }
 
-    /// Notified on every accepted change (`changed().await`).
-    pub fn subscribe(&self) -> watch::Receiver<u64> {
-        self.inner.version.subscribe()
+    /// Resolves with the new version once [`Params::version`] differs from `seen` (at once when
+    /// it already does): `let mut v = p.version(); loop { v = p.changed(v).await; ... }`.
+    pub fn changed(&self, seen: u64) -> Changed<'_, P> {
+        Changed { params: self, seen }
     }
 
     /// Declared names.
@@ -491,23 +501,19 @@ impl<P: NodeParams> Params<P> {
     }
 
     /// `(name, current value)` of every declared parameter.
-    pub fn values(&self) -> Vec<(&'static str, ParameterValue)> {
+    pub fn values(&self) -> Vec<(&'static str, ParamValue)> {
         let p = self.read();
         self.inner.specs.iter().map(|s| (s.name, s.get(&p))).collect()
     }
 
     /// Would setting `name` to `value` be accepted? (Type, range, read-only, cross-field rules.)
-    pub fn check(&self, name: &str, value: &ParameterValue) -> Result<P, ParamError> {
+    pub fn check(&self, name: &str, value: &ParamValue) -> Result<P, ParamError> {
         let spec = self
             .inner
             .specs
             .iter()
             .find(|s| s.name == name)
-            .ok_or_else(|| ParamError::Unknown {
-                name: name.to_string(),
-                origin: "set request".to_string(),
-                known: self.names().join(", "),
-            })?;
+            .ok_or_else(|| unknown_param(&self.inner.specs, name, "set request"))?;
         if spec.read_only && self.inner.started.load(Ordering::SeqCst) {
             return Err(ParamError::ReadOnly { name: name.to_string() });
         }
@@ -518,13 +524,13 @@ impl<P: NodeParams> Params<P> {
     }
 
     /// Sets one parameter if [`Params::check`] accepts it; on error the old value stays.
-    pub fn set(&self, name: &str, value: &ParameterValue) -> Result<(), ParamError> {
+    pub fn set(&self, name: &str, value: &ParamValue) -> Result<(), ParamError> {
         self.set_many(&[(name.to_string(), value.clone())])
     }
 
     /// Sets several parameters as one: all are checked on a candidate, then committed together;
     /// on any error nothing changes.
-    pub fn set_many(&self, items: &[(String, ParameterValue)]) -> Result<(), ParamError> {
+    pub fn set_many(&self, items: &[(String, ParamValue)]) -> Result<(), ParamError> {
         let mut guard = self.inner.value.write().unwrap_or_else(|e| e.into_inner());
         let mut candidate = guard.clone();
         for (name, value) in items {
@@ -533,11 +539,7 @@ impl<P: NodeParams> Params<P> {
                 .specs
                 .iter()
                 .find(|s| s.name == name)
-                .ok_or_else(|| ParamError::Unknown {
-                    name: name.to_string(),
-                    origin: "set request".to_string(),
-                    known: self.names().join(", "),
-                })?;
+                .ok_or_else(|| unknown_param(&self.inner.specs, name, "set request"))?;
             if spec.read_only && self.inner.started.load(Ordering::SeqCst) {
                 return Err(ParamError::ReadOnly { name: name.to_string() });
             }
@@ -548,7 +550,11 @@ impl<P: NodeParams> Params<P> {
         if changed {
             *guard = candidate;
             drop(guard);
-            self.inner.version.send_modify(|v| *v += 1);
+            self.inner.version.fetch_add(1, Ordering::SeqCst);
+            let waiters = std::mem::take(&mut *self.inner.waiters.lock().unwrap_or_else(|e| e.into_inner()));
+            for w in waiters {
+                w.wake();
+            }
         }
         Ok(())
     }
@@ -556,6 +562,38 @@ impl<P: NodeParams> Params<P> {
     /// From now on read-only parameters refuse sets (the runtime calls this once the node is up).
     pub fn mark_started(&self) {
         self.inner.started.store(true, Ordering::SeqCst);
+    }
+}
+
+/// The future of [`Params::changed`].
+#[must_use = "futures do nothing unless awaited"]
+pub struct Changed<'a, P> {
+    params: &'a Params<P>,
+    seen: u64,
+}
+
+impl<P> Future for Changed<'_, P> {
+    type Output = u64;
+
+    fn poll(self: Pin<&mut Self>, cx: &mut Context<'_>) -> Poll<u64> {
+        let inner = &self.params.inner;
+        let now = inner.version.load(Ordering::SeqCst);
+        if now != self.seen {
+            return Poll::Ready(now);
+        }
+        {
+            let mut waiters = inner.waiters.lock().unwrap_or_else(|e| e.into_inner());
+            if !waiters.iter().any(|w| w.will_wake(cx.waker())) {
+                waiters.push(cx.waker().clone());
+            }
+        }
+        // A change between the first check and the registration woke nobody: check again.
+        let now = inner.version.load(Ordering::SeqCst);
+        if now != self.seen {
+            Poll::Ready(now)
+        } else {
+            Poll::Pending
+        }
     }
 }
 
@@ -610,60 +648,80 @@ mod tests {
         }
     }
 
-    fn o(name: &str, v: ParameterValue) -> (String, ParameterValue, String) {
+    /// Runs a future to completion on this thread (parking until woken).
+    fn futures_lite_block_on<F: Future>(f: F) -> F::Output {
+        struct Unpark(std::thread::Thread);
+        impl std::task::Wake for Unpark {
+            fn wake(self: Arc<Self>) {
+                self.0.unpark();
+            }
+        }
+        let waker = Waker::from(Arc::new(Unpark(std::thread::current())));
+        let mut cx = Context::from_waker(&waker);
+        let mut f = std::pin::pin!(f);
+        loop {
+            if let Poll::Ready(v) = f.as_mut().poll(&mut cx) {
+                return v;
+            }
+            std::thread::park();
+        }
+    }
+
+    fn o(name: &str, v: ParamValue) -> (String, ParamValue, String) {
         (name.to_string(), v, "-p".to_string())
     }
 
     #[test]
     fn overrides_apply_and_errors_name_the_key() {
         let p = Params::<Demo>::with_overrides(&[
-            o("rate_hz", ParameterValue::Integer(20)),
-            o("joints", ParameterValue::StringArray(vec!["a".into()])),
-            o("use_sim_time", ParameterValue::Boolean(true)),
+            o("rate_hz", ParamValue::Integer(20)),
+            o("joints", ParamValue::StringArray(vec!["a".into()])),
+            o("use_sim_time", ParamValue::Boolean(true)),
         ])
         .unwrap();
         assert_eq!(p.get().rate_hz, 20.0);
         assert_eq!(p.get().joints, ["a"]);
 
-        let e = Params::<Demo>::with_overrides(&[o("rat_hz", ParameterValue::Double(1.0))]).unwrap_err();
+        let e = Params::<Demo>::with_overrides(&[o("rat_hz", ParamValue::Double(1.0))]).unwrap_err();
         assert!(
             matches!(&e, ParamError::Unknown { name, .. } if name == "rat_hz"),
             "{e}"
         );
         assert!(e.to_string().contains("rate_hz"), "lists the known names: {e}");
 
-        let e = Params::<Demo>::with_overrides(&[o("rate_hz", ParameterValue::Double(0.0))]).unwrap_err();
+        let e = Params::<Demo>::with_overrides(&[o("rate_hz", ParamValue::Double(0.0))]).unwrap_err();
         assert_eq!(e.to_string(), "-p: parameter `rate_hz` = 0 is out of range [1, 1000]");
-        let e = Params::<Demo>::with_overrides(&[o("rate_hz", ParameterValue::Double(f64::NAN))]).unwrap_err();
+        let e = Params::<Demo>::with_overrides(&[o("rate_hz", ParamValue::Double(f64::NAN))]).unwrap_err();
         assert!(matches!(e, ParamError::At { source, .. } if matches!(*source, ParamError::Range { .. })));
-        let e = Params::<Demo>::with_overrides(&[o("beams", ParameterValue::Integer(-1))]).unwrap_err();
+        let e = Params::<Demo>::with_overrides(&[o("beams", ParamValue::Integer(-1))]).unwrap_err();
         assert!(
             matches!(&e, ParamError::At { source, .. } if matches!(**source, ParamError::Type { .. })),
             "{e}"
         );
-        let e = Params::<Demo>::with_overrides(&[o("frame", ParameterValue::Integer(1))]).unwrap_err();
+        let e = Params::<Demo>::with_overrides(&[o("frame", ParamValue::Integer(1))]).unwrap_err();
         assert!(e.to_string().contains("`frame`: expected string"), "{e}");
-        let e = Params::<Demo>::with_overrides(&[o("range.min_m", ParameterValue::Double(20.0))]).unwrap_err();
+        let e = Params::<Demo>::with_overrides(&[o("range.min_m", ParamValue::Double(20.0))]).unwrap_err();
         assert!(e.to_string().contains("range.min_m"), "{e}");
     }
 
     #[test]
     fn refused_set_keeps_old_value() {
         let p = Params::<Demo>::defaults().unwrap();
-        let rx = p.subscribe();
-        p.set("rate_hz", &ParameterValue::Double(10.0)).unwrap();
+        let waiter = p.clone();
+        let changed = std::thread::spawn(move || futures_lite_block_on(waiter.changed(0)));
+        p.set("rate_hz", &ParamValue::Double(10.0)).unwrap();
         assert_eq!(p.get().rate_hz, 10.0);
         assert_eq!(p.version(), 1);
-        assert!(rx.has_changed().unwrap());
-        assert!(p.set("rate_hz", &ParameterValue::Double(5000.0)).is_err());
-        assert!(p.set("range.max_m", &ParameterValue::Double(0.05)).is_err());
+        assert_eq!(changed.join().unwrap(), 1, "a waiter wakes on an accepted change");
+        assert!(p.set("rate_hz", &ParamValue::Double(5000.0)).is_err());
+        assert!(p.set("range.max_m", &ParamValue::Double(0.05)).is_err());
         assert_eq!(p.get().rate_hz, 10.0);
         assert_eq!(p.get().max_m, 10.0);
         assert_eq!(p.version(), 1);
-        p.set("beams", &ParameterValue::Integer(10)).unwrap();
+        p.set("beams", &ParamValue::Integer(10)).unwrap();
         p.mark_started();
         assert_eq!(
-            p.set("beams", &ParameterValue::Integer(20)).unwrap_err(),
+            p.set("beams", &ParamValue::Integer(20)).unwrap_err(),
             ParamError::ReadOnly { name: "beams".into() }
         );
         assert_eq!(p.get().beams, 10);

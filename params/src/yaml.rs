@@ -1,7 +1,7 @@
 //! YAML -> ROS parameter values (as `-p name:=value` and parameter files type them) and
 //! Nav2-style parameter files (`node:` / `/**:` -> `ros__parameters:`, nested keys flattened with dots).
 
-use ros2_client::ParameterValue;
+use crate::value::ParamValue;
 use serde_yaml_ng::Value;
 use std::path::{Path, PathBuf};
 use thiserror::Error;
@@ -47,7 +47,7 @@ pub enum YamlError {
 
 /// Parses `text` as YAML and types it as rcl does: bool, integer, double, string, or a
 /// homogeneous array of those (integers mixed with doubles give a double array).
-pub fn parse_value(text: &str, name: &str, origin: &str) -> Result<ParameterValue, YamlError> {
+pub fn parse_value(text: &str, name: &str, origin: &str) -> Result<ParamValue, YamlError> {
     let v: Value = serde_yaml_ng::from_str(text).map_err(|e| YamlError::Syntax {
         origin: origin.to_string(),
         message: e.to_string(),
@@ -56,28 +56,28 @@ pub fn parse_value(text: &str, name: &str, origin: &str) -> Result<ParameterValu
 }
 
 /// Converts one YAML leaf (scalar or sequence) to a parameter value.
-pub fn yaml_to_value(v: &Value, name: &str, origin: &str) -> Result<ParameterValue, YamlError> {
+pub fn yaml_to_value(v: &Value, name: &str, origin: &str) -> Result<ParamValue, YamlError> {
     let bad = |reason: String| YamlError::BadValue {
         origin: origin.to_string(),
         name: name.to_string(),
         reason,
     };
     match v {
-        Value::Bool(b) => Ok(ParameterValue::Boolean(*b)),
+        Value::Bool(b) => Ok(ParamValue::Boolean(*b)),
         Value::Number(n) => {
             if let Some(i) = n.as_i64() {
-                Ok(ParameterValue::Integer(i))
+                Ok(ParamValue::Integer(i))
             } else if let Some(f) = n.as_f64() {
                 if n.is_u64() {
                     Err(bad(format!("integer {n} does not fit in int64")))
                 } else {
-                    Ok(ParameterValue::Double(f))
+                    Ok(ParamValue::Double(f))
                 }
             } else {
                 Err(bad(format!("number {n} is not representable")))
             }
         }
-        Value::String(s) => Ok(ParameterValue::String(s.clone())),
+        Value::String(s) => Ok(ParamValue::String(s.clone())),
         Value::Sequence(items) => seq_to_value(items).map_err(bad),
         Value::Null => Err(bad("empty value (null) has no parameter type".to_string())),
         Value::Mapping(_) => Err(bad("a mapping is not a parameter value".to_string())),
@@ -85,28 +85,28 @@ pub fn yaml_to_value(v: &Value, name: &str, origin: &str) -> Result<ParameterVal
     }
 }
 
-fn seq_to_value(items: &[Value]) -> Result<ParameterValue, String> {
+fn seq_to_value(items: &[Value]) -> Result<ParamValue, String> {
     if items.is_empty() {
         // Untyped; the typed layer accepts an empty array for any array parameter.
-        return Ok(ParameterValue::StringArray(Vec::new()));
+        return Ok(ParamValue::StringArray(Vec::new()));
     }
     if items.iter().all(|v| matches!(v, Value::Bool(_))) {
-        return Ok(ParameterValue::BooleanArray(
+        return Ok(ParamValue::BooleanArray(
             items.iter().filter_map(Value::as_bool).collect(),
         ));
     }
     if items.iter().all(|v| v.as_i64().is_some()) {
-        return Ok(ParameterValue::IntegerArray(
+        return Ok(ParamValue::IntegerArray(
             items.iter().filter_map(Value::as_i64).collect(),
         ));
     }
     if items.iter().all(|v| matches!(v, Value::Number(_))) {
-        return Ok(ParameterValue::DoubleArray(
+        return Ok(ParamValue::DoubleArray(
             items.iter().filter_map(Value::as_f64).collect(),
         ));
     }
     if items.iter().all(|v| matches!(v, Value::String(_))) {
-        return Ok(ParameterValue::StringArray(
+        return Ok(ParamValue::StringArray(
             items.iter().filter_map(|v| v.as_str().map(str::to_string)).collect(),
         ));
     }
@@ -119,7 +119,7 @@ pub struct FileSection {
     /// Absolute node-name pattern (`/**`, `/controller_server`, `/ns/*`).
     pub pattern: String,
     /// `(dotted.name, value)` in file order.
-    pub params: Vec<(String, ParameterValue)>,
+    pub params: Vec<(String, ParamValue)>,
 }
 
 /// Parses a parameter file's text (Nav2/rcl layout).
@@ -185,7 +185,7 @@ fn walk_nodes(path: &[String], v: &Value, origin: &str, out: &mut Vec<FileSectio
     Ok(())
 }
 
-fn flatten(v: &Value, prefix: &str, origin: &str, out: &mut Vec<(String, ParameterValue)>) -> Result<(), YamlError> {
+fn flatten(v: &Value, prefix: &str, origin: &str, out: &mut Vec<(String, ParamValue)>) -> Result<(), YamlError> {
     match v {
         Value::Mapping(map) => {
             for (k, child) in map {
@@ -243,17 +243,17 @@ mod tests {
     #[test]
     fn values_are_yaml_typed() {
         let p = |s: &str| parse_value(s, "x", "-p").unwrap();
-        assert_eq!(p("true"), ParameterValue::Boolean(true));
-        assert_eq!(p("3"), ParameterValue::Integer(3));
-        assert_eq!(p("-3"), ParameterValue::Integer(-3));
-        assert_eq!(p("0.5"), ParameterValue::Double(0.5));
-        assert_eq!(p("1e3"), ParameterValue::Double(1000.0));
-        assert_eq!(p("hello"), ParameterValue::String("hello".into()));
-        assert_eq!(p("'3'"), ParameterValue::String("3".into()));
-        assert_eq!(p("[1, 2]"), ParameterValue::IntegerArray(vec![1, 2]));
-        assert_eq!(p("[1, 2.5]"), ParameterValue::DoubleArray(vec![1.0, 2.5]));
-        assert_eq!(p("[a, b]"), ParameterValue::StringArray(vec!["a".into(), "b".into()]));
-        assert_eq!(p("[true, false]"), ParameterValue::BooleanArray(vec![true, false]));
+        assert_eq!(p("true"), ParamValue::Boolean(true));
+        assert_eq!(p("3"), ParamValue::Integer(3));
+        assert_eq!(p("-3"), ParamValue::Integer(-3));
+        assert_eq!(p("0.5"), ParamValue::Double(0.5));
+        assert_eq!(p("1e3"), ParamValue::Double(1000.0));
+        assert_eq!(p("hello"), ParamValue::String("hello".into()));
+        assert_eq!(p("'3'"), ParamValue::String("3".into()));
+        assert_eq!(p("[1, 2]"), ParamValue::IntegerArray(vec![1, 2]));
+        assert_eq!(p("[1, 2.5]"), ParamValue::DoubleArray(vec![1.0, 2.5]));
+        assert_eq!(p("[a, b]"), ParamValue::StringArray(vec!["a".into(), "b".into()]));
+        assert_eq!(p("[true, false]"), ParamValue::BooleanArray(vec![true, false]));
         assert!(parse_value("[1, a]", "x", "-p")
             .unwrap_err()
             .to_string()
@@ -288,7 +288,7 @@ robot1:
         assert_eq!(s[0].pattern, "/**");
         assert_eq!(
             s[0].params,
-            vec![("use_sim_time".to_string(), ParameterValue::Boolean(true))]
+            vec![("use_sim_time".to_string(), ParamValue::Boolean(true))]
         );
         assert_eq!(s[1].pattern, "/controller_server");
         let names: Vec<_> = s[1].params.iter().map(|(n, _)| n.as_str()).collect();
@@ -301,7 +301,7 @@ robot1:
                 "FollowPath.limits"
             ]
         );
-        assert_eq!(s[1].params[3].1, ParameterValue::IntegerArray(vec![1, 2, 3]));
+        assert_eq!(s[1].params[3].1, ParamValue::IntegerArray(vec![1, 2, 3]));
         assert_eq!(s[2].pattern, "/robot1/local_costmap");
         assert_eq!(s[3].pattern, "/robot2/bt_navigator");
 

@@ -45,7 +45,7 @@ pub fn run(args: LaunchArgs) -> anyhow::Result<u8> {
         },
         _ => 0,
     };
-    params::init_tracing(None, &[]);
+    ros_node::init_tracing(None, &[]);
     let runtime = tokio::runtime::Builder::new_multi_thread()
         .enable_all()
         .build()

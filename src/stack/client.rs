@@ -15,8 +15,8 @@ use interfaces::omninav_msgs::{Obstacle, ObstacleArray, ReachPose};
 use interfaces::sensor_msgs::{JointState, LaserScan};
 use interfaces::std_msgs::Header;
 use interfaces::{quaternion_to_yaw, GoalId, GoalStatusEnum, RosAction};
-use params::{qos, ActionClientOf, NoParams, NodeConfig, NodeRuntime, ParameterValue, RosClock};
-use ros2_client::Publisher;
+use params::{NoParams, ParamValue};
+use ros_node::{qos, GoalClient, NodeConfig, NodeRuntime, Publisher, RosClock};
 use std::sync::{Arc, Mutex, MutexGuard};
 use std::time::{Duration, Instant};
 use tokio::task::JoinHandle;
@@ -141,8 +141,8 @@ pub struct SentGoal {
 /// The client node.
 pub struct NavClient {
     tasks: Vec<JoinHandle<()>>,
-    to_pose: ActionClientOf<NavigateToPose>,
-    through: ActionClientOf<NavigateThroughPoses>,
+    to_pose: GoalClient<NavigateToPose>,
+    through: GoalClient<NavigateThroughPoses>,
     set_obstacles: Publisher<ObstacleArray>,
     log: Arc<Mutex<RunLog>>,
     clock: RosClock,
@@ -156,23 +156,17 @@ impl std::fmt::Debug for NavClient {
     }
 }
 
-fn call_err(what: &str) -> impl Fn(ros2_client::service::CallServiceError<()>) -> StackError + '_ {
-    move |e| StackError::Client(format!("{what}: {e:?}"))
-}
-
 impl NavClient {
     /// A client node `name` on `domain` (inside a tokio runtime), following `/clock`, recording
     /// odom, wheel_commands, cmd_vel, scan_front, obstacles, plan and the NMPC's ReachPose feedback.
     pub fn new(name: &str, domain: u16, localhost_only: bool) -> Result<NavClient, StackError> {
-        let mut cfg = NodeConfig::new(name, domain).param("use_sim_time", ParameterValue::Boolean(true));
+        let mut cfg = NodeConfig::new(name, domain).param("use_sim_time", ParamValue::Boolean(true));
         cfg.localhost_only = localhost_only;
         cfg.enable_rosout = false;
         let rt_err = |e| StackError::Client(format!("client node: {e}"));
         let (mut rt, _) = NodeRuntime::new::<NoParams>(cfg).map_err(rt_err)?;
-        let to_pose = rt.action_client::<NavigateToPose>("navigate_to_pose").map_err(rt_err)?;
-        let through = rt
-            .action_client::<NavigateThroughPoses>("navigate_through_poses")
-            .map_err(rt_err)?;
+        let to_pose = GoalClient::new(&mut rt, "navigate_to_pose").map_err(rt_err)?;
+        let through = GoalClient::new(&mut rt, "navigate_through_poses").map_err(rt_err)?;
         let set_obstacles = rt
             .publisher::<ObstacleArray>("/mecanum_sim/set_obstacles", qos::reliable(10))
             .map_err(rt_err)?;
@@ -189,7 +183,7 @@ impl NavClient {
             .map_err(rt_err)?;
         let plan = rt.subscription::<Path>("plan", qos::latched()).map_err(rt_err)?;
         // Only the feedback topic of this client is used (every goal's feedback, the NMPC's solve times).
-        let reach = rt.action_client::<ReachPose>("reach_pose").map_err(rt_err)?;
+        let reach = GoalClient::<ReachPose>::new(&mut rt, "reach_pose").map_err(rt_err)?;
         let clock = rt.clock();
         let log = Arc::new(Mutex::new(RunLog::default()));
         let mut tasks = Vec::new();
@@ -274,7 +268,7 @@ impl NavClient {
         {
             let log = log.clone();
             tasks.push(tokio::spawn(async move {
-                let mut s = std::pin::pin!(reach.feedback_subscription().async_stream());
+                let mut s = std::pin::pin!(reach.raw().feedback_subscription().async_stream());
                 while let Some(m) = s.next().await {
                     let Ok((fb, _)) = m else { continue };
                     let f = fb.feedback;
@@ -310,22 +304,14 @@ impl NavClient {
             what: what.to_string(),
             after: timeout,
         };
-        let rt = &self.rt;
-        rt.wait_for_service(self.to_pose.goal_client(), left())
+        self.to_pose
+            .wait_for_server(&self.rt, left())
             .await
             .map_err(|_| to("navigate_to_pose"))?;
-        rt.wait_for_service(self.to_pose.result_client(), left())
-            .await
-            .map_err(|_| to("navigate_to_pose result"))?;
-        rt.wait_for_service(self.to_pose.cancel_client(), left())
-            .await
-            .map_err(|_| to("navigate_to_pose cancel"))?;
-        rt.wait_for_service(self.through.goal_client(), left())
+        self.through
+            .wait_for_server(&self.rt, left())
             .await
             .map_err(|_| to("navigate_through_poses"))?;
-        rt.wait_for_service(self.through.result_client(), left())
-            .await
-            .map_err(|_| to("navigate_through_poses result"))?;
         loop {
             let (odom, obstacles, cmds) = {
                 let l = lock(&self.log);
@@ -352,7 +338,8 @@ impl NavClient {
         PoseStamped::from_xy_yaw(&self.frame, self.clock.now(), p[0], p[1], p[2])
     }
 
-    /// Sends a NavigateToPose goal (`behavior_tree` empty = the navigator's default); returns once accepted.
+    /// Sends a NavigateToPose goal (`behavior_tree` empty = the navigator's default), resent
+    /// until acknowledged; returns once accepted.
     pub async fn send_pose(
         &self,
         pose: [f64; 3],
@@ -363,17 +350,11 @@ impl NavClient {
             pose: self.stamped(pose),
             behavior_tree: behavior_tree.to_string(),
         };
-        let (id, resp) = tokio::time::timeout(timeout, self.to_pose.async_send_goal(goal))
-            .await
-            .map_err(|_| StackError::Timeout {
-                what: "navigate_to_pose goal response".into(),
-                after: timeout,
-            })?
-            .map_err(call_err("navigate_to_pose goal"))?;
-        self.accepted(id, resp.accepted, "navigate_to_pose")
+        let id = self.to_pose.send_goal(goal, timeout).await.map_err(client_err)?;
+        Ok(self.accepted(id))
     }
 
-    /// Sends a NavigateThroughPoses goal; returns once accepted.
+    /// Sends a NavigateThroughPoses goal, resent until acknowledged; returns once accepted.
     pub async fn send_poses(
         &self,
         poses: &[[f64; 3]],
@@ -387,25 +368,16 @@ impl NavClient {
             },
             behavior_tree: behavior_tree.to_string(),
         };
-        let (id, resp) = tokio::time::timeout(timeout, self.through.async_send_goal(goal))
-            .await
-            .map_err(|_| StackError::Timeout {
-                what: "navigate_through_poses goal response".into(),
-                after: timeout,
-            })?
-            .map_err(call_err("navigate_through_poses goal"))?;
-        self.accepted(id, resp.accepted, "navigate_through_poses")
+        let id = self.through.send_goal(goal, timeout).await.map_err(client_err)?;
+        Ok(self.accepted(id))
     }
 
-    fn accepted(&self, id: GoalId, accepted: bool, what: &str) -> Result<SentGoal, StackError> {
-        if !accepted {
-            return Err(StackError::Client(format!("{what}: goal rejected")));
-        }
-        Ok(SentGoal {
+    fn accepted(&self, id: GoalId) -> SentGoal {
+        SentGoal {
             id,
             accepted_s: self.clock.now_s(),
             accepted_wall: Instant::now(),
-        })
+        }
     }
 
     /// Follows a NavigateToPose goal until its result (at most `timeout` of wall time), calling
@@ -454,17 +426,7 @@ impl NavClient {
 
     /// Asks the navigator to cancel a NavigateToPose goal; returns once the cancel is answered.
     pub async fn cancel_pose(&self, goal: &SentGoal, timeout: Duration) -> Result<(), StackError> {
-        let resp = tokio::time::timeout(
-            timeout,
-            self.to_pose
-                .async_cancel_goal(goal.id, ros2_client::builtin_interfaces::Time::ZERO),
-        )
-        .await
-        .map_err(|_| StackError::Timeout {
-            what: "cancel response".into(),
-            after: timeout,
-        })?
-        .map_err(call_err("cancel"))?;
+        let resp = self.to_pose.cancel(goal.id, timeout).await.map_err(client_err)?;
         if resp.goals_canceling.is_empty() {
             return Err(StackError::Client(format!(
                 "cancel refused (return code {:?})",
@@ -534,9 +496,19 @@ fn lock(log: &Mutex<RunLog>) -> MutexGuard<'_, RunLog> {
     log.lock().unwrap_or_else(|e| e.into_inner())
 }
 
+fn client_err(e: ros_node::ActionError) -> StackError {
+    match e {
+        ros_node::ActionError::Timeout { action, what, after } => StackError::Timeout {
+            what: format!("{action} {what}"),
+            after,
+        },
+        other => StackError::Client(other.to_string()),
+    }
+}
+
 /// Result of action `A`'s goal `id` with its feedback; returns status, result, feedback count, max recoveries.
 async fn follow<A>(
-    client: &ActionClientOf<A>,
+    client: &GoalClient<A>,
     id: GoalId,
     timeout: Duration,
     mut on_feedback: impl FnMut(&Progress),
@@ -547,26 +519,14 @@ where
 {
     let mut count = 0usize;
     let mut recoveries = 0i16;
-    let mut fb = std::pin::pin!(client.feedback_stream(id));
-    let mut res = std::pin::pin!(client.async_request_result(id));
-    let r = tokio::time::timeout(timeout, async {
-        loop {
-            tokio::select! {
-                r = &mut res => break r,
-                Some(f) = fb.next() => if let Ok(f) = f {
-                    let p = Progress::from(&f);
-                    count += 1;
-                    recoveries = recoveries.max(p.recoveries);
-                    on_feedback(&p);
-                },
-            }
-        }
-    })
-    .await
-    .map_err(|_| StackError::Timeout {
-        what: "the navigation result".into(),
-        after: timeout,
-    })?
-    .map_err(call_err("result"))?;
-    Ok((r.0, r.1, count, recoveries))
+    let (status, result) = client
+        .result(id, Some(timeout), |f| {
+            let p = Progress::from(&f);
+            count += 1;
+            recoveries = recoveries.max(p.recoveries);
+            on_feedback(&p);
+        })
+        .await
+        .map_err(client_err)?;
+    Ok((status, result, count, recoveries))
 }

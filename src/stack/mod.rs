@@ -25,17 +25,17 @@ pub mod client;
 pub mod procstat;
 pub mod recorder;
 
-use behavior_trees::{NavigatorError, NavigatorHandle};
-use mecanum_base::node::{BaseControllerParams, MecanumSimParams};
-use nmpc_controller::node::NmpcNodeParams;
-use obstacle_layer::node::ObstacleLayerParams;
+use behavior_trees::Navigator;
+use mecanum_base::node::{BaseController, MecanumSim};
+use nmpc_controller::node::NmpcControllerNode;
+use obstacle_layer::node::ObstacleLayerNode;
 use params::scenario::{Scenario, ScenarioError};
-use params::{NodeConfig, NodeRuntime, ParameterValue, RuntimeError, Shutdown};
+use params::ParamValue;
+use ros_node::{Node, NodeConfig, NodeHandle};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::time::Duration;
 use thiserror::Error;
-use tokio::task::JoinHandle;
 
 /// The nodes of the stack.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -86,16 +86,8 @@ pub enum StackError {
     /// The scenario file is unusable.
     #[error(transparent)]
     Scenario(#[from] ScenarioError),
-    /// A node could not be created (DDS, names, a refused parameter).
+    /// A node could not start (DDS, names, a refused parameter) or stopped with an error.
     #[error("{node}: {reason}")]
-    Runtime {
-        /// The node.
-        node: NodeKind,
-        /// Why (not a `source`: its text is already in the message).
-        reason: RuntimeError,
-    },
-    /// A node stopped with an error.
-    #[error("{node} stopped: {reason}")]
     Node {
         /// The node.
         node: NodeKind,
@@ -142,7 +134,7 @@ pub struct StackOptions {
     /// applied after the scenario's values and before `overrides`.
     pub params_files: Vec<PathBuf>,
     /// Per-node parameter overrides applied last.
-    pub overrides: Vec<(NodeKind, String, ParameterValue)>,
+    pub overrides: Vec<(NodeKind, String, ParamValue)>,
 }
 
 impl StackOptions {
@@ -173,7 +165,7 @@ impl StackOptions {
     }
 
     /// Adds a parameter override for one node.
-    pub fn param(mut self, node: NodeKind, name: &str, value: ParameterValue) -> Self {
+    pub fn param(mut self, node: NodeKind, name: &str, value: ParamValue) -> Self {
         self.overrides.push((node, name.to_string(), value));
         self
     }
@@ -191,13 +183,13 @@ pub fn quiet_log_filter() -> tracing_subscriber::EnvFilter {
 }
 
 /// The scenario's values as parameters of `node` (before files and overrides).
-pub fn scenario_params(node: NodeKind, sc: &Scenario, scenario_path: &Path, rtf: f64) -> Vec<(String, ParameterValue)> {
-    use ParameterValue::{Boolean, Double, DoubleArray, Integer};
+pub fn scenario_params(node: NodeKind, sc: &Scenario, scenario_path: &Path, rtf: f64) -> Vec<(String, ParamValue)> {
+    use ParamValue::{Boolean, Double, DoubleArray, Integer};
     let flat = |c: &[[f64; 3]]| DoubleArray(c.iter().flatten().copied().collect());
     let r = &sc.robot;
-    let v: Vec<(&str, ParameterValue)> = match node {
+    let v: Vec<(&str, ParamValue)> = match node {
         NodeKind::Simulator => vec![
-            ("scenario", ParameterValue::String(scenario_path.display().to_string())),
+            ("scenario", ParamValue::String(scenario_path.display().to_string())),
             ("publish_clock", Boolean(true)),
             ("real_time_factor", Double(rtf)),
         ],
@@ -237,18 +229,12 @@ pub fn scenario_params(node: NodeKind, sc: &Scenario, scenario_path: &Path, rtf:
     v.into_iter().map(|(k, p)| (k.to_string(), p)).collect()
 }
 
-/// What a node needs to be stopped.
-struct Running {
-    stop: Shutdown,
-    task: JoinHandle<Result<(), String>>,
-}
-
 /// The running stack.
 pub struct Stack {
     options: StackOptions,
     scenario: Scenario,
     scenario_path: PathBuf,
-    nodes: BTreeMap<NodeKind, Running>,
+    nodes: BTreeMap<NodeKind, NodeHandle>,
 }
 
 impl std::fmt::Debug for Stack {
@@ -328,13 +314,11 @@ impl Stack {
         if kind == NodeKind::BtNavigator {
             if let Some(t) = &self.options.nav_to_pose_tree {
                 cfg.params
-                    .push(("default_nav_to_pose_bt_xml".into(), ParameterValue::String(abs(t))));
+                    .push(("default_nav_to_pose_bt_xml".into(), ParamValue::String(abs(t))));
             }
             if let Some(t) = &self.options.nav_through_poses_tree {
-                cfg.params.push((
-                    "default_nav_through_poses_bt_xml".into(),
-                    ParameterValue::String(abs(t)),
-                ));
+                cfg.params
+                    .push(("default_nav_through_poses_bt_xml".into(), ParamValue::String(abs(t))));
             }
             // The shipped trees name the clear service `obstacle_layer/clear_entirely`; the layer
             // serves Nav2's `/obstacle_layer/clear_entirely_obstacle_layer`.
@@ -367,89 +351,33 @@ impl Stack {
 
     /// Starts one node (again, after [`Stack::stop_node`]); an already running node is left alone.
     pub fn start_node(&mut self, kind: NodeKind) -> Result<(), StackError> {
-        if self.nodes.get(&kind).is_some_and(|r| !r.task.is_finished()) {
+        if self.nodes.get(&kind).is_some_and(|r| !r.is_finished()) {
             return Ok(());
         }
         let cfg = self.node_config(kind)?;
-        let rt_err = |reason| StackError::Runtime { node: kind, reason };
-        let running = match kind {
-            NodeKind::Simulator => {
-                let (rt, p) = NodeRuntime::new::<MecanumSimParams>(cfg).map_err(rt_err)?;
-                let stop = rt.shutdown();
-                let task = tokio::spawn(async move {
-                    mecanum_base::node::run_mecanum_sim(rt, p)
-                        .await
-                        .map_err(|e| e.to_string())
-                });
-                Running { stop, task }
-            }
-            NodeKind::BaseController => {
-                let (rt, p) = NodeRuntime::new::<BaseControllerParams>(cfg).map_err(rt_err)?;
-                let stop = rt.shutdown();
-                let task = tokio::spawn(async move {
-                    mecanum_base::node::run_base_controller(rt, p)
-                        .await
-                        .map_err(|e| e.to_string())
-                });
-                Running { stop, task }
-            }
-            NodeKind::ObstacleLayer => {
-                let (rt, p) = NodeRuntime::new::<ObstacleLayerParams>(cfg).map_err(rt_err)?;
-                let stop = rt.shutdown();
-                let task = tokio::spawn(async move {
-                    obstacle_layer::node::run_obstacle_layer(rt, p)
-                        .await
-                        .map_err(|e| e.to_string())
-                });
-                Running { stop, task }
-            }
-            NodeKind::NmpcController => {
-                let (rt, p) = NodeRuntime::new::<NmpcNodeParams>(cfg).map_err(rt_err)?;
-                let stop = Shutdown::new();
-                let sd = stop.clone();
-                let task =
-                    tokio::spawn(
-                        async move { nmpc_controller::node::serve(rt, p, sd).await.map_err(|e| e.to_string()) },
-                    );
-                Running { stop, task }
-            }
-            NodeKind::BtNavigator => {
-                let handle: NavigatorHandle = behavior_trees::spawn_bt_navigator(cfg).map_err(|e| match e {
-                    NavigatorError::Runtime(reason) => StackError::Runtime { node: kind, reason },
-                    other => StackError::Node {
-                        node: kind,
-                        reason: other.to_string(),
-                    },
-                })?;
-                let stop = Shutdown::new();
-                let sd = stop.clone();
-                let task = tokio::spawn(async move {
-                    sd.wait().await;
-                    handle.shutdown().await;
-                    Ok(())
-                });
-                Running { stop, task }
-            }
-        };
-        self.nodes.insert(kind, running);
+        let handle = match kind {
+            NodeKind::Simulator => spawn::<MecanumSim>(kind, cfg),
+            NodeKind::BaseController => spawn::<BaseController>(kind, cfg),
+            NodeKind::ObstacleLayer => spawn::<ObstacleLayerNode>(kind, cfg),
+            NodeKind::NmpcController => spawn::<NmpcControllerNode>(kind, cfg),
+            NodeKind::BtNavigator => spawn::<Navigator>(kind, cfg),
+        }?;
+        self.nodes.insert(kind, handle);
         Ok(())
     }
 
     /// Stops one node and waits (at most 5 s) until it has left (its participant is dropped).
     pub async fn stop_node(&mut self, kind: NodeKind) {
-        if let Some(r) = self.nodes.remove(&kind) {
-            r.stop.trigger();
-            let mut task = r.task;
-            if tokio::time::timeout(Duration::from_secs(5), &mut task).await.is_err() {
-                tracing::warn!("{kind} did not stop within 5 s: aborted");
-                task.abort();
+        if let Some(h) = self.nodes.remove(&kind) {
+            if let Err(e) = h.stop(Duration::from_secs(5)).await {
+                tracing::warn!("{e}");
             }
         }
     }
 
     /// Whether `kind` is running.
     pub fn is_running(&self, kind: NodeKind) -> bool {
-        self.nodes.get(&kind).is_some_and(|r| !r.task.is_finished())
+        self.nodes.get(&kind).is_some_and(|r| !r.is_finished())
     }
 
     /// The first node that stopped on its own (with its error, if it had one).
@@ -457,15 +385,13 @@ impl Stack {
         let finished: Vec<NodeKind> = self
             .nodes
             .iter()
-            .filter(|(_, r)| r.task.is_finished())
+            .filter(|(_, r)| r.is_finished())
             .map(|(k, _)| *k)
             .collect();
-        if let Some(kind) = finished.into_iter().next() {
-            let r = self.nodes.remove(&kind).expect("listed above");
-            let reason = match r.task.await {
-                Ok(Ok(())) => "ended".to_string(),
-                Ok(Err(e)) => e,
-                Err(e) => format!("panicked: {e}"),
+        if let Some((kind, r)) = finished.into_iter().find_map(|k| self.nodes.remove(&k).map(|r| (k, r))) {
+            let reason = match r.join().await {
+                Ok(()) => "ended".to_string(),
+                Err(e) => e.reason,
             };
             return Err(StackError::Node { node: kind, reason });
         }
@@ -481,8 +407,7 @@ impl Stack {
 
     fn abort_all(&mut self) {
         for (_, r) in std::mem::take(&mut self.nodes) {
-            r.stop.trigger();
-            r.task.abort();
+            r.abort();
         }
     }
 }
@@ -500,41 +425,10 @@ fn abs(p: &Path) -> String {
         .to_string()
 }
 
-/// A DDS domain id for a private run: `ROS_DOMAIN_ID` when set (and valid), else a random one in
-/// [140, 232] whose participant-0 unicast discovery port on 127.0.0.1 is free (nobody else there).
-pub fn pick_domain_id() -> Result<u16, StackError> {
-    if let Ok(v) = std::env::var("ROS_DOMAIN_ID") {
-        if !v.trim().is_empty() {
-            return match v.trim().parse::<u16>() {
-                Ok(d) if d <= 232 => Ok(d),
-                _ => Err(StackError::Option {
-                    option: "ROS_DOMAIN_ID",
-                    reason: format!("must be an integer in [0, 232] (got {v:?})"),
-                }),
-            };
-        }
-    }
-    let seed = std::time::SystemTime::now()
-        .duration_since(std::time::UNIX_EPOCH)
-        .map_or(0, |d| d.subsec_nanos() as u64)
-        ^ u64::from(std::process::id());
-    for i in 0..93u64 {
-        let d = 140 + ((seed + i * 37) % 93) as u16;
-        if domain_looks_free(d) {
-            return Ok(d);
-        }
-    }
-    Err(StackError::Option {
-        option: "ROS_DOMAIN_ID",
-        reason: "no free domain in [140, 232]: set ROS_DOMAIN_ID".into(),
+/// Starts node `N` as `kind` of the stack: the one arm every node goes through.
+fn spawn<N: Node>(kind: NodeKind, cfg: NodeConfig) -> Result<NodeHandle, StackError> {
+    ros_node::spawn::<N>(cfg).map_err(|e| StackError::Node {
+        node: kind,
+        reason: e.to_string(),
     })
-}
-
-/// True when the RTPS unicast discovery port of participant 0 on `domain` (7400 + 250 d + 10)
-/// can be bound on 127.0.0.1, i.e. no participant of that domain runs on this host.
-pub fn domain_looks_free(domain: u16) -> bool {
-    let port = 7400 + 250 * u32::from(domain) + 10;
-    u16::try_from(port)
-        .ok()
-        .is_some_and(|p| std::net::UdpSocket::bind(("127.0.0.1", p)).is_ok())
 }

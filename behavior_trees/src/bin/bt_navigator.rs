@@ -3,11 +3,6 @@
 //! (`--params-file`, `-r` remaps, ROS_DOMAIN_ID, ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST). Runs
 //! until SIGINT/SIGTERM; a bad argument or parameter exits 1 with the reason.
 
-#[tokio::main]
-async fn main() -> anyhow::Result<()> {
-    if let Err(e) = behavior_trees::run_from_args(std::env::args()).await {
-        eprintln!("bt_navigator: {e}");
-        std::process::exit(1);
-    }
-    Ok(())
+fn main() -> std::process::ExitCode {
+    ros_node::main::<behavior_trees::Navigator>()
 }

@@ -1,22 +1,23 @@
 //! `ClearEntireCostmap` (Nav2's ID and ports `service_name`, `server_timeout`): calls the obstacle
 //! layer's clear service (nav2_msgs/srv/ClearEntireCostmap) so detections are forgotten. RUNNING
-//! while waiting for the response (the call runs on tokio, re-sent every [`RESEND_AFTER`] while
-//! unanswered, since a request written before discovery is lost), SUCCESS on the response,
-//! FAILURE after `server_timeout`. Counts one recovery (`number_recoveries`), as Nav2's does.
+//! while waiting for the response (the call runs on tokio through `ros_node`'s
+//! [`ServiceClient::call`](ros_node::ServiceClient::call), re-sent while unanswered since a
+//! request written before discovery is lost), SUCCESS on the response, FAILURE after
+//! `server_timeout`. Counts one recovery (`number_recoveries`), as Nav2's does.
 
 use std::sync::Arc;
-use std::time::{Duration, Instant};
 
 use bt_runtime::ports::input_port;
 use bt_runtime::{Factory, NodeKind, NodeStatus, PortSpec, Stateful, StatefulAction, TickContext, TickError};
 use interfaces::nav2_msgs::{ClearEntireCostmap as Service, ClearEntireCostmapRequest};
 use tokio::sync::oneshot;
 
-use crate::action_node::{server_timeout, RESEND_AFTER};
+use crate::action_node::server_timeout;
 use crate::nodes::increment_recoveries;
-use crate::ros::{RosLink, ServiceClientOf};
+use crate::ros::RosLink;
 use crate::types::Millis;
 use crate::NavContext;
+use ros_node::ServiceClient;
 
 /// XML ID.
 pub const ID: &str = "ClearEntireCostmap";
@@ -40,7 +41,7 @@ type Pending = (oneshot::Receiver<Result<(), String>>, tokio::task::JoinHandle<(
 /// The node.
 pub struct ClearEntireCostmap {
     ros: Option<RosLink>,
-    client: Option<(String, Arc<ServiceClientOf<Service>>)>,
+    client: Option<(String, Arc<ServiceClient<Service>>)>,
     pending: Option<Pending>,
 }
 
@@ -62,27 +63,8 @@ impl ClearEntireCostmap {
         };
         let (tx, rx) = oneshot::channel();
         let task = ros.handle().spawn(async move {
-            let deadline = Instant::now() + timeout;
-            loop {
-                let now = Instant::now();
-                if now >= deadline {
-                    let _ = tx.send(Err(format!("service {name} did not answer within {timeout:?}")));
-                    return;
-                }
-                let wait = (deadline - now).min(RESEND_AFTER);
-                match tokio::time::timeout(wait, client.async_call_service(ClearEntireCostmapRequest::default())).await
-                {
-                    Ok(Ok(_)) => {
-                        let _ = tx.send(Ok(()));
-                        return;
-                    }
-                    Ok(Err(e)) => {
-                        let _ = tx.send(Err(format!("service {name}: {e:?}")));
-                        return;
-                    }
-                    Err(_) => tokio::time::sleep(Duration::from_millis(1)).await,
-                }
-            }
+            let r = client.call(ClearEntireCostmapRequest::default(), timeout).await;
+            let _ = tx.send(r.map(|_| ()).map_err(|e| e.to_string()));
         });
         self.pending = Some((rx, task));
         Ok(())

@@ -1,10 +1,15 @@
-//! `GoalUpdate` (the paper's Figure 5): copies the navigator's current goal (updated in place by a
-//! preempting NavigateToPose) into `goal` / `goals`; SUCCESS when a goal is active, else FAILURE.
+//! `GoalUpdate` (the paper's Figure 5): SUCCESS when the blackboard has a goal (`goal`), else
+//! FAILURE. The navigator's goal session writes the goal there when a goal starts and when a
+//! new NavigateToPose goal preempts in place, so the tree reads the current goal without a copy.
+//!
+//! Usage in XML:
+//! ```xml
+//! <GoalUpdate goal="{goal}"/>
+//! ```
 
-use bt_runtime::ports::output_port;
+use bt_runtime::ports::input_port;
 use bt_runtime::{Factory, NodeStatus, PortSpec, TickContext, TickError};
 
-use crate::action_node::set_output_if_bound;
 use crate::types::{GoalsPort, PosePort};
 use crate::NavContext;
 
@@ -13,25 +18,24 @@ pub const ID: &str = "GoalUpdate";
 
 /// Ports.
 pub const PORTS: &[PortSpec] = &[
-    output_port::<PosePort>("goal").describe("The navigator's current goal"),
-    output_port::<GoalsPort>("goals").describe("The navigator's current goal poses"),
+    input_port::<PosePort>("goal")
+        .default_value("{goal}")
+        .describe("The navigator's current goal"),
+    input_port::<GoalsPort>("goals")
+        .default_value("{goals}")
+        .describe("The navigator's current goal poses"),
 ];
 
 /// Registers `GoalUpdate` (a synchronous action).
-pub fn register(f: &mut Factory, cx: &NavContext) {
-    let state = cx.state.clone();
+pub fn register(f: &mut Factory, _cx: &NavContext) {
     f.register_sync_action(
         ID,
         PORTS,
         move |ctx: &mut TickContext<'_>| -> Result<NodeStatus, TickError> {
-            let (goal, goals) = {
-                let d = state.lock();
-                (d.goal.clone(), d.goals.clone())
-            };
-            let Some(g) = goal else { return Ok(NodeStatus::Failure) };
-            set_output_if_bound(ctx, "goal", PosePort(g))?;
-            set_output_if_bound(ctx, "goals", GoalsPort(goals))?;
-            Ok(NodeStatus::Success)
+            Ok(match ctx.try_input::<PosePort>("goal")? {
+                Some(_) => NodeStatus::Success,
+                None => NodeStatus::Failure,
+            })
         },
     );
 }

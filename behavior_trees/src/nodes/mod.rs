@@ -4,8 +4,8 @@
 //! | --- | --- | --- |
 //! | `ComputePathToPose` | action | Nav2's: path (or global route, `planner_id="route"`) from the planner server |
 //! | `ReachPose` | action | ours: drive to `goal` with the NMPC (`reach_pose` server) |
-//! | `WaitGoal` | action | paper: RUNNING until the navigator has a goal, then writes `goal`/`goals` |
-//! | `GoalUpdate` | action | paper: copies the navigator's current goal into `goal`/`goals` |
+//! | `WaitGoal` | action | paper: RUNNING until the navigator wrote `goal` on the blackboard |
+//! | `GoalUpdate` | action | paper: SUCCESS when the navigator's current goal is on the blackboard |
 //! | `GoalUpdated` | condition | Nav2's: SUCCESS when `goal`/`goals` changed since the last tick |
 //! | `PoseIsFeasible` | condition | paper: goal and path ahead still clear of the current obstacle circles |
 //! | `GlobalRecoveryAction` | action | paper: stop, forget the path, count a recovery |

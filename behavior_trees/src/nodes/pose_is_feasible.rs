@@ -39,20 +39,21 @@ pub type Circle = (f64, f64, f64);
 #[derive(Debug, Clone, PartialEq)]
 pub enum Blocked {
     /// Circle `index` covers the goal.
-    Goal { index: usize },
+    Goal {
+        /// The circle's place in the obstacle list.
+        index: usize,
+    },
     /// Circle `index` cuts path segment `segment` (from pose `segment` to `segment + 1`).
-    Path { index: usize, segment: usize },
+    Path {
+        /// The circle's place in the obstacle list.
+        index: usize,
+        /// The segment's first pose.
+        segment: usize,
+    },
 }
 
 fn point_segment_distance(p: (f64, f64), a: (f64, f64), b: (f64, f64)) -> f64 {
-    let (dx, dy) = (b.0 - a.0, b.1 - a.1);
-    let len2 = dx * dx + dy * dy;
-    let t = if len2 > 0.0 {
-        (((p.0 - a.0) * dx + (p.1 - a.1) * dy) / len2).clamp(0.0, 1.0)
-    } else {
-        0.0
-    };
-    (p.0 - (a.0 + t * dx)).hypot(p.1 - (a.1 + t * dy))
+    mecanum_base::point_segment_distance([p.0, p.1], [a.0, a.1], [b.0, b.1])
 }
 
 /// Checks `goal` and `path` (points, m) against `circles` seen from `robot`.

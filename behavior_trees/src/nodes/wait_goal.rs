@@ -1,11 +1,16 @@
-//! `WaitGoal` (the paper's Figure 5): RUNNING until the navigator has an active goal, then writes
-//! it to `goal` (and all poses of a NavigateThroughPoses goal to `goals`) and returns SUCCESS.
+//! `WaitGoal` (the paper's Figure 5): RUNNING until the blackboard has a goal (`goal`, which the
+//! navigator writes before the first tick of a goal and when a new one preempts in place), then
+//! SUCCESS. The goal has one owner, the navigator's goal session: this node only waits for it.
+//!
+//! Usage in XML (the ports default to Nav2's keys):
+//! ```xml
+//! <WaitGoal goal="{goal}"/>
+//! <WaitGoal goal="{goal}" goals="{goals}"/>
+//! ```
 
-use bt_runtime::ports::output_port;
+use bt_runtime::ports::input_port;
 use bt_runtime::{Factory, NodeKind, NodeStatus, PortSpec, TickContext, TickError, TreeNode};
 
-use crate::action_node::set_output_if_bound;
-use crate::state::NavState;
 use crate::types::{GoalsPort, PosePort};
 use crate::NavContext;
 
@@ -13,41 +18,29 @@ use crate::NavContext;
 pub const ID: &str = "WaitGoal";
 
 /// Ports.
-pub fn ports() -> &'static [PortSpec] {
-    const P: &[PortSpec] = &[
-        output_port::<PosePort>("goal").describe("The active goal"),
-        output_port::<GoalsPort>("goals").describe("All poses of a NavigateThroughPoses goal"),
-    ];
-    P
-}
+pub const PORTS: &[PortSpec] = &[
+    input_port::<PosePort>("goal")
+        .default_value("{goal}")
+        .describe("The goal the navigator wrote"),
+    input_port::<GoalsPort>("goals")
+        .default_value("{goals}")
+        .describe("All poses of a NavigateThroughPoses goal (not waited for)"),
+];
 
 /// The node.
-#[derive(Debug)]
-pub struct WaitGoal {
-    state: NavState,
-}
+#[derive(Debug, Default)]
+pub struct WaitGoal;
 
 impl TreeNode for WaitGoal {
     fn tick(&mut self, ctx: &mut TickContext<'_>) -> Result<NodeStatus, TickError> {
-        let (goal, goals) = {
-            let d = self.state.lock();
-            (d.goal.clone(), d.goals.clone())
-        };
-        match goal {
+        match ctx.try_input::<PosePort>("goal")? {
             None => Ok(NodeStatus::Running),
-            Some(g) => {
-                set_output_if_bound(ctx, "goal", PosePort(g))?;
-                set_output_if_bound(ctx, "goals", GoalsPort(goals))?;
-                Ok(NodeStatus::Success)
-            }
+            Some(_) => Ok(NodeStatus::Success),
         }
     }
 }
 
 /// Registers `WaitGoal`.
-pub fn register(f: &mut Factory, cx: &NavContext) {
-    let state = cx.state.clone();
-    f.register_node(ID, NodeKind::Action, ports(), move |_| {
-        Ok(Box::new(WaitGoal { state: state.clone() }))
-    });
+pub fn register(f: &mut Factory, _cx: &NavContext) {
+    f.register_node(ID, NodeKind::Action, PORTS, move |_| Ok(Box::new(WaitGoal)));
 }

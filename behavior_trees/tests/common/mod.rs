@@ -1,15 +1,15 @@
-//! Test helpers: scripted ros2-client action servers on their own DDS Context (loopback), and a
-//! tick loop that never sleeps inside the tick.
-#![allow(dead_code)]
+//! Test helpers: scripted action servers (`ros_node`'s action server, on their own DDS Context,
+//! loopback), and a tick loop that never sleeps inside the tick.
+#![allow(dead_code, reason = "shared test helpers: each test binary uses some of them")]
 
 use std::collections::BTreeMap;
-use std::sync::{Arc, Mutex};
+use std::sync::Arc;
 use std::time::Duration;
 
 use bt_runtime::{NodeStatus, Tree};
 use interfaces::{GoalId, RosAction};
-use params::{NoParams, NodeConfig, NodeRuntime};
-use ros2_client::action::GoalEndStatus;
+use params::NoParams;
+use ros_node::{GoalEnd, NodeConfig, NodeRuntime, ServerEvent};
 use tokio::sync::{mpsc, oneshot};
 
 /// What the fake server does with one goal.
@@ -56,7 +56,7 @@ impl<A: RosAction> FakeServer<A> {
 /// Starts node `node_name` on `domain` serving action `A` on `action_name` with `script`.
 pub fn fake_server<A, F>(domain: u16, node_name: &str, action_name: &str, script: F) -> FakeServer<A>
 where
-    A: RosAction,
+    A: RosAction<Result: Default> + 'static,
     F: Fn(&A::Goal) -> Script<A::Result> + Send + Sync + 'static,
 {
     fake_server_with_feedback(domain, node_name, action_name, script, None)
@@ -72,102 +72,69 @@ pub fn fake_server_with_feedback<A, F>(
     feedback: Option<A::Feedback>,
 ) -> FakeServer<A>
 where
-    A: RosAction,
+    A: RosAction<Result: Default> + 'static,
     F: Fn(&A::Goal) -> Script<A::Result> + Send + Sync + 'static,
 {
     let (mut rt, _) = NodeRuntime::new::<NoParams>(NodeConfig::new(node_name, domain)).expect("server node");
-    let server = Arc::new(rt.action_server::<A>(action_name).expect("action server"));
+    let mut server = rt.action_server::<A>(action_name).expect("action server");
     let (seen_tx, seen) = mpsc::unbounded_channel();
-    let cancels: Arc<Mutex<BTreeMap<GoalId, oneshot::Sender<()>>>> = Arc::default();
     let script = Arc::new(script);
-
-    let goals = {
-        let server = server.clone();
-        let seen_tx = seen_tx.clone();
-        let cancels = cancels.clone();
-        tokio::spawn(async move {
-            loop {
-                let Ok(handle) = server.receive_new_goal().await else {
-                    continue;
-                };
-                let Some(goal) = server.get_new_goal(handle.clone()) else {
-                    continue;
-                };
-                let id = handle.goal_id();
-                let Ok(accepted) = server.accept_goal(handle).await else {
-                    continue;
-                };
-                let Ok(exec) = server.start_executing_goal(accepted).await else {
-                    continue;
-                };
-                let _ = seen_tx.send(Seen::Goal(id, goal.clone()));
-                let (ctx, crx) = oneshot::channel();
-                cancels.lock().unwrap().insert(id, ctx);
-                let server = server.clone();
-                let plan = script(&goal);
-                let feedback = feedback.clone();
-                // Results are sent from their own task: send_result_response waits for the request.
-                tokio::spawn(async move {
-                    let (status, result) = match plan {
-                        Script::Succeed(d, r) => {
-                            tokio::time::sleep(d).await;
-                            (GoalEndStatus::Succeeded, r)
-                        }
-                        Script::Abort(d, r) => {
-                            tokio::time::sleep(d).await;
-                            (GoalEndStatus::Aborted, r)
-                        }
-                        Script::Hold(r) => {
-                            let mut crx = crx;
-                            loop {
-                                tokio::select! {
-                                    c = &mut crx => {
-                                        if c.is_err() {
-                                            return; // the server went away: never answer
+    let task = tokio::spawn(async move {
+        let mut cancels: BTreeMap<GoalId, oneshot::Sender<()>> = BTreeMap::new();
+        while let Some(event) = server.next().await {
+            match event {
+                ServerEvent::Goal(handle, goal) => {
+                    let id = handle.id();
+                    let _ = seen_tx.send(Seen::Goal(id, goal.clone()));
+                    let (ctx, mut crx) = oneshot::channel();
+                    cancels.insert(id, ctx);
+                    let plan = script(&goal);
+                    let feedback = feedback.clone();
+                    tokio::spawn(async move {
+                        let (end, result) = match plan {
+                            Script::Succeed(d, r) => {
+                                tokio::time::sleep(d).await;
+                                (GoalEnd::Succeeded, r)
+                            }
+                            Script::Abort(d, r) => {
+                                tokio::time::sleep(d).await;
+                                (GoalEnd::Aborted, r)
+                            }
+                            Script::Hold(r) => {
+                                loop {
+                                    tokio::select! {
+                                        c = &mut crx => {
+                                            if c.is_err() {
+                                                return; // the server went away: never answer
+                                            }
+                                            break;
                                         }
-                                        break;
-                                    }
-                                    _ = tokio::time::sleep(Duration::from_millis(50)) => {
-                                        if let Some(fb) = &feedback {
-                                            let _ = server.publish_feedback(exec.clone(), fb.clone()).await;
+                                        _ = tokio::time::sleep(Duration::from_millis(50)) => {
+                                            if let Some(fb) = &feedback {
+                                                handle.feedback(fb.clone());
+                                            }
                                         }
                                     }
                                 }
+                                (GoalEnd::Canceled, r)
                             }
-                            (GoalEndStatus::Canceled, r)
-                        }
-                    };
-                    let _ = tokio::time::timeout(
-                        Duration::from_secs(10),
-                        server.send_result_response(exec, status, result),
-                    )
-                    .await;
-                });
-            }
-        })
-    };
-    let cancel_task = {
-        let server = server.clone();
-        tokio::spawn(async move {
-            loop {
-                let Ok(req) = server.receive_cancel_request().await else {
-                    continue;
-                };
-                let ids: Vec<GoalId> = req.goals().collect();
-                let _ = server.respond_to_cancel_requests(&req, ids.iter().copied()).await;
-                for id in &ids {
-                    if let Some(tx) = cancels.lock().unwrap().remove(id) {
+                        };
+                        handle.finish(end, result);
+                    });
+                }
+                ServerEvent::Cancel(id) => {
+                    if let Some(tx) = cancels.remove(&id) {
                         let _ = tx.send(());
                     }
+                    let _ = seen_tx.send(Seen::Cancel(vec![id]));
                 }
-                let _ = seen_tx.send(Seen::Cancel(ids));
             }
-        })
-    };
+        }
+    });
     FakeServer {
         rt,
         seen,
-        tasks: vec![goals, cancel_task],
+        tasks: vec![task],
     }
 }
 
@@ -191,21 +158,4 @@ pub async fn tick_n(tree: &mut Tree, n: usize) -> NodeStatus {
         tokio::time::sleep(Duration::from_millis(10)).await;
     }
     s
-}
-
-/// Polls `rt.wait_for_service` in 200 ms slices until `timeout`. ros2-client's waits only re-check
-/// the match map when a graph event arrives, and events are dropped when its bounded(8) channel
-/// is full (start-up bursts under load), so one long wait can hang although the server matched.
-pub async fn wait_service<Req, Resp>(rt: &NodeRuntime, client: &ros2_client::Client<Req, Resp>, timeout: Duration)
-where
-    Req: ros2_client::Message + Clone + 'static,
-    Resp: ros2_client::Message + 'static,
-{
-    let deadline = std::time::Instant::now() + timeout;
-    while rt.wait_for_service(client, Duration::from_millis(200)).await.is_err() {
-        assert!(
-            std::time::Instant::now() < deadline,
-            "service not matched within {timeout:?}"
-        );
-    }
 }

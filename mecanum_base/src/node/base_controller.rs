@@ -1,4 +1,5 @@
-//! The `base_controller` node: `cmd_vel` (geometry_msgs/Twist, or TwistStamped by parameter) ->
+//! The `base_controller` node: `cmd_vel` (geometry_msgs/Twist, or TwistStamped with
+//! `enable_stamped_cmd_vel`) ->
 //! [`BaseCore`] -> `wheel_commands` (sensor_msgs/JointState velocities, rad/s) at a fixed rate,
 //! and at once on every accepted command; watchdog to zero; NaN/inf commands logged and
 //! dropped.
@@ -7,10 +8,11 @@ use super::{check_joint_names, NodeError, Throttle};
 use crate::base_core::{BaseCore, BaseSettings, CommandState};
 use crate::kinematics::{BodyTwist, MecanumGeometry};
 use futures::StreamExt;
-use interfaces::geometry_msgs::{Twist, TwistStamped};
+use interfaces::geometry_msgs::Twist;
 use interfaces::sensor_msgs::JointState;
 use interfaces::std_msgs::Header;
-use params::{qos, NodeParams, NodeRuntime, ParamError, ParamSpec, Params};
+use params::{NodeParams, ParamError, ParamSpec, Params};
+use ros_node::{qos, CmdVelSubscription, Node, NodeRuntime};
 use std::time::Duration;
 
 /// Parameters of `base_controller` (names as `ros2 param list` shows them).
@@ -30,8 +32,9 @@ pub struct BaseControllerParams {
     pub publish_rate_hz: f64,
     /// `publish_on_command`: also publish at once on each accepted cmd_vel, default true.
     pub publish_on_command: bool,
-    /// `use_stamped`: subscribe geometry_msgs/TwistStamped instead of Twist (read-only), default false.
-    pub use_stamped: bool,
+    /// `enable_stamped_cmd_vel` (Nav2's name; formerly `use_stamped`): subscribe
+    /// geometry_msgs/TwistStamped instead of Twist (read-only), default false.
+    pub enable_stamped_cmd_vel: bool,
     /// `joint_names`: the four wheel joints FL, FR, RL, RR.
     pub joint_names: Vec<String>,
     /// `frame_id`: header frame of the JointState, default `base_link`.
@@ -41,14 +44,14 @@ pub struct BaseControllerParams {
 impl Default for BaseControllerParams {
     fn default() -> Self {
         Self {
-            wheel_radius_m: 0.1,
-            half_wheelbase_m: 0.3,
-            half_track_m: 0.2,
+            wheel_radius_m: MecanumGeometry::PAPER.wheel_radius_m,
+            half_wheelbase_m: MecanumGeometry::PAPER.half_wheelbase_m,
+            half_track_m: MecanumGeometry::PAPER.half_track_m,
             max_wheel_speed_rad_s: 4.0,
             cmd_timeout_s: 0.5,
             publish_rate_hz: 50.0,
             publish_on_command: true,
-            use_stamped: false,
+            enable_stamped_cmd_vel: false,
             joint_names: super::default_joint_names(),
             frame_id: "base_link".into(),
         }
@@ -107,10 +110,10 @@ impl NodeParams for BaseControllerParams {
                 |p| &mut p.publish_on_command,
             ),
             Self::param(
-                "use_stamped",
-                "cmd_vel is geometry_msgs/TwistStamped instead of Twist",
-                |p| &p.use_stamped,
-                |p| &mut p.use_stamped,
+                "enable_stamped_cmd_vel",
+                "cmd_vel is geometry_msgs/TwistStamped instead of Twist (Nav2's name; set alike on every node)",
+                |p| &p.enable_stamped_cmd_vel,
+                |p| &mut p.enable_stamped_cmd_vel,
             )
             .read_only(),
             Self::param(
@@ -126,6 +129,12 @@ impl NodeParams for BaseControllerParams {
                 |p| &mut p.frame_id,
             ),
         ]
+    }
+
+    fn renamed() -> &'static [(&'static str, &'static str)] {
+        // One name for the switch on every node (Nav2's); the old name is refused with the new
+        // one rather than aliased, so a file cannot set the two differently.
+        &[("use_stamped", "enable_stamped_cmd_vel")]
     }
 
     fn validate(&self) -> Result<(), ParamError> {
@@ -155,27 +164,48 @@ fn twist_parts(t: &Twist) -> ([f64; 3], [f64; 3]) {
     )
 }
 
+/// The `base_controller` node: its core (the command, the watchdog) outlives one participant.
+#[derive(Debug)]
+pub struct BaseController {
+    core: BaseCore,
+}
+
+impl Node for BaseController {
+    const NAME: &'static str = "base_controller";
+    type Params = BaseControllerParams;
+    type Error = NodeError;
+
+    fn configure(params: &Params<BaseControllerParams>) -> Result<Self, NodeError> {
+        let core = BaseCore::new(params.get().settings()).map_err(|e| NodeError::Settings(e.to_string()))?;
+        Ok(BaseController { core })
+    }
+
+    fn run(
+        &mut self,
+        rt: NodeRuntime,
+        params: Params<BaseControllerParams>,
+    ) -> impl std::future::Future<Output = Result<(), NodeError>> + Send + '_ {
+        run_base_controller(&mut self.core, rt, params)
+    }
+}
+
 /// Runs `base_controller` on `rt` until `rt.shutdown()` fires.
 ///
 /// Topics (relative, so namespaces and remaps apply): subscribes `cmd_vel` (Twist, or
-/// TwistStamped when `use_stamped`; reliable depth 10, as Nav2's controller server,
+/// TwistStamped when `enable_stamped_cmd_vel`; reliable depth 10, as Nav2's controller server,
 /// teleop_twist_keyboard and `ros2 topic pub` publish it; a best-effort publisher does not match
 /// a reliable reader), publishes `wheel_commands` (JointState: `name` = `joint_names`, `velocity` =
 /// rad/s FL FR RL RR, `position`/`effort` empty; reliable depth 10).
-pub async fn run_base_controller(mut rt: NodeRuntime, params: Params<BaseControllerParams>) -> Result<(), NodeError> {
+async fn run_base_controller(
+    core: &mut BaseCore,
+    mut rt: NodeRuntime,
+    params: Params<BaseControllerParams>,
+) -> Result<(), NodeError> {
     let p0 = params.get();
-    let mut core = BaseCore::new(p0.settings()).map_err(|e| NodeError::Settings(e.to_string()))?;
+    core.set_settings(p0.settings())
+        .map_err(|e| NodeError::Settings(e.to_string()))?;
     let publisher = rt.publisher::<JointState>("wheel_commands", qos::reliable(10))?;
-    let plain = if p0.use_stamped {
-        None
-    } else {
-        Some(rt.subscription::<Twist>("cmd_vel", qos::reliable(10))?)
-    };
-    let stamped = if p0.use_stamped {
-        Some(rt.subscription::<TwistStamped>("cmd_vel", qos::reliable(10))?)
-    } else {
-        None
-    };
+    let cmd_vel = CmdVelSubscription::new(&mut rt, "cmd_vel", p0.enable_stamped_cmd_vel)?;
     let clock = rt.clock();
     let shutdown = rt.shutdown();
     let mut version = params.version();
@@ -184,19 +214,16 @@ pub async fn run_base_controller(mut rt: NodeRuntime, params: Params<BaseControl
     let mut throttle = Throttle::default();
     let mut last_state = CommandState::NoCommand;
 
-    // One stream of planar commands, whichever type is subscribed.
-    let plain_stream = plain.as_ref().map(|s| s.async_stream());
-    let stamped_stream = stamped.as_ref().map(|s| s.async_stream());
-    let mut cmds = match (plain_stream, stamped_stream) {
-        (Some(s), _) => s.map(|r| r.map(|(m, _)| twist_parts(&m))).boxed(),
-        (_, Some(s)) => s.map(|r| r.map(|(m, _)| twist_parts(&m.twist))).boxed(),
-        _ => futures::stream::pending().boxed(),
-    };
+    let mut cmds = std::pin::pin!(cmd_vel.stream().map(|r| r.map(|(_, t)| twist_parts(&t))));
     tracing::info!(
         "base_controller: {} -> {} ({}), {} Hz, timeout {} s",
         rt.resolve("cmd_vel")?,
         rt.resolve("wheel_commands")?,
-        if p.use_stamped { "TwistStamped" } else { "Twist" },
+        if p.enable_stamped_cmd_vel {
+            "TwistStamped"
+        } else {
+            "Twist"
+        },
         p.publish_rate_hz,
         p.cmd_timeout_s
     );

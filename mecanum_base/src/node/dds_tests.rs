@@ -3,7 +3,7 @@
 //! odometry and scans against the analytic geometry, run-time obstacles included.
 //! Domains 30 and 31.
 
-use super::{run_base_controller, run_mecanum_sim, BaseControllerParams, MecanumSimParams};
+use super::{BaseController, MecanumSim};
 use crate::kinematics::{BodyTwist, MecanumGeometry};
 use crate::sim_core::ray_circle;
 use futures::StreamExt;
@@ -12,7 +12,8 @@ use interfaces::nav_msgs::Odometry;
 use interfaces::omninav_msgs::{Obstacle, ObstacleArray};
 use interfaces::sensor_msgs::{JointState, LaserScan};
 use interfaces::tf2_msgs::TFMessage;
-use params::{qos, NoParams, NodeConfig, NodeRuntime, ParameterValue, Shutdown};
+use params::{NoParams, ParamValue};
+use ros_node::{qos, NodeConfig, NodeRuntime, Shutdown};
 use std::time::Duration;
 
 const T: Duration = Duration::from_secs(10);
@@ -20,7 +21,7 @@ const T: Duration = Duration::from_secs(10);
 /// Reads `stream` until `pred` holds, at most `T`.
 async fn until<M, S>(stream: &mut S, what: &str, mut pred: impl FnMut(&M) -> bool) -> M
 where
-    S: futures::Stream<Item = Result<(M, ros2_client::MessageInfo), ros2_client::ReadError>> + Unpin,
+    S: futures::Stream<Item = Result<(M, ros_node::MessageInfo), ros_node::ReadError>> + Unpin,
 {
     tokio::time::timeout(T, async {
         loop {
@@ -39,32 +40,21 @@ fn close(a: &[f64], b: &[f64], tol: f64) -> bool {
     a.len() == b.len() && a.iter().zip(b).all(|(x, y)| (x - y).abs() <= tol)
 }
 
-struct Running(Shutdown, tokio::task::JoinHandle<()>);
+struct Running(ros_node::NodeHandle);
 
 impl Running {
     async fn stop(self) {
-        self.0.trigger();
-        let _ = tokio::time::timeout(T, self.1).await;
+        self.0.stop(T).await.expect("the node stops cleanly");
     }
 }
 
 fn start_base(domain: u16, cfg: NodeConfig) -> Running {
-    let (rt, p) = NodeRuntime::new::<BaseControllerParams>(cfg).expect("base_controller starts");
     let _ = domain;
-    let stop = rt.shutdown();
-    Running(
-        stop,
-        tokio::spawn(async move { run_base_controller(rt, p).await.expect("base_controller runs") }),
-    )
+    Running(ros_node::spawn::<BaseController>(cfg).expect("base_controller starts"))
 }
 
 fn start_sim(cfg: NodeConfig) -> Running {
-    let (rt, p) = NodeRuntime::new::<MecanumSimParams>(cfg).expect("mecanum_sim starts");
-    let stop = rt.shutdown();
-    Running(
-        stop,
-        tokio::spawn(async move { run_mecanum_sim(rt, p).await.expect("mecanum_sim runs") }),
-    )
+    Running(ros_node::spawn::<MecanumSim>(cfg).expect("mecanum_sim starts"))
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
@@ -72,7 +62,7 @@ async fn cmd_vel_in_wheel_speeds_out() {
     const D: u16 = 30;
     let base = start_base(
         D,
-        NodeConfig::new("base_controller", D).param("cmd_timeout_s", ParameterValue::Double(0.3)),
+        NodeConfig::new("base_controller", D).param("cmd_timeout_s", ParamValue::Double(0.3)),
     );
     let (mut probe, _) = NodeRuntime::new::<NoParams>(NodeConfig::new("probe", D)).expect("probe");
     let cmd = probe.publisher::<Twist>("cmd_vel", qos::reliable(10)).expect("pub");
@@ -80,7 +70,7 @@ async fn cmd_vel_in_wheel_speeds_out() {
         .subscription::<JointState>("wheel_commands", qos::reliable(10))
         .expect("sub");
     let mut ws = Box::pin(wheels.async_stream());
-    let g = MecanumGeometry::new(0.1, 0.3, 0.2).expect("geometry");
+    let g = MecanumGeometry::PAPER;
     let v = BodyTwist {
         vx_m_s: 0.1,
         vy_m_s: -0.05,
@@ -140,9 +130,9 @@ async fn sim_scans_and_odometry_match_the_geometry() {
     const D: u16 = 31;
     let sim = start_sim(
         NodeConfig::new("mecanum_sim", D)
-            .param("obstacles", ParameterValue::DoubleArray(vec![3.0, 0.0, 0.5]))
-            .param("rate_hz", ParameterValue::Double(50.0))
-            .param("scan_rate_hz", ParameterValue::Double(25.0)),
+            .param("obstacles", ParamValue::DoubleArray(vec![3.0, 0.0, 0.5]))
+            .param("rate_hz", ParamValue::Double(50.0))
+            .param("scan_rate_hz", ParamValue::Double(25.0)),
     );
     let base = start_base(D, NodeConfig::new("base_controller", D));
     let (mut probe, _) = NodeRuntime::new::<NoParams>(NodeConfig::new("probe", D)).expect("probe");

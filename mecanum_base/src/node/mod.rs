@@ -1,26 +1,23 @@
 //! The ROS 2 nodes of the base (feature `node`): thin adapters between DDS and the cores.
 //!
-//! Each node is a library function that runs until the runtime's shutdown signal fires, so
-//! tests and `omninav demo` can start several in one process, each with its own
-//! [`params::NodeRuntime`] (own DDS Context):
+//! Each node is a [`ros_node::Node`]: a binary runs it with `ros_node::main`, tests and
+//! `omninav demo` start several in one process with [`ros_node::spawn`], each with its own DDS
+//! participant:
 //!
 //! ```no_run
 //! # async fn demo() -> Result<(), Box<dyn std::error::Error>> {
-//! use mecanum_base::node::{run_base_controller, BaseControllerParams};
-//! use params::{NodeConfig, NodeRuntime};
-//! let (rt, params) = NodeRuntime::new::<BaseControllerParams>(NodeConfig::new("base_controller", 30))?;
-//! let stop = rt.shutdown();
-//! let task = tokio::spawn(run_base_controller(rt, params));
-//! stop.trigger();
-//! task.await??;
+//! use mecanum_base::node::BaseController;
+//! use ros_node::NodeConfig;
+//! let node = ros_node::spawn::<BaseController>(NodeConfig::new("base_controller", 30))?;
+//! node.stop(std::time::Duration::from_secs(5)).await?;
 //! # Ok(()) }
 //! ```
 
 mod base_controller;
 mod sim;
 
-pub use base_controller::{run_base_controller, BaseControllerParams};
-pub use sim::{run_mecanum_sim, MecanumSimParams};
+pub use base_controller::{BaseController, BaseControllerParams};
+pub use sim::{MecanumSim, MecanumSimParams};
 
 use thiserror::Error;
 
@@ -29,7 +26,7 @@ use thiserror::Error;
 pub enum NodeError {
     /// The runtime could not create an endpoint.
     #[error(transparent)]
-    Runtime(#[from] params::RuntimeError),
+    Runtime(#[from] ros_node::RuntimeError),
     /// The parameters do not make a valid core (names the field).
     #[error("invalid settings: {0}")]
     Settings(String),

@@ -6,58 +6,33 @@
 //! Needs the peer venv (`bash ../shared/ros-peer/setup.sh .venv-ros`); without it the test prints
 //! why and passes, unless OMNINAV_REQUIRE_PEER is set (CI), then it fails.
 
-use super::{run_base_controller, run_mecanum_sim, BaseControllerParams, MecanumSimParams};
+use super::{BaseController, BaseControllerParams, MecanumSim, MecanumSimParams};
 use crate::kinematics::{BodyTwist, MecanumGeometry};
 use futures::StreamExt;
 use interfaces::sensor_msgs::JointState;
-use params::{qos, NoParams, NodeConfig, NodeRuntime, ParameterValue};
-use std::path::PathBuf;
+use params::{NoParams, ParamValue};
+use ros_node::{qos, NodeConfig, NodeRuntime};
 use std::process::{Command, Output, Stdio};
 use std::time::Duration;
 
 const D: u16 = 34;
 
-struct Peer {
-    python: PathBuf,
-    tools: PathBuf,
-}
+struct Peer(ros_node::testing::Peer);
 
 fn peer() -> Option<Peer> {
-    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..");
-    let venv = std::env::var_os("ROS_PEER_VENV").map_or(root.join(".venv-ros"), PathBuf::from);
-    let tools = std::env::var_os("ROS_PEER_DIR").map_or(root.join("../shared/ros-peer"), PathBuf::from);
-    let python = venv.join("bin/python");
-    if python.exists() && tools.join("echo.py").exists() {
-        return Some(Peer { python, tools });
-    }
-    let why = format!(
-        "ROS 2 peer not found (python {}, tools {}); run `bash ../shared/ros-peer/setup.sh .venv-ros`",
-        python.display(),
-        tools.display()
-    );
-    if std::env::var_os("OMNINAV_REQUIRE_PEER").is_some() {
-        panic!("OMNINAV_REQUIRE_PEER is set but {why}");
-    }
-    println!("skipped: {why}");
-    None
+    ros_node::testing::Peer::find(&["echo.py", "graph.py"]).map(Peer)
 }
 
 impl Peer {
-    fn command(&self, script: PathBuf, args: &[&str]) -> Command {
-        let mut c = Command::new(&self.python);
-        c.arg(script)
-            .args(args)
-            .env("ROS_DOMAIN_ID", D.to_string())
-            .env("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
-            .env("RMW_IMPLEMENTATION", "rmw_fastrtps_cpp")
-            .env_remove("ROS_LOCALHOST_ONLY")
-            .stdout(Stdio::piped())
-            .stderr(Stdio::piped());
+    /// `python SCRIPT args` with the peer's ROS environment on domain D, output captured.
+    fn command(&self, script: std::path::PathBuf, args: &[&str]) -> Command {
+        let mut c = self.0.python_command(D);
+        c.arg(script).args(args).stdout(Stdio::piped()).stderr(Stdio::piped());
         c
     }
 
     fn tool(&self, name: &str, args: &[&str]) -> Command {
-        self.command(self.tools.join(name), args)
+        self.command(self.0.tool(name), args)
     }
 }
 
@@ -82,14 +57,14 @@ fn text(o: &Output) -> String {
 async fn rclpy_sees_our_topics_and_drives_the_base() {
     let Some(peer) = peer() else { return };
     let (sim_rt, sim_p) = NodeRuntime::new::<MecanumSimParams>(
-        NodeConfig::new("mecanum_sim", D).param("obstacles", ParameterValue::DoubleArray(vec![3.0, 0.0, 0.5])),
+        NodeConfig::new("mecanum_sim", D).param("obstacles", ParamValue::DoubleArray(vec![3.0, 0.0, 0.5])),
     )
     .expect("sim");
     let (base_rt, base_p) =
         NodeRuntime::new::<BaseControllerParams>(NodeConfig::new("base_controller", D)).expect("base");
     let (stop_sim, stop_base) = (sim_rt.shutdown(), base_rt.shutdown());
-    let sim = tokio::spawn(run_mecanum_sim(sim_rt, sim_p));
-    let base = tokio::spawn(run_base_controller(base_rt, base_p));
+    let sim = ros_node::spawn_on::<MecanumSim>(sim_rt, sim_p).expect("sim");
+    let base = ros_node::spawn_on::<BaseController>(base_rt, base_p).expect("base");
     let (mut probe, _) = NodeRuntime::new::<NoParams>(NodeConfig::new("probe", D)).expect("probe");
     let wheels = probe
         .subscription::<JointState>("wheel_commands", qos::reliable(10))
@@ -156,7 +131,7 @@ async fn rclpy_sees_our_topics_and_drives_the_base() {
     assert!(w.contains("wheel_front_left_joint"), "{}", text(&wheel_echo));
 
     // rclpy publishes cmd_vel; our base controller follows it (seen here and by rclpy)
-    let script = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("peer/cmd_vel_pub.py");
+    let script = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("peer/cmd_vel_pub.py");
     let publisher = output(
         peer.command(
             script,
@@ -165,7 +140,7 @@ async fn rclpy_sees_our_topics_and_drives_the_base() {
         "cmd_vel_pub.py",
     );
     let follows = async {
-        let g = MecanumGeometry::new(0.1, 0.3, 0.2).expect("geometry");
+        let g = MecanumGeometry::PAPER;
         let want = g.inverse(BodyTwist {
             vx_m_s: 0.1,
             vy_m_s: -0.05,
@@ -190,6 +165,6 @@ async fn rclpy_sees_our_topics_and_drives_the_base() {
 
     stop_sim.trigger();
     stop_base.trigger();
-    let _ = tokio::time::timeout(Duration::from_secs(10), sim).await;
-    let _ = tokio::time::timeout(Duration::from_secs(10), base).await;
+    sim.stop(Duration::from_secs(10)).await.expect("sim stops");
+    base.stop(Duration::from_secs(10)).await.expect("base stops");
 }

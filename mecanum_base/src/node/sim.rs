@@ -16,7 +16,8 @@ use interfaces::rosgraph_msgs::Clock;
 use interfaces::sensor_msgs::{JointState, LaserScan};
 use interfaces::std_msgs::Header;
 use interfaces::tf2_msgs::TFMessage;
-use params::{qos, NodeParams, NodeRuntime, ParamError, ParamSpec, Params};
+use params::{NodeParams, ParamError, ParamSpec, Params};
+use ros_node::{qos, Node, NodeRuntime};
 use std::path::Path;
 use std::time::{Duration, Instant};
 
@@ -82,9 +83,9 @@ impl Default for MecanumSimParams {
         Self {
             scenario: String::new(),
             start_pose: Vec::new(),
-            wheel_radius_m: 0.1,
-            half_wheelbase_m: 0.3,
-            half_track_m: 0.2,
+            wheel_radius_m: MecanumGeometry::PAPER.wheel_radius_m,
+            half_wheelbase_m: MecanumGeometry::PAPER.half_wheelbase_m,
+            half_track_m: MecanumGeometry::PAPER.half_track_m,
             max_wheel_speed_rad_s: 4.0,
             rate_hz: 50.0,
             scan_rate_hz: 20.0,
@@ -443,6 +444,32 @@ fn wheel_speeds(msg: &JointState, joint_names: &[String]) -> Result<[f64; 4], St
     Ok(out)
 }
 
+/// The `mecanum_sim` node: the simulated world (robot pose, time, obstacles) outlives one participant.
+#[derive(Debug)]
+pub struct MecanumSim {
+    core: SimCore,
+}
+
+impl Node for MecanumSim {
+    const NAME: &'static str = "mecanum_sim";
+    type Params = MecanumSimParams;
+    type Error = NodeError;
+
+    fn configure(params: &Params<MecanumSimParams>) -> Result<Self, NodeError> {
+        Ok(MecanumSim {
+            core: params.get().build_core()?,
+        })
+    }
+
+    fn run(
+        &mut self,
+        rt: NodeRuntime,
+        params: Params<MecanumSimParams>,
+    ) -> impl std::future::Future<Output = Result<(), NodeError>> + Send + '_ {
+        run_mecanum_sim(&mut self.core, rt, params)
+    }
+}
+
 /// Runs `mecanum_sim` on `rt` until `rt.shutdown()` fires.
 ///
 /// Topics: subscribes `wheel_commands` (JointState, reliable 10) and `~/set_obstacles`
@@ -451,9 +478,12 @@ fn wheel_speeds(msg: &JointState, joint_names: &[String]) -> Result<[f64; 4], St
 /// `base_frame`; reliable 10), `/tf` (odom->base_link), `/tf_static` (base_link->laser frames,
 /// transient local), `scan_front`/`scan_rear` (LaserScan, best effort 5) and, when
 /// `publish_clock`, `/clock` (rosgraph_msgs/Clock) with sim time starting at 0.
-pub async fn run_mecanum_sim(mut rt: NodeRuntime, params: Params<MecanumSimParams>) -> Result<(), NodeError> {
+async fn run_mecanum_sim(
+    core: &mut SimCore,
+    mut rt: NodeRuntime,
+    params: Params<MecanumSimParams>,
+) -> Result<(), NodeError> {
     let mut p = params.get();
-    let mut core = p.build_core()?;
     let mut n_param_obstacles = p.obstacles.len() / 3;
     let odom_pub = rt.publisher::<Odometry>("odom", qos::reliable(10))?;
     let tf_pub = rt.publisher::<TFMessage>("/tf", qos::tf())?;
@@ -480,7 +510,7 @@ pub async fn run_mecanum_sim(mut rt: NodeRuntime, params: Params<MecanumSimParam
         }
     };
     // static transforms, once (transient local: late joiners get them)
-    let t0 = stamp(&core, p.publish_clock);
+    let t0 = stamp(core, p.publish_clock);
     let statics = core
         .settings()
         .lasers
@@ -566,7 +596,7 @@ pub async fn run_mecanum_sim(mut rt: NodeRuntime, params: Params<MecanumSimParam
             version = params.version();
             let np = params.get();
             if np.obstacles != p.obstacles {
-                n_param_obstacles = sync_param_obstacles(&mut core, &np.obstacles, n_param_obstacles);
+                n_param_obstacles = sync_param_obstacles(core, &np.obstacles, n_param_obstacles);
             }
             if wall_period(&np) != wall_period(&p) {
                 ticker = tokio::time::interval(wall_period(&np));
@@ -591,7 +621,7 @@ pub async fn run_mecanum_sim(mut rt: NodeRuntime, params: Params<MecanumSimParam
         if let Err(e) = core.step(dt) {
             tracing::warn!("step: {e}");
         }
-        let t = stamp(&core, p.publish_clock);
+        let t = stamp(core, p.publish_clock);
         if let Some(c) = &clock_pub {
             let _ = c.async_publish(Clock { clock: t }).await;
         }
@@ -667,7 +697,7 @@ mod tests {
     fn bad_parameters_name_the_key() {
         let p = params::Params::<MecanumSimParams>::with_overrides(&[(
             "obstacles".into(),
-            params::ParameterValue::DoubleArray(vec![1.0, 2.0]),
+            params::ParamValue::DoubleArray(vec![1.0, 2.0]),
             "-p".into(),
         )])
         .expect_err("bad");

@@ -75,10 +75,12 @@ pub struct NmpcNodeParams {
     /// Fast DDS clients (and trip a rustdds debug assertion).
     pub result_max_poses: usize,
     /// `enable_stamped_cmd_vel` (Nav2's name): publish `cmd_vel` as geometry_msgs/TwistStamped
-    /// (header frame `base_link`, stamp = the node clock) instead of Twist. Read at start-up only
-    /// (read-only: the topic's type cannot change while running). Default false, to match
-    /// base_controller's `use_stamped` default; set both or neither.
+    /// (header frame `robot_base_frame`, stamp = the node clock) instead of Twist. Read at
+    /// start-up only (read-only: the topic's type cannot change while running). Default false;
+    /// every node that publishes or reads cmd_vel has this parameter: set it alike on all.
     pub enable_stamped_cmd_vel: bool,
+    /// `robot_base_frame` (Nav2's name): header frame of stamped `cmd_vel`, default `base_link`.
+    pub robot_base_frame: String,
 }
 
 impl Default for NmpcNodeParams {
@@ -94,9 +96,9 @@ impl Default for NmpcNodeParams {
             dt_s: s.dt_s,
             u_min_rad_s: s.u_min_rad_s,
             u_max_rad_s: s.u_max_rad_s,
-            wheel_radius_m: 0.1,
-            lx_m: 0.3,
-            ly_m: 0.2,
+            wheel_radius_m: MecanumGeometry::PAPER.wheel_radius_m,
+            lx_m: MecanumGeometry::PAPER.half_wheelbase_m,
+            ly_m: MecanumGeometry::PAPER.half_track_m,
             robot_radius_m: s.robot_radius_m,
             safety_radius_m: s.robot_radius_m,
             sqp_mode: "converged".into(),
@@ -116,6 +118,7 @@ impl Default for NmpcNodeParams {
             route_margin_m: pl.route_margin_m,
             result_max_poses: 0,
             enable_stamped_cmd_vel: false,
+            robot_base_frame: "base_link".into(),
         }
     }
 }
@@ -476,9 +479,16 @@ impl NodeParams for NmpcNodeParams {
             .range(0.0, 1e6),
             Self::param(
                 "enable_stamped_cmd_vel",
-                "publish cmd_vel as geometry_msgs/TwistStamped instead of Twist (Nav2's name; pair with base_controller use_stamped)",
+                "publish cmd_vel as geometry_msgs/TwistStamped instead of Twist (Nav2's name; set alike on every node)",
                 |p| &p.enable_stamped_cmd_vel,
                 |p| &mut p.enable_stamped_cmd_vel,
+            )
+            .read_only(),
+            Self::param(
+                "robot_base_frame",
+                "header frame of stamped cmd_vel",
+                |p| &p.robot_base_frame,
+                |p| &mut p.robot_base_frame,
             )
             .read_only(),
         ]
@@ -511,7 +521,7 @@ impl NodeParams for NmpcNodeParams {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use params::{ParameterValue, Params};
+    use params::{ParamValue, Params};
 
     #[test]
     fn defaults_are_valid_and_match_the_settings() {
@@ -535,40 +545,36 @@ mod tests {
     #[test]
     fn bad_sets_are_refused_with_the_key_and_keep_the_old_value() {
         let p = Params::<NmpcNodeParams>::defaults().expect("defaults");
-        p.set("Q", &ParameterValue::DoubleArray(vec![1.0, 2.0, 3.0]))
+        p.set("Q", &ParamValue::DoubleArray(vec![1.0, 2.0, 3.0]))
             .expect("valid Q");
         assert_eq!(p.get().q, vec![1.0, 2.0, 3.0]);
         let e = p
-            .set("Q", &ParameterValue::DoubleArray(vec![1.0, 2.0]))
+            .set("Q", &ParamValue::DoubleArray(vec![1.0, 2.0]))
             .expect_err("two numbers");
         assert!(
             e.to_string().contains("`Q`") && e.to_string().contains("exactly 3"),
             "{e}"
         );
-        let e = p
-            .set("R", &ParameterValue::DoubleArray(vec![0.0; 4]))
-            .expect_err("zero R");
+        let e = p.set("R", &ParamValue::DoubleArray(vec![0.0; 4])).expect_err("zero R");
         assert!(e.to_string().contains("`R`"), "{e}");
-        let e = p.set("N", &ParameterValue::Integer(0)).expect_err("N = 0");
+        let e = p.set("N", &ParamValue::Integer(0)).expect_err("N = 0");
         assert!(
             e.to_string().contains("`N`") && e.to_string().contains("[1, 500]"),
             "{e}"
         );
-        let e = p
-            .set("u_min", &ParameterValue::Double(1.0))
-            .expect_err("positive u_min");
+        let e = p.set("u_min", &ParamValue::Double(1.0)).expect_err("positive u_min");
         assert!(e.to_string().contains("u_min"), "{e}");
         let e = p
-            .set("known_obstacles", &ParameterValue::DoubleArray(vec![1.0, 2.0]))
+            .set("known_obstacles", &ParamValue::DoubleArray(vec![1.0, 2.0]))
             .expect_err("not triples");
         assert!(e.to_string().contains("known_obstacles"), "{e}");
         let e = p
-            .set("sqp_mode", &ParameterValue::String("fast".into()))
+            .set("sqp_mode", &ParamValue::String("fast".into()))
             .expect_err("unknown mode");
         assert!(e.to_string().contains("rti"), "{e}");
         assert_eq!(p.get().q, vec![1.0, 2.0, 3.0]);
         assert_eq!(p.get().horizon, 20);
-        p.set("known_obstacles", &ParameterValue::DoubleArray(vec![1.0, 0.0, 0.5]))
+        p.set("known_obstacles", &ParamValue::DoubleArray(vec![1.0, 0.0, 0.5]))
             .expect("one circle");
         assert_eq!(p.get().known_circles(), vec![[1.0, 0.0, 0.5]]);
     }
@@ -635,12 +641,8 @@ mod tests {
     fn every_set_the_parameters_accept_the_nmpc_and_executor_accept() {
         // Every single and pair of extreme values: a set that passes the parameter check must be
         // taken by Nmpc::new, Nmpc::set_settings and the executor (param_loop applies it blind).
-        let (d, i, a) = (
-            ParameterValue::Double,
-            ParameterValue::Integer,
-            ParameterValue::DoubleArray,
-        );
-        let grid: Vec<(&str, Vec<ParameterValue>)> = vec![
+        let (d, i, a) = (ParamValue::Double, ParamValue::Integer, ParamValue::DoubleArray);
+        let grid: Vec<(&str, Vec<ParamValue>)> = vec![
             ("N", vec![i(1), i(2), i(500)]),
             ("dt", vec![d(0.001), d(10.0)]),
             ("u_min", vec![d(0.0), d(-1e-300), d(-1000.0)]),
@@ -654,7 +656,7 @@ mod tests {
             ("max_sqp_iterations", vec![i(1), i(1000)]),
             ("robot_radius", vec![d(0.0), d(10.0)]),
             ("safety_radius", vec![d(0.0), d(10.0)]),
-            ("sqp_mode", vec![ParameterValue::String("rti".into())]),
+            ("sqp_mode", vec![ParamValue::String("rti".into())]),
             ("xy_goal_tolerance", vec![d(1e-4)]),
             ("stall_min_progress", vec![d(0.0)]),
             ("max_consecutive_failures", vec![i(1)]),

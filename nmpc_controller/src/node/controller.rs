@@ -2,7 +2,7 @@
 //! the feasibility planner drive, so both are unit-tested with scripted controllers and run the
 //! real [`crate::Nmpc`] in the node.
 
-use mecanum_base::MecanumGeometry;
+use mecanum_base::{point_segment_distance, MecanumGeometry};
 
 /// Why one control step produced no optimal command.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -65,18 +65,6 @@ pub fn overlapping_circle(p: [f64; 2], circles: &[[f64; 3]], robot_radius_m: f64
         .position(|c| (p[0] - c[0]).hypot(p[1] - c[1]) < c[2] + robot_radius_m)
 }
 
-/// Distance from `p` to the segment `a`-`b` (m).
-pub fn segment_distance(a: [f64; 2], b: [f64; 2], p: [f64; 2]) -> f64 {
-    let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
-    let len2 = dx * dx + dy * dy;
-    let t = if len2 > 0.0 {
-        (((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / len2).clamp(0.0, 1.0)
-    } else {
-        0.0
-    };
-    (a[0] + t * dx - p[0]).hypot(a[1] + t * dy - p[1])
-}
-
 /// The first circle that the footprint swept along the polyline `states` overlaps by more than
 /// `tolerance_m` (the solver's constraint tolerance), if any.
 pub fn polyline_collision(
@@ -94,7 +82,7 @@ pub fn polyline_collision(
     }
     for (k, w) in pts.windows(2).enumerate() {
         for (i, c) in circles.iter().enumerate() {
-            if segment_distance(w[0], w[1], [c[0], c[1]]) < c[2] + robot_radius_m - tolerance_m {
+            if point_segment_distance([c[0], c[1]], w[0], w[1]) < c[2] + robot_radius_m - tolerance_m {
                 return Some((k, i));
             }
         }
@@ -102,13 +90,7 @@ pub fn polyline_collision(
     None
 }
 
-/// Wraps an angle (rad) into `[-pi, pi)`; non-finite input is returned unchanged.
-pub fn wrap_angle(a: f64) -> f64 {
-    if !a.is_finite() {
-        return a;
-    }
-    (a + std::f64::consts::PI).rem_euclid(2.0 * std::f64::consts::PI) - std::f64::consts::PI
-}
+use mecanum_base::wrap_angle;
 
 /// `state - goal` with the yaw wrapped.
 pub fn pose_error(state: &[f64; 3], goal: &[f64; 3]) -> [f64; 3] {
@@ -210,7 +192,7 @@ mod tests {
     fn commands_are_twist_realizable_inside_the_box() {
         // The paper's sim1: the robot runs at the wheel limit past the obstacle, where the raw
         // NMPC command carries a null-space part.
-        let g = MecanumGeometry::new(0.1, 0.3, 0.2).expect("geometry");
+        let g = MecanumGeometry::PAPER;
         let settings = crate::NmpcSettings::default();
         let (lo, hi) = (settings.u_min_rad_s, settings.u_max_rad_s);
         let mut c = NmpcController::new(crate::Nmpc::new(settings, g).expect("nmpc"));

@@ -4,8 +4,9 @@
 //! infeasible, the robot stalls, odometry goes stale or the solver fails repeatedly. Every end
 //! (success, abort, cancel, preemption) commands zero.
 
-use super::controller::{pose_error as state_error, wrap_angle};
+use super::controller::pose_error as state_error;
 use super::controller::{ControlOutcome, Controller, FailureKind};
+use mecanum_base::wrap_angle;
 use thiserror::Error;
 
 /// ReachPose result codes (omninav_msgs/action/ReachPose.action).
@@ -509,7 +510,7 @@ mod tests {
     impl Scripted {
         fn new() -> Self {
             Self {
-                geometry: MecanumGeometry::new(0.1, 0.3, 0.2).expect("geometry"),
+                geometry: MecanumGeometry::PAPER,
                 speed_m_s: 0.3,
                 fail: None,
                 resets: 0,

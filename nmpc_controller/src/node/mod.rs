@@ -7,7 +7,7 @@
 //! | --- | --- | --- | --- |
 //! | sub | `odom` | nav_msgs/Odometry | best effort; NaN/inf samples rejected |
 //! | sub | `obstacles` | omninav_msgs/ObstacleArray | best effort; ignored after `obstacle_timeout` |
-//! | pub | `cmd_vel` | geometry_msgs/Twist | every `dt` while a goal runs; zero at every end |
+//! | pub | `cmd_vel` | geometry_msgs/Twist (TwistStamped: `enable_stamped_cmd_vel`) | every `dt` while a goal runs; zero at every end |
 //! | pub | `local_plan` | nav_msgs/Path | the predicted horizon, every `dt` |
 //! | pub | `plan` | nav_msgs/Path | transient local; each compute_path_to_pose result |
 //! | action | `reach_pose` | omninav_msgs/action/ReachPose | one goal at a time, a new one preempts |
@@ -30,4 +30,4 @@ pub use config::NmpcNodeParams;
 pub use controller::{ControlOutcome, ControlStep, Controller, FailureKind, NmpcController};
 pub use executor::{ExecutorSettings, Feedback, GoalEnd, ReachGoal, ReachPoseError, ReachPoseExecutor, Tick};
 pub use planner::{plan_path, Plan, PlanError, PlanSettings, Planner};
-pub use ros::{run_nmpc_controller, serve, NodeError};
+pub use ros::{NmpcControllerNode, NodeError};

@@ -4,8 +4,9 @@
 //! prediction over one horizon, or the visibility-graph route around the inflated circles.
 //! Failures carry Nav2's ComputePathToPose error codes.
 
-use super::controller::{overlapping_circle, polyline_collision, pose_error, wrap_angle, ControlOutcome, Controller};
+use super::controller::{overlapping_circle, polyline_collision, pose_error, ControlOutcome, Controller};
 use crate::route::{plan_route, RouteError, RouteSettings};
+use mecanum_base::wrap_angle;
 use std::time::Instant;
 use thiserror::Error;
 
@@ -335,7 +336,7 @@ mod tests {
     use mecanum_base::MecanumGeometry;
 
     fn nmpc(horizon: usize) -> NmpcController {
-        let g = MecanumGeometry::new(0.1, 0.3, 0.2).expect("geometry");
+        let g = MecanumGeometry::PAPER;
         let s = NmpcSettings {
             horizon,
             ..NmpcSettings::default()

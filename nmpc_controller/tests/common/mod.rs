@@ -1,5 +1,5 @@
 //! Shared closed-loop helper for the integration tests: the NMPC driving the same model as plant.
-#![allow(dead_code)]
+#![allow(dead_code, reason = "shared test helpers: each test binary uses some of them")]
 
 use mecanum_base::MecanumGeometry;
 use nmpc_controller::{plant_step, state_error, Nmpc, NmpcSettings, Obstacles, StepStatus};

@@ -2,7 +2,9 @@
 //! name/namespace rules, parameter precedence across `--params-file` (Nav2 layout, namespaced and
 //! wildcard sections) and `-p`, and the errors that name what is wrong.
 
-use params::{NodeConfig, NodeParams, NodeRuntime, ParamError, ParamSpec, ParameterValue, RuntimeError};
+use params::{NodeParams, ParamError, ParamSpec, ParamValue};
+
+use ros_node::{NodeConfig, NodeRuntime, RuntimeError};
 use std::collections::HashMap;
 
 fn cfg(args: &[&str], env: &[(&str, &str)]) -> Result<(NodeConfig, Vec<String>), RuntimeError> {
@@ -133,16 +135,16 @@ fn params_files_and_p_values_apply_in_order_with_nav2_sections() {
     )
     .unwrap();
     let o = c.collect_overrides().unwrap();
-    let names: Vec<(&str, &ParameterValue)> = o.iter().map(|(n, v, _)| (n.as_str(), v)).collect();
+    let names: Vec<(&str, &ParamValue)> = o.iter().map(|(n, v, _)| (n.as_str(), v)).collect();
     assert_eq!(
         names,
         [
-            ("gains", &ParameterValue::DoubleArray(vec![1.0, 2.5])),
-            ("use_sim_time", &ParameterValue::Boolean(true)),
-            ("frame", &ParameterValue::String("from_wildcard".into())),
-            ("rate_hz", &ParameterValue::Integer(20)),
-            ("watchdog.timeout_s", &ParameterValue::Double(0.2)),
-            ("rate_hz", &ParameterValue::Double(30.0)),
+            ("gains", &ParamValue::DoubleArray(vec![1.0, 2.5])),
+            ("use_sim_time", &ParamValue::Boolean(true)),
+            ("frame", &ParamValue::String("from_wildcard".into())),
+            ("rate_hz", &ParamValue::Integer(20)),
+            ("watchdog.timeout_s", &ParamValue::Double(0.2)),
+            ("rate_hz", &ParamValue::Double(30.0)),
         ],
         "the root-namespace `base_controller:` and `/r1/other_node` sections do not apply to /r1/base_controller"
     );

@@ -1,11 +1,11 @@
 //! Interop with a stock ROS 2 peer (rclpy 9 on Fast DDS, `../shared/ros-peer/param.py`): it lists,
 //! gets and sets the parameters of one of our nodes; a set out of range is refused with the reason
-//! and the node keeps its value. Skipped (with a printed reason) only when the peer venv is absent
-//! and OMNINAV_REQUIRE_PEER is not set; CI sets it after running the peer's setup.sh.
+//! and the node keeps its value. Skipped (with a printed reason) only when the peer is absent
+//! and OMNINAV_REQUIRE_PEER is not set (see `ros_node::testing`); CI sets it.
 
-use params::{NodeConfig, NodeParams, NodeRuntime, ParamError, ParamSpec, ParameterValue};
-use std::path::PathBuf;
-use std::process::Command;
+use params::{NodeParams, ParamError, ParamSpec, ParamValue};
+
+use ros_node::{NodeConfig, NodeRuntime};
 
 #[derive(Debug, Clone, PartialEq)]
 struct Demo {
@@ -59,36 +59,14 @@ rclpy.shutdown()
 "#;
 
 struct Peer {
-    python: PathBuf,
-    dir: PathBuf,
+    peer: ros_node::testing::Peer,
     domain: u16,
 }
 
 impl Peer {
     fn find(domain: u16) -> Option<Peer> {
-        let repo = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..");
-        let venv = std::env::var_os("OMNINAV_ROS_VENV")
-            .map(PathBuf::from)
-            .unwrap_or_else(|| repo.join(".venv-ros"));
-        let dir = std::env::var_os("ROS_PEER_DIR")
-            .map(PathBuf::from)
-            .unwrap_or_else(|| repo.join("../shared/ros-peer"));
-        let python = venv.join("bin/python");
-        let ok = python.is_file() && dir.join("param.py").is_file();
-        if !ok {
-            let why = format!(
-                "no ROS peer: {} or {} missing",
-                python.display(),
-                dir.join("param.py").display()
-            );
-            assert!(
-                std::env::var_os("OMNINAV_REQUIRE_PEER").is_none(),
-                "OMNINAV_REQUIRE_PEER is set but {why}"
-            );
-            println!("skipped: {why} (run ../shared/ros-peer/setup.sh .venv-ros)");
-            return None;
-        }
-        Some(Peer { python, dir, domain })
+        let peer = ros_node::testing::Peer::find(&["param.py"])?;
+        Some(Peer { peer, domain })
     }
 
     /// Runs `param.py ARGS`, returning (exit code, stdout, stderr).
@@ -97,21 +75,14 @@ impl Peer {
     }
 
     fn tool(&self, tool: &str, args: &[&str], extra: &[&str]) -> (i32, String, String) {
-        let mut cmd = Command::new(&self.python);
-        if tool == "-c" {
-            cmd.arg("-c");
+        let mut cmd = if tool == "-c" {
+            let mut c = self.peer.python_command(self.domain);
+            c.arg("-c");
+            c
         } else {
-            cmd.arg(self.dir.join(tool));
-        }
-        let out = cmd
-            .args(args)
-            .args(extra)
-            .env("ROS_DOMAIN_ID", self.domain.to_string())
-            .env("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
-            .env("RMW_IMPLEMENTATION", "rmw_fastrtps_cpp")
-            .env_remove("ROS_LOCALHOST_ONLY")
-            .output()
-            .expect("running param.py");
+            self.peer.command(tool, self.domain)
+        };
+        let out = cmd.args(args).args(extra).output().expect("running param.py");
         let r = (
             out.status.code().unwrap_or(-1),
             String::from_utf8_lossy(&out.stdout).to_string(),
@@ -131,7 +102,7 @@ impl Peer {
 async fn rclpy_lists_gets_and_sets_our_parameters() {
     let domain = 13;
     let Some(peer) = Peer::find(domain) else { return };
-    let cfg = NodeConfig::new("peer_demo", domain).param("gain", ParameterValue::Double(2.0));
+    let cfg = NodeConfig::new("peer_demo", domain).param("gain", ParamValue::Double(2.0));
     let (rt, params) = NodeRuntime::new::<Demo>(cfg).unwrap();
     let peer = std::sync::Arc::new(peer);
     let run = |args: Vec<&'static str>| {

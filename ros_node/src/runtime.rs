@@ -3,20 +3,23 @@
 //! through the ROS parameter services, our own clock following `/clock`, name resolution with
 //! remaps for every endpoint, tracing set-up, timeouts and SIGINT/SIGTERM shutdown.
 
-use crate::args::{ArgsError, LogLevel, ParamSource, RosArgs};
+use crate::action_server::ActionServer;
 use crate::clock::RosClock;
-use crate::names::{NameError, NameResolver, RemapRule};
+use crate::graph::wait_in_slices;
 use crate::param_server::ParamServer;
 use crate::qos;
+use crate::service::{ServiceClient, ServiceServer};
 use crate::shutdown::Shutdown;
-use crate::typed::{describe_value, NodeParams, ParamError, Params};
-use crate::yaml::{self, YamlError};
 use futures::StreamExt;
 use interfaces::rosgraph_msgs::Clock;
 use interfaces::{RosAction, RosMessage, RosService};
+use params::{
+    ArgsError, ConfigError, LogLevel, NameError, NameResolver, NodeParams, Override, ParamError, ParamSource,
+    ParamValue, Params, RemapRule, RosArgs, YamlError,
+};
 use ros2_client::{
-    ActionClient, AsyncActionServer, Client, Context, Name, Node, NodeName, NodeOptions, ParameterValue, Publisher,
-    QosProfile, Server, ServiceMapping, Subscription,
+    ActionClient, Client, Context, Name, Node, NodeName, NodeOptions, Publisher, QosProfile, Server, ServiceMapping,
+    Subscription,
 };
 use rustdds::DomainParticipantBuilder;
 use std::future::Future;
@@ -26,9 +29,6 @@ use std::time::Duration;
 use thiserror::Error;
 use tokio::task::JoinHandle;
 
-/// The async action server of action `A`.
-pub type ActionServerOf<A> =
-    AsyncActionServer<<A as RosAction>::Goal, <A as RosAction>::Result, <A as RosAction>::Feedback>;
 /// The action client of action `A`.
 pub type ActionClientOf<A> = ActionClient<<A as RosAction>::Goal, <A as RosAction>::Result, <A as RosAction>::Feedback>;
 /// The service server of service `S`.
@@ -39,18 +39,9 @@ pub type ClientOf<S> = Client<<S as RosService>::Request, <S as RosService>::Res
 /// Why a node could not start or an operation failed.
 #[derive(Debug, Error)]
 pub enum RuntimeError {
-    /// Bad command line.
+    /// Bad command line, parameter file, parameter value or name.
     #[error(transparent)]
-    Args(#[from] ArgsError),
-    /// Bad parameter file or value.
-    #[error(transparent)]
-    Yaml(#[from] YamlError),
-    /// A parameter refused at start-up.
-    #[error(transparent)]
-    Param(#[from] ParamError),
-    /// A bad node, topic or service name.
-    #[error(transparent)]
-    Name(#[from] NameError),
+    Config(#[from] ConfigError),
     /// A bad environment variable.
     #[error("environment variable {var}={value:?}: {reason}")]
     Env {
@@ -69,6 +60,9 @@ pub enum RuntimeError {
         /// ros2-client's message.
         reason: String,
     },
+    /// A program argument outside `--ros-args` (the node takes none).
+    #[error("unexpected argument `{0}` (this node takes only --ros-args ...)")]
+    UnexpectedArgument(String),
     /// Called outside a tokio runtime.
     #[error("NodeRuntime needs a tokio runtime (call it inside #[tokio::main] / Runtime::block_on)")]
     NoTokioRuntime,
@@ -90,7 +84,31 @@ pub enum RuntimeError {
     },
 }
 
-fn dds<E: std::fmt::Display>(what: impl Into<String>) -> impl FnOnce(E) -> RuntimeError {
+impl From<ParamError> for RuntimeError {
+    fn from(e: ParamError) -> Self {
+        RuntimeError::Config(e.into())
+    }
+}
+
+impl From<NameError> for RuntimeError {
+    fn from(e: NameError) -> Self {
+        RuntimeError::Config(e.into())
+    }
+}
+
+impl From<ArgsError> for RuntimeError {
+    fn from(e: ArgsError) -> Self {
+        RuntimeError::Config(e.into())
+    }
+}
+
+impl From<YamlError> for RuntimeError {
+    fn from(e: YamlError) -> Self {
+        RuntimeError::Config(e.into())
+    }
+}
+
+pub(crate) fn dds<E: std::fmt::Display>(what: impl Into<String>) -> impl FnOnce(E) -> RuntimeError {
     let what = what.into();
     move |e| RuntimeError::Dds {
         what,
@@ -112,7 +130,7 @@ pub struct NodeConfig {
     /// Parameter files and `-p` values from the command line, in order.
     pub param_sources: Vec<ParamSource>,
     /// Extra overrides applied after `param_sources` (in-process start, tests).
-    pub params: Vec<(String, ParameterValue)>,
+    pub params: Vec<(String, ParamValue)>,
     /// Remap rules (first match wins).
     pub remaps: Vec<RemapRule>,
     /// Default log level (`--log-level`).
@@ -147,7 +165,7 @@ impl NodeConfig {
     }
 
     /// Adds a parameter override.
-    pub fn param(mut self, name: &str, value: ParameterValue) -> Self {
+    pub fn param(mut self, name: &str, value: ParamValue) -> Self {
         self.params.push((name.to_string(), value));
         self
     }
@@ -234,33 +252,13 @@ impl NodeConfig {
 
     /// The parameter overrides for this node, `(name, value, origin)` in application order:
     /// matching sections of each file and matching `-p` values in command-line order, then `params`.
-    pub fn collect_overrides(&self) -> Result<Vec<(String, ParameterValue, String)>, RuntimeError> {
-        let resolver = NameResolver::new(&self.name, &self.namespace, Vec::new())?;
-        let fqn = resolver.fully_qualified_node_name();
-        let mut out = Vec::new();
-        for src in &self.param_sources {
-            match src {
-                ParamSource::File(path) => {
-                    for section in yaml::load_params_file(path)? {
-                        if yaml::pattern_matches(&section.pattern, &fqn) {
-                            let origin = format!("{} (section `{}`)", path.display(), section.pattern);
-                            out.extend(section.params.into_iter().map(|(n, v)| (n, v, origin.clone())));
-                        }
-                    }
-                }
-                ParamSource::Value { node, name, value } => {
-                    if node.as_deref().is_none_or(|n| n == self.name || n == fqn) {
-                        out.push((name.clone(), value.clone(), format!("-p {name}:=...")));
-                    }
-                }
-            }
-        }
-        out.extend(
-            self.params
-                .iter()
-                .map(|(n, v)| (n.clone(), v.clone(), "NodeConfig::params".to_string())),
-        );
-        Ok(out)
+    pub fn collect_overrides(&self) -> Result<Vec<Override>, RuntimeError> {
+        Ok(params::collect_overrides(
+            &self.name,
+            &self.namespace,
+            &self.param_sources,
+            &self.params,
+        )?)
     }
 }
 
@@ -341,12 +339,12 @@ impl NodeRuntime {
         for (name, value, origin) in &overrides {
             if name == "use_sim_time" {
                 match value {
-                    ParameterValue::Boolean(b) => use_sim_time = *b,
+                    ParamValue::Boolean(b) => use_sim_time = *b,
                     other => {
                         return Err(ParamError::Type {
                             name: format!("use_sim_time (from {origin})"),
                             expected: "bool".into(),
-                            got: describe_value(other),
+                            got: other.describe(),
                         }
                         .into())
                     }
@@ -374,13 +372,7 @@ impl NodeRuntime {
             .map_err(dds(format!("node {}", names.fully_qualified_node_name())))?;
         params.mark_started();
         let fqn = names.fully_qualified_node_name();
-        let param_server =
-            ParamServer::new(&mut node, &context, &fqn, params.clone(), clock.clone()).map_err(|reason| {
-                RuntimeError::Dds {
-                    what: "parameter services".into(),
-                    reason,
-                }
-            })?;
+        let param_server = ParamServer::new(&mut node, &context, &fqn, params.clone(), clock.clone())?;
         let param_task = handle.spawn(param_server.run());
 
         let spinner = node.spinner().map_err(dds("spinner"))?;
@@ -465,24 +457,18 @@ impl NodeRuntime {
             .map_err(dds(format!("subscription {topic}")))
     }
 
-    /// A service server (Enhanced mapping, service QoS).
-    pub fn service_server<S: RosService>(&mut self, name: &str) -> Result<ServerOf<S>, RuntimeError> {
-        let n = self.ros_name(name)?;
-        self.node
-            .create_server(
-                ServiceMapping::Enhanced,
-                &n,
-                &S::type_name(),
-                qos::services(),
-                qos::service_responses(),
-            )
-            .map_err(dds(format!("service server {name}")))
+    /// A service server (Enhanced mapping, service QoS): read [`ServiceServer::requests`],
+    /// answer with [`ServiceServer::reply`] (never waits).
+    pub fn service_server<S: RosService>(&mut self, name: &str) -> Result<ServiceServer<S>, RuntimeError> {
+        let abs = self.resolve(name)?;
+        make_server(&mut self.node, &abs)
     }
 
-    /// A service client (Enhanced mapping). Call it with [`call_service`].
-    pub fn service_client<S: RosService>(&mut self, name: &str) -> Result<ClientOf<S>, RuntimeError> {
+    /// A service client (Enhanced mapping): [`ServiceClient::call`] has a timeout and resends.
+    pub fn service_client<S: RosService>(&mut self, name: &str) -> Result<ServiceClient<S>, RuntimeError> {
         let n = self.ros_name(name)?;
-        self.node
+        let client = self
+            .node
             .create_client(
                 ServiceMapping::Enhanced,
                 &n,
@@ -490,21 +476,37 @@ impl NodeRuntime {
                 qos::services(),
                 qos::services(),
             )
-            .map_err(dds(format!("service client {name}")))
+            .map_err(dds(format!("service client {name}")))?;
+        Ok(ServiceClient::new(client, self.resolve(name)?))
     }
 
-    /// An action server (Enhanced mapping, rcl QoS). Handle goals concurrently; never block the
-    /// loop on `send_result_response` (it waits for the client's result request).
-    pub fn action_server<A: RosAction>(&mut self, name: &str) -> Result<ActionServerOf<A>, RuntimeError> {
+    /// An action server accepting every goal (see [`crate::action_server`]).
+    pub fn action_server<A: RosAction + 'static>(&mut self, name: &str) -> Result<ActionServer<A>, RuntimeError>
+    where
+        A::Result: Default,
+    {
+        self.action_server_with::<A>(name, |_| Ok(()))
+    }
+
+    /// An action server whose `filter` accepts or rejects (with a logged reason) each goal.
+    pub fn action_server_with<A: RosAction + 'static>(
+        &mut self,
+        name: &str,
+        filter: impl Fn(&A::Goal) -> Result<(), String> + Send + 'static,
+    ) -> Result<ActionServer<A>, RuntimeError>
+    where
+        A::Result: Default,
+    {
         let n = self.ros_name(name)?;
-        let s = self
+        let inner = self
             .node
             .create_action_server(ServiceMapping::Enhanced, &n, &A::type_name(), qos::action_server())
             .map_err(dds(format!("action server {name}")))?;
-        Ok(AsyncActionServer::new(s))
+        ActionServer::start(self.resolve(name)?, inner, Box::new(filter), self.clock.clone())
+            .map_err(dds(format!("action server {name}")))
     }
 
-    /// An action client (Enhanced mapping, rcl QoS). Wrap its calls in [`with_timeout`].
+    /// An action client (Enhanced mapping, rcl QoS); [`crate::GoalClient`] wraps it with resends and timeouts.
     pub fn action_client<A: RosAction>(&mut self, name: &str) -> Result<ActionClientOf<A>, RuntimeError> {
         let n = self.ros_name(name)?;
         self.node
@@ -595,35 +597,6 @@ impl NodeRuntime {
     }
 }
 
-/// How long one ros2-client graph wait runs before it is started afresh.
-const WAIT_SLICE: Duration = Duration::from_millis(200);
-
-/// Runs a ros2-client `wait_for_*` future in slices of [`WAIT_SLICE`], starting it afresh each
-/// time, for at most `timeout`. ros2-client's waits re-check the match only when a graph event
-/// arrives, and it drops graph events when their 8-slot queue is full (as happens while many
-/// participants start at once), so one long wait can hang although the peer is matched; a fresh
-/// wait checks the current state first.
-async fn wait_in_slices<F: Future<Output = ()>>(
-    what: &str,
-    timeout: Duration,
-    mut start: impl FnMut() -> F,
-) -> Result<(), RuntimeError> {
-    let deadline = tokio::time::Instant::now() + timeout;
-    loop {
-        let now = tokio::time::Instant::now();
-        if now >= deadline {
-            return Err(RuntimeError::Timeout {
-                what: what.to_string(),
-                after: timeout,
-            });
-        }
-        let slice = WAIT_SLICE.min(deadline - now);
-        if tokio::time::timeout(slice, start()).await.is_ok() {
-            return Ok(());
-        }
-    }
-}
-
 impl Drop for NodeRuntime {
     fn drop(&mut self) {
         self.param_task.abort();
@@ -631,6 +604,21 @@ impl Drop for NodeRuntime {
         self.node.stop_spinner();
         self.spinner_task.abort();
     }
+}
+
+/// A service server of `S` on `node` at the absolute name `abs`; every server of a node is made here.
+pub(crate) fn make_server<S: RosService>(node: &mut Node, abs: &str) -> Result<ServiceServer<S>, RuntimeError> {
+    let name = Name::parse(abs).map_err(dds(format!("service name {abs}")))?;
+    let server = node
+        .create_server(
+            ServiceMapping::Enhanced,
+            &name,
+            &S::type_name(),
+            qos::services(),
+            qos::service_responses(),
+        )
+        .map_err(dds(format!("service server {abs}")))?;
+    Ok(ServiceServer::new(server, abs.to_string()))
 }
 
 /// Runs `fut` for at most `timeout`; `what` names it in the error.
@@ -641,27 +629,4 @@ pub async fn with_timeout<T>(what: &str, timeout: Duration, fut: impl Future<Out
             what: what.to_string(),
             after: timeout,
         })
-}
-
-/// Calls a service with a timeout (ros2-client's call can wait forever).
-pub async fn call_service<Req, Resp>(
-    client: &Client<Req, Resp>,
-    request: Req,
-    timeout: Duration,
-) -> Result<Resp, RuntimeError>
-where
-    Req: ros2_client::Message + Clone + 'static,
-    Resp: ros2_client::Message + 'static,
-{
-    match with_timeout("service response", timeout, client.async_call_service(request)).await? {
-        Ok(r) => Ok(r),
-        Err(ros2_client::service::CallServiceError::WriteError(e)) => Err(RuntimeError::Call {
-            what: "service request".into(),
-            reason: e.to_string(),
-        }),
-        Err(ros2_client::service::CallServiceError::ReadError(e)) => Err(RuntimeError::Call {
-            what: "service response".into(),
-            reason: e.to_string(),
-        }),
-    }
 }

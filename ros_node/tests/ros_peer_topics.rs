@@ -5,13 +5,16 @@
 //! sent. Skipped (with a printed reason) only when the peer venv is absent and
 //! OMNINAV_REQUIRE_PEER is not set.
 
+#![allow(clippy::unwrap_used, reason = "test helpers: a failed unwrap is a failed test")]
+
 use interfaces::builtin_interfaces::Time;
 use interfaces::geometry_msgs::{Pose, Twist};
 use interfaces::nav_msgs::Odometry;
 use interfaces::omninav_msgs::{Obstacle, ObstacleArray};
 use interfaces::sensor_msgs::{JointState, LaserScan};
 use interfaces::std_msgs::Header;
-use params::{qos, NoParams, NodeConfig, NodeRuntime};
+use params::NoParams;
+use ros_node::{qos, NodeConfig, NodeRuntime};
 use serde_yaml_ng::Value;
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -28,29 +31,18 @@ fn repo() -> PathBuf {
 }
 
 fn find_peer() -> Option<(PathBuf, PathBuf)> {
-    let venv = std::env::var_os("OMNINAV_ROS_VENV")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| repo().join(".venv-ros"));
-    let dir = std::env::var_os("ROS_PEER_DIR")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| repo().join("../shared/ros-peer"));
-    if venv.join("bin/python").is_file()
-        && dir.join("echo.py").is_file()
-        && venv.join("share/rosidl_default_generators").is_dir()
-    {
-        return Some((venv, dir));
+    let peer = ros_node::testing::Peer::find(&["echo.py"])?;
+    let rosidl = peer.venv().join("share/rosidl_default_generators");
+    if !rosidl.is_dir() {
+        let why = format!("the peer venv has no rosidl ({} missing)", rosidl.display());
+        assert!(
+            !ros_node::testing::peer_required(),
+            "OMNINAV_REQUIRE_PEER is set but {why}"
+        );
+        println!("skipped: {why}");
+        return None;
     }
-    let why = format!(
-        "no ROS peer venv with rosidl at {} (or no {})",
-        venv.display(),
-        dir.join("echo.py").display()
-    );
-    assert!(
-        std::env::var_os("OMNINAV_REQUIRE_PEER").is_none(),
-        "OMNINAV_REQUIRE_PEER is set but {why}"
-    );
-    println!("skipped: {why} (run ../shared/ros-peer/setup.sh .venv-ros)");
-    None
+    Some((peer.venv().to_path_buf(), peer.dir().to_path_buf()))
 }
 
 /// Builds and installs omninav_msgs with the venv's rosidl into `<target tmp>/omninav_msgs`,

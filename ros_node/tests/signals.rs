@@ -1,7 +1,7 @@
 //! SIGINT and SIGTERM trigger the shutdown signal (and do not kill the process) once
 //! `Shutdown::trigger_on_signals` is installed, as `NodeRuntime::from_args` does.
 
-use params::Shutdown;
+use ros_node::Shutdown;
 use std::process::Command;
 use std::time::Duration;
 

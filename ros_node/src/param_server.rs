@@ -4,72 +4,98 @@
 //! turned off: they cannot describe our ranges/descriptions and keep `use_sim_time` to themselves.
 
 use crate::clock::RosClock;
-use crate::qos;
-use crate::typed::{describe_value, NodeParams, ParamError, Params};
+use crate::param_value::{from_wire, to_wire};
+use crate::runtime::{make_server, RuntimeError};
+use crate::service::ServiceServer;
 use futures::StreamExt;
-use ros2_client::parameters::{raw, ParameterType};
+use interfaces::RosService;
+use params::{NodeParams, ParamError, ParamType, ParamValue, Params};
+use ros2_client::parameters::raw;
 use ros2_client::rcl_interfaces::{
     DescribeParametersRequest, DescribeParametersResponse, GetParameterTypesRequest, GetParameterTypesResponse,
     GetParametersRequest, GetParametersResponse, ListParametersRequest, ListParametersResponse, ListParametersResult,
     SetParametersAtomicallyResponse, SetParametersRequest, SetParametersResponse,
 };
-use ros2_client::{Message, Name, Node, ParameterValue, Publisher, Server, ServiceMapping, ServiceTypeName};
+use ros2_client::{Node, Publisher};
 
 /// The built-in parameter every node has.
 pub const USE_SIM_TIME: &str = "use_sim_time";
 
+macro_rules! rcl_service {
+    ($(#[$doc:meta])* $name:ident, $req:ty, $resp:ty) => {
+        $(#[$doc])*
+        #[derive(Debug)]
+        pub struct $name;
+        impl RosService for $name {
+            type Request = $req;
+            type Response = $resp;
+            const PACKAGE: &'static str = "rcl_interfaces";
+            const NAME: &'static str = stringify!($name);
+        }
+    };
+}
+
+rcl_service!(
+    /// `rcl_interfaces/srv/ListParameters`.
+    ListParameters, ListParametersRequest, ListParametersResponse
+);
+rcl_service!(
+    /// `rcl_interfaces/srv/GetParameters`.
+    GetParameters, GetParametersRequest, GetParametersResponse
+);
+rcl_service!(
+    /// `rcl_interfaces/srv/GetParameterTypes`.
+    GetParameterTypes, GetParameterTypesRequest, GetParameterTypesResponse
+);
+rcl_service!(
+    /// `rcl_interfaces/srv/SetParameters`.
+    SetParameters, SetParametersRequest, SetParametersResponse
+);
+rcl_service!(
+    /// `rcl_interfaces/srv/SetParametersAtomically`.
+    SetParametersAtomically, SetParametersRequest, SetParametersAtomicallyResponse
+);
+rcl_service!(
+    /// `rcl_interfaces/srv/DescribeParameters`.
+    DescribeParameters, DescribeParametersRequest, DescribeParametersResponse
+);
+
 /// The six servers and the event publisher, created on the node; run with [`ParamServer::run`].
-pub struct ParamServer<P: NodeParams> {
+pub(crate) struct ParamServer<P: NodeParams> {
     params: Params<P>,
     clock: RosClock,
     node_fqn: String,
-    list: Server<ListParametersRequest, ListParametersResponse>,
-    get: Server<GetParametersRequest, GetParametersResponse>,
-    types: Server<GetParameterTypesRequest, GetParameterTypesResponse>,
-    set: Server<SetParametersRequest, SetParametersResponse>,
-    set_atomic: Server<SetParametersRequest, SetParametersAtomicallyResponse>,
-    describe: Server<DescribeParametersRequest, DescribeParametersResponse>,
+    list: ServiceServer<ListParameters>,
+    get: ServiceServer<GetParameters>,
+    types: ServiceServer<GetParameterTypes>,
+    set: ServiceServer<SetParameters>,
+    set_atomic: ServiceServer<SetParametersAtomically>,
+    describe: ServiceServer<DescribeParameters>,
     events: Publisher<raw::ParameterEvent>,
-}
-
-fn server<Req: Message + Clone + 'static, Resp: Message + 'static>(
-    node: &mut Node,
-    node_fqn: &str,
-    srv: &str,
-    ty: &str,
-) -> Result<Server<Req, Resp>, String> {
-    let full = format!("{node_fqn}/{srv}");
-    let name = Name::parse(&full).map_err(|e| format!("{full}: {e}"))?;
-    node.create_server(
-        ServiceMapping::Enhanced,
-        &name,
-        &ServiceTypeName::new("rcl_interfaces", ty),
-        qos::services(),
-        qos::service_responses(),
-    )
-    .map_err(|e| format!("{full}: {e}"))
 }
 
 impl<P: NodeParams> ParamServer<P> {
     /// Creates the services under the node's fully qualified name.
-    pub fn new(
+    pub(crate) fn new(
         node: &mut Node,
         context: &ros2_client::Context,
         node_fqn: &str,
         params: Params<P>,
         clock: RosClock,
-    ) -> Result<Self, String> {
+    ) -> Result<Self, RuntimeError> {
         let topic = context.get_parameter_events_topic();
-        let events = node
-            .create_publisher(&topic, None)
-            .map_err(|e| format!("/parameter_events: {e}"))?;
+        let events = node.create_publisher(&topic, None).map_err(|e| RuntimeError::Dds {
+            what: "/parameter_events".into(),
+            reason: e.to_string(),
+        })?;
+        let name = |srv: &str| format!("{node_fqn}/{srv}");
         Ok(ParamServer {
-            list: server(node, node_fqn, "list_parameters", "ListParameters")?,
-            get: server(node, node_fqn, "get_parameters", "GetParameters")?,
-            types: server(node, node_fqn, "get_parameter_types", "GetParameterTypes")?,
-            set: server(node, node_fqn, "set_parameters", "SetParameters")?,
-            set_atomic: server(node, node_fqn, "set_parameters_atomically", "SetParametersAtomically")?,
-            describe: server(node, node_fqn, "describe_parameters", "DescribeParameters")?,
+            list: make_server(node, &name("list_parameters"))?,
+            get: make_server(node, &name("get_parameters"))?,
+            types: make_server(node, &name("get_parameter_types"))?,
+            set: make_server(node, &name("set_parameters"))?,
+            set_atomic: make_server(node, &name("set_parameters_atomically"))?,
+            describe: make_server(node, &name("describe_parameters"))?,
             events,
             params,
             clock,
@@ -83,16 +109,16 @@ impl<P: NodeParams> ParamServer<P> {
         v
     }
 
-    fn value(&self, name: &str) -> ParameterValue {
+    fn value(&self, name: &str) -> ParamValue {
         if name == USE_SIM_TIME {
-            return ParameterValue::Boolean(self.clock.is_sim());
+            return ParamValue::Boolean(self.clock.is_sim());
         }
         self.params
             .values()
             .into_iter()
             .find(|(n, _)| *n == name)
             .map(|(_, v)| v)
-            .unwrap_or(ParameterValue::NotSet)
+            .unwrap_or(ParamValue::NotSet)
     }
 
     /// rclcpp's list semantics: no prefixes -> names with fewer than `depth` dots (0 = all);
@@ -125,17 +151,17 @@ impl<P: NodeParams> ParamServer<P> {
         out
     }
 
-    fn set_one(&self, name: &str, value: &ParameterValue) -> Result<bool, String> {
+    fn set_one(&self, name: &str, value: &ParamValue) -> Result<bool, String> {
         if name == USE_SIM_TIME {
             return match value {
-                ParameterValue::Boolean(b) => {
+                ParamValue::Boolean(b) => {
                     let changed = self.clock.is_sim() != *b;
                     self.clock.set_use_sim_time(*b);
                     Ok(changed)
                 }
                 other => Err(format!(
                     "parameter `use_sim_time`: expected bool, got {}",
-                    describe_value(other)
+                    other.describe()
                 )),
             };
         }
@@ -155,7 +181,7 @@ impl<P: NodeParams> ParamServer<P> {
             changed_parameters: changed
                 .into_iter()
                 .map(|n| raw::Parameter {
-                    value: self.value(&n).into(),
+                    value: to_wire(&self.value(&n)),
                     name: n,
                 })
                 .collect(),
@@ -178,7 +204,7 @@ impl<P: NodeParams> ParamServer<P> {
             integer_range: vec![],
         };
         if name == USE_SIM_TIME {
-            d.r#type = ParameterType::Bool as u8;
+            d.r#type = ParamType::Bool as u8;
             d.description = "follow /clock (rosgraph_msgs/Clock) instead of the system clock".into();
             return d;
         }
@@ -191,92 +217,105 @@ impl<P: NodeParams> ParamServer<P> {
         d.read_only = spec.read_only;
         if let Some((lo, hi)) = spec.range {
             match spec.param_type {
-                ParameterType::Integer | ParameterType::IntegerArray => d.integer_range.push(raw::IntegerRange {
+                ParamType::Integer | ParamType::IntegerArray => d.integer_range.push(raw::IntegerRange {
                     from_value: lo.ceil() as i64,
                     to_value: hi.floor() as i64,
                     step: 0,
                 }),
-                ParameterType::Double | ParameterType::DoubleArray => {
-                    d.floating_point_range.push(raw::FloatingPointRange {
-                        from_value: lo,
-                        to_value: hi,
-                        step: 0.0,
-                    })
-                }
+                ParamType::Double | ParamType::DoubleArray => d.floating_point_range.push(raw::FloatingPointRange {
+                    from_value: lo,
+                    to_value: hi,
+                    step: 0.0,
+                }),
                 _ => {}
             }
-            if matches!(
-                spec.param_type,
-                ParameterType::IntegerArray | ParameterType::DoubleArray
-            ) {
+            if matches!(spec.param_type, ParamType::IntegerArray | ParamType::DoubleArray) {
                 d.additional_constraints = format!("every element in {}", spec.range_text());
             }
         }
         d
     }
 
-    /// Serves requests until the task is dropped/aborted.
-    pub async fn run(self) {
-        let mut list = self.list.receive_request_stream();
-        let mut get = self.get.receive_request_stream();
-        let mut types = self.types.receive_request_stream();
-        let mut set = self.set.receive_request_stream();
-        let mut set_atomic = self.set_atomic.receive_request_stream();
-        let mut describe = self.describe.receive_request_stream();
+    /// Serves requests until the task is dropped/aborted. Every reply returns at once, so one
+    /// request whose reply cannot go out never holds up the next.
+    pub(crate) async fn run(self) {
+        let mut list = std::pin::pin!(self.list.requests());
+        let mut get = std::pin::pin!(self.get.requests());
+        let mut types = std::pin::pin!(self.types.requests());
+        let mut set = std::pin::pin!(self.set.requests());
+        let mut set_atomic = std::pin::pin!(self.set_atomic.requests());
+        let mut describe = std::pin::pin!(self.describe.requests());
         let fqn = &self.node_fqn;
         loop {
-            futures::select! {
-                r = list.select_next_some() => if let Ok((id, req)) = r {
-                    let resp = ListParametersResponse { result: self.list(&req) };
-                    if self.list.async_send_response(id, resp).await.is_err() { tracing::warn!("{fqn}: list_parameters reply failed"); }
-                },
-                r = get.select_next_some() => if let Ok((id, req)) = r {
-                    let values = req.names.iter().map(|n| self.value(n).into()).collect();
-                    if self.get.async_send_response(id, GetParametersResponse { values }).await.is_err() { tracing::warn!("{fqn}: get_parameters reply failed"); }
-                },
-                r = types.select_next_some() => if let Ok((id, req)) = r {
-                    let values = req.names.iter().map(|n| self.value(n).to_parameter_type() as u8).collect();
-                    if self.types.async_send_response(id, GetParameterTypesResponse { values }).await.is_err() { tracing::warn!("{fqn}: get_parameter_types reply failed"); }
-                },
-                r = set.select_next_some() => if let Ok((id, req)) = r {
+            tokio::select! {
+                Some((id, req)) = list.next() => {
+                    self.list.reply(id, ListParametersResponse { result: self.list(&req) });
+                }
+                Some((id, req)) = get.next() => {
+                    let values = req.names.iter().map(|n| to_wire(&self.value(n))).collect();
+                    self.get.reply(id, GetParametersResponse { values });
+                }
+                Some((id, req)) = types.next() => {
+                    let values = req.names.iter().map(|n| self.value(n).param_type() as u8).collect();
+                    self.types.reply(id, GetParameterTypesResponse { values });
+                }
+                Some((id, req)) = set.next() => {
                     let mut changed = Vec::new();
-                    let results = req.parameter.into_iter().map(|p| {
-                        let value = ParameterValue::from(p.value);
-                        match self.set_one(&p.name, &value) {
-                            Ok(c) => { if c { changed.push(p.name.clone()); } tracing::info!("{fqn}: parameter {} set to {}", p.name, describe_value(&value)); raw::SetParametersResult { successful: true, reason: String::new() } }
-                            Err(reason) => { tracing::warn!("{fqn}: refused set: {reason}"); raw::SetParametersResult { successful: false, reason } }
-                        }
-                    }).collect();
+                    let results = req
+                        .parameter
+                        .into_iter()
+                        .map(|p| {
+                            let value = from_wire(p.value);
+                            match self.set_one(&p.name, &value) {
+                                Ok(c) => {
+                                    if c {
+                                        changed.push(p.name.clone());
+                                    }
+                                    tracing::info!("{fqn}: parameter {} set to {}", p.name, value.describe());
+                                    raw::SetParametersResult { successful: true, reason: String::new() }
+                                }
+                                Err(reason) => {
+                                    tracing::warn!("{fqn}: refused set: {reason}");
+                                    raw::SetParametersResult { successful: false, reason }
+                                }
+                            }
+                        })
+                        .collect();
                     self.publish_changes(changed);
-                    if self.set.async_send_response(id, SetParametersResponse { results }).await.is_err() { tracing::warn!("{fqn}: set_parameters reply failed"); }
-                },
-                r = set_atomic.select_next_some() => if let Ok((id, req)) = r {
-                    let items: Vec<(String, ParameterValue)> = req.parameter.into_iter().map(|p| (p.name, ParameterValue::from(p.value))).collect();
+                    self.set.reply(id, SetParametersResponse { results });
+                }
+                Some((id, req)) = set_atomic.next() => {
+                    let items: Vec<(String, ParamValue)> =
+                        req.parameter.into_iter().map(|p| (p.name, from_wire(p.value))).collect();
                     let result = match self.set_atomically(&items) {
-                        Ok(changed) => { self.publish_changes(changed); raw::SetParametersResult { successful: true, reason: String::new() } }
+                        Ok(changed) => {
+                            self.publish_changes(changed);
+                            raw::SetParametersResult { successful: true, reason: String::new() }
+                        }
                         Err(reason) => raw::SetParametersResult { successful: false, reason },
                     };
-                    if self.set_atomic.async_send_response(id, SetParametersAtomicallyResponse { result }).await.is_err() { tracing::warn!("{fqn}: set_parameters_atomically reply failed"); }
-                },
-                r = describe.select_next_some() => if let Ok((id, req)) = r {
+                    self.set_atomic.reply(id, SetParametersAtomicallyResponse { result });
+                }
+                Some((id, req)) = describe.next() => {
                     let values = req.names.iter().map(|n| self.describe_one(n)).collect();
-                    if self.describe.async_send_response(id, DescribeParametersResponse { values }).await.is_err() { tracing::warn!("{fqn}: describe_parameters reply failed"); }
-                },
+                    self.describe.reply(id, DescribeParametersResponse { values });
+                }
+                else => return,
             }
         }
     }
 
-    fn set_atomically(&self, items: &[(String, ParameterValue)]) -> Result<Vec<String>, String> {
+    fn set_atomically(&self, items: &[(String, ParamValue)]) -> Result<Vec<String>, String> {
         let mut sim = None;
         let mut typed = Vec::new();
         for (n, v) in items {
             if n == USE_SIM_TIME {
                 match v {
-                    ParameterValue::Boolean(b) => sim = Some(*b),
+                    ParamValue::Boolean(b) => sim = Some(*b),
                     other => {
                         return Err(format!(
                             "parameter `use_sim_time`: expected bool, got {}",
-                            describe_value(other)
+                            other.describe()
                         ))
                     }
                 }
@@ -284,7 +323,7 @@ impl<P: NodeParams> ParamServer<P> {
                 typed.push((n.clone(), v.clone()));
             }
         }
-        let before: Vec<ParameterValue> = items.iter().map(|(n, _)| self.value(n)).collect();
+        let before: Vec<ParamValue> = items.iter().map(|(n, _)| self.value(n)).collect();
         self.params.set_many(&typed).map_err(|e: ParamError| e.to_string())?;
         if let Some(b) = sim {
             self.clock.set_use_sim_time(b);
