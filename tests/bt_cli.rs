@@ -1,5 +1,7 @@
 //! `omninav bt check|nodes|run` as users and scripts call them: exit codes and output formats.
 
+#![allow(clippy::unwrap_used, reason = "test helpers: a failed unwrap is a failed test")]
+
 use std::path::PathBuf;
 use std::process::Command;
 

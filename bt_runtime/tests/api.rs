@@ -1,6 +1,8 @@
 //! The public API as other crates use it: custom sync actions, conditions, stateful and
 //! future-based async actions with ports, user port types, observers, XML export.
 
+#![allow(clippy::unwrap_used, reason = "test helpers: a failed unwrap is a failed test")]
+
 use std::future::Future;
 use std::pin::Pin;
 use std::sync::{Arc, Mutex};

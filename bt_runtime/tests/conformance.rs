@@ -1,6 +1,8 @@
 //! Runs the conformance suite: every `tests/conformance/*.yaml` case is a BT.CPP 4 tree plus the
 //! expected root status, node statuses, tick/halt counters and blackboard after each tick.
 
+#![allow(clippy::unwrap_used, reason = "test helpers: a failed unwrap is a failed test")]
+
 mod common;
 
 use std::collections::BTreeMap;

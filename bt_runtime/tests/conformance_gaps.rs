@@ -7,6 +7,8 @@
 //! missing include reported at the `file:line:column` of its `<include>` element (bt_runtime's
 //! promise: BT.CPP only names the missing file).
 
+#![allow(clippy::unwrap_used, reason = "test helpers: a failed unwrap is a failed test")]
+
 mod common;
 
 use std::path::{Path, PathBuf};

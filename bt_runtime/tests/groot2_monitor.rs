@@ -4,6 +4,7 @@
 //! STATUS bytes before and after ticks, BLACKBOARD MessagePack, recording, re-attaching, error
 //! replies to malformed or unsupported requests, and a bind conflict. Ports 47310-47339.
 #![cfg(feature = "groot2")]
+#![allow(clippy::unwrap_used, reason = "test helpers: a failed unwrap is a failed test")]
 
 use std::io::Write;
 use std::sync::Arc;

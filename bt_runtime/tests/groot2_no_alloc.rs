@@ -2,6 +2,7 @@
 //! allocates nothing in steady state: the observer only writes status bytes into the buffer it
 //! made at attach time and into a pre-allocated recording ring. Port 47340 (and 47341).
 #![cfg(feature = "groot2")]
+#![allow(clippy::unwrap_used, reason = "test helpers: a failed unwrap is a failed test")]
 
 #[path = "../benches/mixed_tree.rs"]
 mod mixed_tree;

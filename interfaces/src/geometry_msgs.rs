@@ -7,37 +7,75 @@ use crate::Covariance36;
 ros_msg! {
     /// geometry_msgs/Vector3.
     #[derive(Default, Copy)]
-    pub struct Vector3("geometry_msgs", "Vector3") { pub x: f64, pub y: f64, pub z: f64 }
+    pub struct Vector3("geometry_msgs", "Vector3") {
+        /// x component.
+        pub x: f64,
+        /// y component.
+        pub y: f64,
+        /// z component.
+        pub z: f64,
+    }
 }
 
 ros_msg! {
     /// geometry_msgs/Point.
     #[derive(Default, Copy)]
-    pub struct Point("geometry_msgs", "Point") { pub x: f64, pub y: f64, pub z: f64 }
+    pub struct Point("geometry_msgs", "Point") {
+        /// x (m).
+        pub x: f64,
+        /// y (m).
+        pub y: f64,
+        /// z (m).
+        pub z: f64,
+    }
 }
 
 ros_msg! {
     /// geometry_msgs/Point32 (float32: a vertex of a Polygon).
     #[derive(Default, Copy)]
-    pub struct Point32("geometry_msgs", "Point32") { pub x: f32, pub y: f32, pub z: f32 }
+    pub struct Point32("geometry_msgs", "Point32") {
+        /// x (m).
+        pub x: f32,
+        /// y (m).
+        pub y: f32,
+        /// z (m).
+        pub z: f32,
+    }
 }
 
 ros_msg! {
     /// geometry_msgs/Polygon: vertices in order, the last joined to the first.
     #[derive(Default)]
-    pub struct Polygon("geometry_msgs", "Polygon") { pub points: Vec<Point32> }
+    pub struct Polygon("geometry_msgs", "Polygon") {
+        /// The vertices, in order.
+        pub points: Vec<Point32>,
+    }
 }
 
 ros_msg! {
     /// geometry_msgs/PolygonStamped (e.g. Nav2's `published_footprint`).
     #[derive(Default)]
-    pub struct PolygonStamped("geometry_msgs", "PolygonStamped") { pub header: Header, pub polygon: Polygon }
+    pub struct PolygonStamped("geometry_msgs", "PolygonStamped") {
+        /// Frame and stamp.
+        pub header: Header,
+        /// The polygon.
+        pub polygon: Polygon,
+    }
 }
 
 ros_msg! {
     /// geometry_msgs/Quaternion (ROS default is the identity, w = 1).
     #[derive(Copy)]
-    pub struct Quaternion("geometry_msgs", "Quaternion") { pub x: f64, pub y: f64, pub z: f64, pub w: f64 }
+    pub struct Quaternion("geometry_msgs", "Quaternion") {
+        /// x (vector part).
+        pub x: f64,
+        /// y (vector part).
+        pub y: f64,
+        /// z (vector part).
+        pub z: f64,
+        /// w (scalar part).
+        pub w: f64,
+    }
 }
 
 impl Default for Quaternion {
@@ -54,7 +92,12 @@ impl Default for Quaternion {
 ros_msg! {
     /// geometry_msgs/Pose.
     #[derive(Default, Copy)]
-    pub struct Pose("geometry_msgs", "Pose") { pub position: Point, pub orientation: Quaternion }
+    pub struct Pose("geometry_msgs", "Pose") {
+        /// Position (m).
+        pub position: Point,
+        /// Orientation (unit quaternion).
+        pub orientation: Quaternion,
+    }
 }
 
 impl Pose {
@@ -78,7 +121,12 @@ impl Pose {
 ros_msg! {
     /// geometry_msgs/PoseStamped.
     #[derive(Default)]
-    pub struct PoseStamped("geometry_msgs", "PoseStamped") { pub header: Header, pub pose: Pose }
+    pub struct PoseStamped("geometry_msgs", "PoseStamped") {
+        /// Frame and stamp.
+        pub header: Header,
+        /// The pose.
+        pub pose: Pose,
+    }
 }
 
 impl PoseStamped {
@@ -105,7 +153,12 @@ ros_msg! {
 ros_msg! {
     /// geometry_msgs/Twist (linear m/s, angular rad/s).
     #[derive(Default, Copy)]
-    pub struct Twist("geometry_msgs", "Twist") { pub linear: Vector3, pub angular: Vector3 }
+    pub struct Twist("geometry_msgs", "Twist") {
+        /// Linear velocity (m/s).
+        pub linear: Vector3,
+        /// Angular velocity (rad/s).
+        pub angular: Vector3,
+    }
 }
 
 impl Twist {
@@ -142,7 +195,12 @@ impl Twist {
 ros_msg! {
     /// geometry_msgs/TwistStamped.
     #[derive(Default)]
-    pub struct TwistStamped("geometry_msgs", "TwistStamped") { pub header: Header, pub twist: Twist }
+    pub struct TwistStamped("geometry_msgs", "TwistStamped") {
+        /// Frame and stamp.
+        pub header: Header,
+        /// The twist.
+        pub twist: Twist,
+    }
 }
 
 ros_msg! {
@@ -159,7 +217,12 @@ ros_msg! {
 ros_msg! {
     /// geometry_msgs/Transform.
     #[derive(Default, Copy)]
-    pub struct Transform("geometry_msgs", "Transform") { pub translation: Vector3, pub rotation: Quaternion }
+    pub struct Transform("geometry_msgs", "Transform") {
+        /// Translation (m).
+        pub translation: Vector3,
+        /// Rotation (unit quaternion).
+        pub rotation: Quaternion,
+    }
 }
 
 ros_msg! {

@@ -17,6 +17,8 @@
 //! # let _ = t;
 //! ```
 
+#![warn(missing_docs)]
+
 use ros2_client::{ActionTypeName, Message, MessageTypeName, ServiceTypeName};
 
 #[macro_use]

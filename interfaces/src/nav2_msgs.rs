@@ -22,7 +22,12 @@ ros_msg! {
 ros_msg! {
     /// NavigateToPose result (error codes: `NavigateToPoseResult::*`).
     #[derive(Default)]
-    pub struct NavigateToPoseResult("nav2_msgs", "NavigateToPose_Result") { pub error_code: u16, pub error_msg: String }
+    pub struct NavigateToPoseResult("nav2_msgs", "NavigateToPose_Result") {
+        /// Nav2 error code (0 = none).
+        pub error_code: u16,
+        /// Error text.
+        pub error_msg: String,
+    }
 }
 
 impl NavigateToPoseResult {
@@ -223,13 +228,19 @@ ros_action!(
 ros_msg! {
     /// ClearEntireCostmap request (`std_msgs/Empty request`).
     #[derive(Default)]
-    pub struct ClearEntireCostmapRequest("nav2_msgs", "ClearEntireCostmap_Request") { pub request: Empty }
+    pub struct ClearEntireCostmapRequest("nav2_msgs", "ClearEntireCostmap_Request") {
+        /// No content.
+        pub request: Empty,
+    }
 }
 
 ros_msg! {
     /// ClearEntireCostmap response (`std_msgs/Empty response`).
     #[derive(Default)]
-    pub struct ClearEntireCostmapResponse("nav2_msgs", "ClearEntireCostmap_Response") { pub response: Empty }
+    pub struct ClearEntireCostmapResponse("nav2_msgs", "ClearEntireCostmap_Response") {
+        /// No content.
+        pub response: Empty,
+    }
 }
 
 /// nav2_msgs/srv/ClearEntireCostmap (the obstacle layer's clear service, in Nav2's style).

@@ -21,11 +21,21 @@ ros_msg! {
 ros_msg! {
     /// nav_msgs/Path.
     #[derive(Default)]
-    pub struct Path("nav_msgs", "Path") { pub header: Header, pub poses: Vec<PoseStamped> }
+    pub struct Path("nav_msgs", "Path") {
+        /// Frame and stamp.
+        pub header: Header,
+        /// The poses, in order.
+        pub poses: Vec<PoseStamped>,
+    }
 }
 
 ros_msg! {
     /// nav_msgs/Goals (new in Kilted; used by Kilted's NavigateThroughPoses).
     #[derive(Default)]
-    pub struct Goals("nav_msgs", "Goals") { pub header: Header, pub goals: Vec<PoseStamped> }
+    pub struct Goals("nav_msgs", "Goals") {
+        /// Frame and stamp.
+        pub header: Header,
+        /// The goal poses, in order.
+        pub goals: Vec<PoseStamped>,
+    }
 }

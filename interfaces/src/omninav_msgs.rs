@@ -34,7 +34,12 @@ impl Obstacle {
 ros_msg! {
     /// omninav_msgs/ObstacleArray.
     #[derive(Default)]
-    pub struct ObstacleArray("omninav_msgs", "ObstacleArray") { pub header: Header, pub obstacles: Vec<Obstacle> }
+    pub struct ObstacleArray("omninav_msgs", "ObstacleArray") {
+        /// Frame and stamp.
+        pub header: Header,
+        /// The circles.
+        pub obstacles: Vec<Obstacle>,
+    }
 }
 
 ros_msg! {

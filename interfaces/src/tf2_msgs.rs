@@ -5,5 +5,8 @@ use crate::geometry_msgs::TransformStamped;
 ros_msg! {
     /// tf2_msgs/TFMessage.
     #[derive(Default)]
-    pub struct TFMessage("tf2_msgs", "TFMessage") { pub transforms: Vec<TransformStamped> }
+    pub struct TFMessage("tf2_msgs", "TFMessage") {
+        /// The transforms.
+        pub transforms: Vec<TransformStamped>,
+    }
 }

@@ -8,13 +8,23 @@ use crate::std_msgs::{ColorRGBA, Header};
 ros_msg! {
     /// visualization_msgs/UVCoordinate.
     #[derive(Default, Copy)]
-    pub struct UVCoordinate("visualization_msgs", "UVCoordinate") { pub u: f32, pub v: f32 }
+    pub struct UVCoordinate("visualization_msgs", "UVCoordinate") {
+        /// u texture coordinate.
+        pub u: f32,
+        /// v texture coordinate.
+        pub v: f32,
+    }
 }
 
 ros_msg! {
     /// visualization_msgs/MeshFile.
     #[derive(Default)]
-    pub struct MeshFile("visualization_msgs", "MeshFile") { pub filename: String, pub data: Vec<u8> }
+    pub struct MeshFile("visualization_msgs", "MeshFile") {
+        /// The mesh file name (with its extension).
+        pub filename: String,
+        /// The file content.
+        pub data: Vec<u8>,
+    }
 }
 
 ros_msg! {
@@ -100,5 +110,8 @@ impl Marker {
 ros_msg! {
     /// visualization_msgs/MarkerArray.
     #[derive(Default)]
-    pub struct MarkerArray("visualization_msgs", "MarkerArray") { pub markers: Vec<Marker> }
+    pub struct MarkerArray("visualization_msgs", "MarkerArray") {
+        /// The markers.
+        pub markers: Vec<Marker>,
+    }
 }

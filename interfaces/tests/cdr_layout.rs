@@ -1,6 +1,8 @@
 //! The CDR bytes of a Twist, a LaserScan and a PolygonStamped against hand-computed layouts (little endian, no
 //! encapsulation header: that is added by the DDS layer), and round trips of the larger types.
 
+#![allow(clippy::unwrap_used, reason = "test helpers: a failed unwrap is a failed test")]
+
 use interfaces::builtin_interfaces::Time;
 use interfaces::geometry_msgs::{Point32, Polygon, PolygonStamped, Twist};
 use interfaces::nav_msgs::Odometry;

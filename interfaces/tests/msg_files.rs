@@ -2,6 +2,8 @@
 //! (all of them, so a new file without a struct fails), Nav2's Kilted actions when the ROS peer's
 //! copies are present, and hand-written field lists of the standard messages we use.
 
+#![allow(clippy::unwrap_used, reason = "test helpers: a failed unwrap is a failed test")]
+
 use interfaces::nav2_msgs::*;
 use interfaces::omninav_msgs::*;
 use interfaces::{

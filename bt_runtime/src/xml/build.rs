@@ -290,7 +290,10 @@ impl Walker<'_> {
         Some(me)
     }
 
-    #[allow(clippy::too_many_arguments)]
+    #[allow(
+        clippy::too_many_arguments,
+        reason = "the recursive builder threads its whole context"
+    )]
     fn subtree(
         &mut self,
         el: &Element,

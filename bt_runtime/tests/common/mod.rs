@@ -1,7 +1,8 @@
 //! Test nodes shared by the integration tests: `TestAction` / `TestCondition` play a scripted
 //! list of statuses and count their ticks and halts.
 
-#![allow(dead_code)]
+#![allow(clippy::unwrap_used, reason = "test helpers: a failed unwrap is a failed test")]
+#![allow(dead_code, reason = "shared test helpers: each test binary uses some of them")]
 
 use std::collections::HashMap;
 use std::sync::{Arc, Mutex};

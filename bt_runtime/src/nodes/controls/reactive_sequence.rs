@@ -1,6 +1,6 @@
 //! `ReactiveSequence`: every tick restarts from the first child; when a child is RUNNING all the
 //! other children are halted (so a later running child is halted when an earlier one fails).
-//! The walk ([`tick_reactive`]) is shared with `ReactiveFallback`: the same with SUCCESS and
+//! The walk (`tick_reactive`) is shared with `ReactiveFallback`: the same with SUCCESS and
 //! FAILURE swapped.
 
 use crate::{Factory, NodeKind, NodeStatus, TickContext, TickError, TreeNode};

@@ -1,6 +1,6 @@
 //! `Sequence`: ticks children in order; a RUNNING child is resumed (not re-ticked from the start);
 //! FAILURE resets all children and restarts from the first next time. The walk itself
-//! ([`InOrder`]) is shared with `Fallback`, which is the same walk with SUCCESS and FAILURE swapped.
+//! (`InOrder`) is shared with `Fallback`, which is the same walk with SUCCESS and FAILURE swapped.
 
 use crate::{Factory, NodeKind, NodeStatus, TickContext, TickError, TreeNode};
 
