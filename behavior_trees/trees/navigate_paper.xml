@@ -7,7 +7,7 @@
   the result's error_code when the tree fails.
 
   Structure:
-  * WaitGoal: the tree starts when a goal is active.
+  * WaitGoal: the tree starts once the navigator has written {goal}.
   * GlobalRecovery (RecoveryNode, 1 retry): when the navigation task fails all its retries (a
     system failure: a server down, a goal that stays unreachable), GlobalRecoveryAction stops the
     robot and forgets the path, the obstacle memory is cleared, and after a pause the whole
