@@ -51,6 +51,21 @@ impl TfBufferSettings {
     }
 }
 
+/// What [`TfBuffer::set_transform`] did with a transform it accepted.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Stored {
+    /// Added to the edge (or it started the edge).
+    Added,
+    /// Replaced the sample the edge held at the same stamp (last writer wins).
+    ReplacedStamp,
+    /// Replaced a static edge by a dynamic one or the reverse (`now_static` says which it is
+    /// now): two publishers disagree about the edge.
+    KindChanged {
+        /// Whether the edge is static now.
+        now_static: bool,
+    },
+}
+
 /// Options of a lookup.
 ///
 /// `transform_tolerance_s` is Nav2's `transform_tolerance` as a lookup option: an edge whose
@@ -196,10 +211,14 @@ impl TfBuffer {
     /// `cache_time_s` older than the newest are dropped. The child's parent may change over
     /// time (each sample names its parent), as in tf2.
     ///
+    /// A static transform for a dynamic edge, or the reverse, replaces the edge with one of the
+    /// new kind (the newest input decides, as tf2 does), reported as [`Stored::KindChanged`] so
+    /// an adapter can warn that two publishers disagree.
+    ///
     /// Refused, with the buffer unchanged: empty names, `parent == child`, NaN/inf, a zero
-    /// quaternion (a finite non-unit one is normalised), a stamp older than the edge keeps, a
-    /// static transform for a dynamic edge or the reverse, a parent that descends from the
-    /// child (a loop), and frames beyond `max_frames`.
+    /// quaternion (a finite non-unit one is normalised, where tf2 refuses one off by more than
+    /// 1 %), a stamp older than the edge keeps, a parent that descends from the child (a loop,
+    /// which tf2 only finds at lookup), and frames beyond `max_frames`.
     pub fn set_transform(
         &mut self,
         parent: &str,
@@ -208,7 +227,7 @@ impl TfBuffer {
         transform: impl Into<RawTransform>,
         authority: &str,
         is_static: bool,
-    ) -> Result<(), SetTransformError> {
+    ) -> Result<Stored, SetTransformError> {
         let parent = self.normalize(parent, FrameRole::Parent)?;
         let child = self.normalize(child, FrameRole::Child)?;
         if parent == child {
@@ -227,15 +246,9 @@ impl TfBuffer {
                 limit: self.settings.max_frames,
             });
         }
-        if let Some(edge) = child_id.and_then(|c| self.frames[c as usize].edge.as_ref()) {
-            if edge.history.is_static() != is_static {
-                return Err(SetTransformError::KindConflict {
-                    parent: parent.to_string(),
-                    child: child.to_string(),
-                    stored_static: edge.history.is_static(),
-                    authority: edge.authority.clone(),
-                });
-            }
+        let stored = child_id.and_then(|c| self.frames[c as usize].edge.as_ref());
+        let kind_changes = stored.is_some_and(|e| e.history.is_static() != is_static);
+        if let Some(edge) = stored.filter(|_| !kind_changes) {
             if let Some(oldest_kept) = edge.history.oldest_accepted(self.cache_ns).filter(|o| stamp < *o) {
                 return Err(SetTransformError::OldData {
                     parent: parent.to_string(),
@@ -267,22 +280,28 @@ impl TfBuffer {
             transform,
         };
         let cache_ns = self.cache_ns;
-        match &mut self.frames[child_id as usize].edge {
-            Some(edge) => {
-                edge.history.insert(sample, cache_ns);
+        let slot = &mut self.frames[child_id as usize].edge;
+        match slot {
+            Some(edge) if !kind_changes => {
+                let outcome = edge.history.insert(sample, cache_ns);
                 if edge.authority != authority {
                     edge.authority.clear();
                     edge.authority.push_str(authority);
                 }
+                Ok(outcome)
             }
-            slot @ None => {
+            _ => {
                 *slot = Some(Edge {
                     history: History::new(sample, is_static),
                     authority: authority.to_string(),
+                });
+                Ok(if kind_changes {
+                    Stored::KindChanged { now_static: is_static }
+                } else {
+                    Stored::Added
                 })
             }
         }
-        Ok(())
     }
 
     /// The transform from `source` to `target` at `time` (tf2's `lookupTransform(target,
@@ -454,7 +473,7 @@ impl TfBuffer {
     fn step_at(&self, frame: FrameId, time: Time, hold_ns: i64) -> Step {
         match &self.frames[frame as usize].edge {
             None => Step::Root,
-            Some(edge) => match edge.history.find(time, hold_ns).parent() {
+            Some(edge) => match edge.history.parent_at(time, hold_ns) {
                 Ok(p) => Step::Parent(p),
                 Err(miss) => Step::Miss(frame, miss),
             },

@@ -186,21 +186,6 @@ pub enum SetTransformError {
         /// The oldest stamp the edge still accepts.
         oldest_kept: Time,
     },
-    /// A dynamic transform for a static edge or the reverse: two publishers disagree on the
-    /// edge's kind (the first one to arrive sets it).
-    #[error("transform `{parent}` -> `{child}` ignored: it is {}, but the edge is {} (set by `{authority}`)",
-        if *.stored_static { "dynamic" } else { "static" },
-        if *.stored_static { "static" } else { "dynamic" })]
-    KindConflict {
-        /// Parent frame.
-        parent: String,
-        /// Child frame.
-        child: String,
-        /// Whether the stored edge is static.
-        stored_static: bool,
-        /// Who set the stored edge.
-        authority: String,
-    },
     /// The child is an ancestor of the parent (at the newest data): the tree would loop.
     #[error("transform `{parent}` -> `{child}` ignored: `{child}` is already an ancestor of `{parent}`, the TF tree would loop")]
     WouldLoop {

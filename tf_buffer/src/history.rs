@@ -1,6 +1,7 @@
 //! One edge's data (tf2's `TimeCache` / `StaticCache`): a static sample valid at all times, or a
 //! stamp-sorted history kept `cache_time_s` behind its newest sample.
 
+use crate::buffer::Stored;
 use crate::error::ExtrapolationDirection;
 use crate::time::Time;
 use crate::transform::interpolate;
@@ -23,8 +24,32 @@ pub(crate) struct Sample {
 pub(crate) enum History {
     /// Valid at every time (from `/tf_static`); a new one replaces it.
     Static(Sample),
-    /// Sorted by stamp, oldest first, never empty; stamps are unique.
-    Dynamic(VecDeque<Sample>),
+    /// A history in stamp order.
+    Dynamic(Dynamic),
+}
+
+/// A dynamic edge's samples: sorted by stamp, oldest first, never empty, stamps unique; and how
+/// many neighbouring pairs differ in parent (zero for nearly every edge, which lets a walk
+/// find the parent without a search).
+#[derive(Debug, Clone)]
+pub(crate) struct Dynamic {
+    samples: VecDeque<Sample>,
+    parent_changes: usize,
+}
+
+impl Dynamic {
+    /// Whether samples `i` and `i + 1` (both present) differ in parent.
+    fn change_at(&self, i: usize) -> usize {
+        usize::from(self.samples[i].parent != self.samples[i + 1].parent)
+    }
+
+    /// The parent-change count of the pairs around index `i` (those present).
+    fn changes_around(&self, i: usize) -> usize {
+        let n = self.samples.len();
+        let before = if i > 0 && i < n { self.change_at(i - 1) } else { 0 };
+        let after = if i + 1 < n { self.change_at(i) } else { 0 };
+        before + after
+    }
 }
 
 /// What an edge holds for a requested time.
@@ -54,7 +79,10 @@ impl History {
         if is_static {
             History::Static(sample)
         } else {
-            History::Dynamic(VecDeque::from([sample]))
+            History::Dynamic(Dynamic {
+                samples: VecDeque::from([sample]),
+                parent_changes: 0,
+            })
         }
     }
 
@@ -67,7 +95,7 @@ impl History {
         match self {
             History::Static(s) => s,
             // never empty: created with one sample, pruning keeps the newest
-            History::Dynamic(d) => &d[d.len() - 1],
+            History::Dynamic(d) => &d.samples[d.samples.len() - 1],
         }
     }
 
@@ -75,7 +103,7 @@ impl History {
     pub fn oldest(&self) -> &Sample {
         match self {
             History::Static(s) => s,
-            History::Dynamic(d) => &d[0],
+            History::Dynamic(d) => &d.samples[0],
         }
     }
 
@@ -83,7 +111,7 @@ impl History {
     pub fn len(&self) -> usize {
         match self {
             History::Static(_) => 1,
-            History::Dynamic(d) => d.len(),
+            History::Dynamic(d) => d.samples.len(),
         }
     }
 
@@ -99,20 +127,35 @@ impl History {
     /// Stores a sample (caller checked it against [`History::oldest_accepted`]): a static edge
     /// is replaced; a dynamic one gets it in stamp order (a sample at a stored stamp replaces
     /// that one: last writer wins), then drops what is more than `cache_ns` older than its
-    /// newest sample.
-    pub fn insert(&mut self, sample: Sample, cache_ns: i64) {
+    /// newest sample. Says whether it added or replaced.
+    pub fn insert(&mut self, sample: Sample, cache_ns: i64) -> Stored {
         match self {
-            History::Static(s) => *s = sample,
+            History::Static(s) => {
+                *s = sample;
+                Stored::Added
+            }
             History::Dynamic(d) => {
-                let at = d.partition_point(|s| s.stamp < sample.stamp);
-                match d.get_mut(at) {
-                    Some(s) if s.stamp == sample.stamp => *s = sample,
-                    _ => d.insert(at, sample),
+                let at = d.samples.partition_point(|s| s.stamp < sample.stamp);
+                let outcome = if d.samples.get(at).is_some_and(|s| s.stamp == sample.stamp) {
+                    d.parent_changes -= d.changes_around(at);
+                    d.samples[at] = sample;
+                    d.parent_changes += d.changes_around(at);
+                    Stored::ReplacedStamp
+                } else {
+                    // the pair (at - 1, at) is split by the new sample
+                    if at > 0 && at < d.samples.len() {
+                        d.parent_changes -= d.change_at(at - 1);
+                    }
+                    d.samples.insert(at, sample);
+                    d.parent_changes += d.changes_around(at);
+                    Stored::Added
+                };
+                let keep_from = d.samples[d.samples.len() - 1].stamp.plus_nanos(-cache_ns);
+                while d.samples.len() > 1 && d.samples[0].stamp < keep_from {
+                    d.parent_changes -= d.change_at(0);
+                    d.samples.pop_front();
                 }
-                let keep_from = d[d.len() - 1].stamp.plus_nanos(-cache_ns);
-                while d.front().is_some_and(|s| s.stamp < keep_from) {
-                    d.pop_front();
-                }
+                outcome
             }
         }
     }
@@ -122,7 +165,7 @@ impl History {
     pub fn find(&self, time: Time, hold_ns: i64) -> Found<'_> {
         let d = match self {
             History::Static(s) => return Found::One(s, 0),
-            History::Dynamic(d) => d,
+            History::Dynamic(d) => &d.samples,
         };
         let (first, last) = (&d[0], &d[d.len() - 1]);
         if time.is_latest() || time == last.stamp {
@@ -155,6 +198,35 @@ impl History {
         }
         let ratio = time.nanos_since(a.stamp) as f64 / b.stamp.nanos_since(a.stamp) as f64;
         Found::Two(a, b, ratio)
+    }
+}
+
+impl History {
+    /// The parent at `time` (as [`History::find`] would give it), without a search when the
+    /// edge never changed parent.
+    pub fn parent_at(&self, time: Time, hold_ns: i64) -> Result<FrameId, Miss> {
+        match self {
+            History::Dynamic(d) if d.parent_changes == 0 => {
+                let (first, last) = (&d.samples[0], &d.samples[d.samples.len() - 1]);
+                let direction = if time.is_latest() || (time >= first.stamp && time <= last.stamp) {
+                    return Ok(last.parent);
+                } else if time > last.stamp {
+                    if time.nanos_since(last.stamp) <= hold_ns {
+                        return Ok(last.parent);
+                    }
+                    ExtrapolationDirection::Future
+                } else {
+                    ExtrapolationDirection::Past
+                };
+                Err(Miss {
+                    direction,
+                    requested: time,
+                    earliest: first.stamp,
+                    latest: last.stamp,
+                })
+            }
+            _ => self.find(time, hold_ns).parent(),
+        }
     }
 }
 
@@ -195,8 +267,46 @@ mod tests {
 
     fn stamps(h: &History) -> Vec<i64> {
         match h {
-            History::Dynamic(d) => d.iter().map(|s| s.stamp.as_nanos() / 1_000_000_000).collect(),
+            History::Dynamic(d) => d.samples.iter().map(|s| s.stamp.as_nanos() / 1_000_000_000).collect(),
             History::Static(s) => vec![s.stamp.as_nanos()],
+        }
+    }
+
+    /// The kept count against a recount.
+    fn changes_are_counted(h: &History) -> bool {
+        match h {
+            History::Dynamic(d) => {
+                let recount = (0..d.samples.len() - 1).map(|i| d.change_at(i)).sum::<usize>();
+                recount == d.parent_changes
+            }
+            History::Static(_) => true,
+        }
+    }
+
+    #[test]
+    fn parent_changes_stay_counted_through_inserts_replacements_and_pruning() {
+        // a small deterministic generator: stamps 0..40 s, parents 0..3, cache 10 s
+        let mut state = 0x2545_f491_4f6c_dd1du64;
+        let mut next = |m: u64| {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            state % m
+        };
+        let mut h = History::new(sample(0, 0.0), false);
+        for _ in 0..2000 {
+            let mut s = sample(next(40) as i64, 0.0);
+            s.parent = next(3) as FrameId;
+            if h.oldest_accepted(10_000_000_000).is_some_and(|o| s.stamp >= o) {
+                h.insert(s, 10_000_000_000);
+            }
+            assert!(changes_are_counted(&h), "{h:?}");
+            // the shortcut and the search agree on the parent
+            for q in 0..45 {
+                let t = Time::from_nanos(q * 1_000_000_000 + 500_000_000);
+                let by_search = h.find(t, 0).parent().map_err(|m| m.direction);
+                assert_eq!(h.parent_at(t, 0).map_err(|m| m.direction), by_search);
+            }
         }
     }
 
@@ -208,7 +318,7 @@ mod tests {
             h.insert(sample(s, s as f64), cache);
         }
         assert_eq!(stamps(&h), vec![3, 4, 5, 6, 8]);
-        h.insert(sample(6, 60.0), cache);
+        assert_eq!(h.insert(sample(6, 60.0), cache), Stored::ReplacedStamp);
         assert_eq!(stamps(&h), vec![3, 4, 5, 6, 8]);
         assert_eq!(
             h.find(Time::from_nanos(6_000_000_000), 0)

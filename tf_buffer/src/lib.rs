@@ -4,7 +4,7 @@
 //! - [`TfBuffer::set_transform`] stores `parent -> child` at a stamp, static (valid at all
 //!   times) or dynamic (kept `cache_time_s` behind the edge's newest sample, default 10 s as
 //!   tf2), refusing NaN/inf, zero quaternions, self-parenting, loops and stale data with a typed
-//!   [`SetTransformError`].
+//!   [`SetTransformError`] (the buffer unchanged), and saying what it did ([`Stored`]).
 //! - [`TfBuffer::lookup_transform`] walks from both frames to their common ancestor and composes
 //!   the edges, each interpolated at the time (translation linearly, rotation by SLERP);
 //!   [`Time::LATEST`] (zero) asks for the latest time the whole chain has data for (tf2's
@@ -33,7 +33,7 @@ mod history;
 mod time;
 mod transform;
 
-pub use buffer::{LookupOptions, StampedTransform, TfBuffer, TfBufferSettings};
+pub use buffer::{LookupOptions, StampedTransform, Stored, TfBuffer, TfBufferSettings};
 pub use codes::ServedAction;
 pub use error::{
     ExtrapolationDirection, ExtrapolationError, FrameRole, InvalidArgument, SetTransformError, SettingsError, TfError,

@@ -6,7 +6,7 @@ use std::f64::consts::FRAC_PI_2;
 use tf_buffer::nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
 use tf_buffer::{
     planar, ExtrapolationDirection, FrameRole, InvalidArgument, LookupOptions, RawTransform, ServedAction,
-    SetTransformError, TfBuffer, TfBufferSettings, TfError, TfErrorKind, Time,
+    SetTransformError, Stored, TfBuffer, TfBufferSettings, TfError, TfErrorKind, Time,
 };
 
 fn t(s: f64) -> Time {
@@ -297,16 +297,6 @@ fn set_transform_refuses_bad_input_and_leaves_the_buffer_unchanged() {
              edge (from -7.000000000 s; cache_time_s)",
         ),
         (
-            tf.set_transform("odom", "base_link", t(4.0), ident, "x", true)
-                .unwrap_err(),
-            "transform `odom` -> `base_link` ignored: it is static, but the edge is dynamic (set by `odom`)",
-        ),
-        (
-            tf.set_transform("base_link", "laser", t(4.0), ident, "x", false)
-                .unwrap_err(),
-            "transform `base_link` -> `laser` ignored: it is dynamic, but the edge is static (set by `rsp`)",
-        ),
-        (
             tf.set_transform("laser", "odom", t(4.0), ident, "x", true).unwrap_err(),
             "transform `laser` -> `odom` ignored: `odom` is already an ancestor of `laser`, the TF tree would loop",
         ),
@@ -425,6 +415,35 @@ fn a_leading_slash_is_stripped_and_reported_once() {
     assert_eq!(tf.take_leading_slash_warning(), Some("/odom"));
     assert_eq!(tf.take_leading_slash_warning(), None);
     assert_eq!(tf.frame_names().collect::<Vec<_>>(), ["odom", "base_link"]);
+}
+
+#[test]
+fn the_newest_input_decides_an_edges_kind_and_says_so() {
+    let mut tf = robot();
+    let stored = tf.set_transform("base_link", "laser", t(4.0), planar(0.5, 0.0, 0.0), "driver", false);
+    assert_eq!(stored, Ok(Stored::KindChanged { now_static: false }));
+    // dynamic now: only its one sample is valid
+    assert!(tf.can_transform("base_link", "laser", t(4.0)));
+    assert!(!tf.can_transform("base_link", "laser", t(3.0)));
+    assert_eq!(
+        tf.set_transform("base_link", "laser", t(4.0), planar(0.6, 0.0, 0.0), "driver", false),
+        Ok(Stored::ReplacedStamp)
+    );
+    assert_eq!(
+        tf.lookup_transform("base_link", "laser", t(4.0))
+            .unwrap()
+            .transform
+            .translation
+            .x,
+        0.6
+    );
+    let stored = tf.set_transform("base_link", "laser", t(0.0), planar(0.2, 0.0, 0.0), "rsp", true);
+    assert_eq!(stored, Ok(Stored::KindChanged { now_static: true }));
+    assert!(tf.can_transform("base_link", "laser", t(3.0)));
+    assert_eq!(
+        tf.set_transform("base_link", "laser", t(0.0), planar(0.2, 0.0, 0.0), "rsp", true),
+        Ok(Stored::Added)
+    );
 }
 
 #[test]
