@@ -164,8 +164,10 @@ struct SlashWarning {
 /// lookups between any two frames at any time (see the crate documentation).
 ///
 /// Frame names are tf2's: a leading `/` is stripped (and reported once by
-/// [`TfBuffer::take_leading_slash_warning`]). Lookups take `&self` and allocate nothing unless
-/// they fail, so a buffer behind an `RwLock` serves many readers.
+/// [`TfBuffer::take_leading_slash_warning`]); ROS 2's tf2 strips it in `setTransform` but refuses
+/// it in lookups, we strip it in both, so a `/map` goal from an old tool still works. Lookups
+/// take `&self` and allocate nothing unless they fail, so a buffer behind an `RwLock` serves many
+/// readers (it is `Send + Sync`).
 #[derive(Debug)]
 pub struct TfBuffer {
     settings: TfBufferSettings,

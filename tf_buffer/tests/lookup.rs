@@ -405,6 +405,12 @@ fn a_child_may_change_parent_over_time() {
 }
 
 #[test]
+fn the_buffer_can_be_shared_between_threads() {
+    fn shareable<T: Send + Sync>() {}
+    shareable::<TfBuffer>();
+}
+
+#[test]
 fn a_leading_slash_is_stripped_and_reported_once() {
     let mut tf = TfBuffer::default();
     assert_eq!(tf.take_leading_slash_warning(), None);
