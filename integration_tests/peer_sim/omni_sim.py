@@ -56,9 +56,10 @@ def parse_args(argv):
     base.add_argument('--wheel-accel', type=float, default=0.0, metavar='RAD_S2',
                       help='wheel acceleration limit; 0 = wheels follow the command at once')
     base.add_argument('--physics-rate', type=float, default=100.0, metavar='HZ')
-    base.add_argument('--pass-through', action='store_true',
-                      help='the base moves through obstacles (contacts are still counted); default: a step '
-                           'that would push further into an obstacle is refused, so the base stops at it')
+    base.add_argument('--contact-stop', action='store_true',
+                      help='a step that would push further into an obstacle is refused, so the base stops '
+                           'at it (backing out works); default: it moves on through, and either way the '
+                           'contact is counted')
 
     pub = p.add_argument_group('publishing')
     pub.add_argument('--rtf', type=float, default=1.0, help='real-time factor (5 = five times faster)')
@@ -305,7 +306,7 @@ class Sim:
         new = world.integrate_twist(self.pose, vx, vy, wz, dt)
         # The gap of the pose the motion would reach: counted even when the step is refused.
         gap = world.clearance(new[0], new[1], self.robot.radius, self.scen.circles, self.scen.walls)
-        if gap < 0.0 and not a.pass_through:
+        if gap < 0.0 and a.contact_stop:
             old_gap = world.clearance(self.pose[0], self.pose[1], self.robot.radius,
                                       self.scen.circles, self.scen.walls)
             if gap < old_gap:   # pushing further in is refused (the base stops); backing out is not

@@ -241,9 +241,9 @@ class OmniSimOverDds(unittest.TestCase):
         self.assertGreater(s['final_pose_map'][2], 0.5, 'turned left in place')
         self.assertAlmostEqual(s['final_pose_map'][0], 0.23, places=6)
 
-    def test_wall_contact_is_counted_and_the_base_stops_there(self):
+    def test_wall_contact_is_counted_and_with_contact_stop_the_base_stops_there(self):
         # Corridor start (0, 0.5) facing +y; reversing meets the wall y = -0.5 after 0.8 m.
-        self.start('--scenario', CORRIDOR)
+        self.start('--scenario', CORRIDOR, '--contact-stop')
         self.drive(-0.4, 0.0, 0.0, 1.5)
         s = self.sim.stop()
         self.assertEqual(s['contacts'], 1)
@@ -251,6 +251,14 @@ class OmniSimOverDds(unittest.TestCase):
         self.assertLess(s['min_clearance_m'], 0.0)
         self.assertGreater(s['min_clearance_m'], -0.01)
         self.assertAlmostEqual(s['final_pose_map'][1], -0.3, delta=0.01)
+
+    def test_by_default_the_base_goes_through_and_the_depth_is_reported(self):
+        self.start('--scenario', CORRIDOR)
+        self.drive(-0.4, 0.0, 0.0, 1.5)   # >= 1.5 m back even at half the rtf: through the wall
+        s = self.sim.stop()
+        self.assertEqual(s['contacts'], 1)
+        self.assertAlmostEqual(s['min_clearance_m'], -0.2, places=2)   # the centre crossed the wall
+        self.assertLess(s['final_pose_map'][1], -0.7)
 
     def test_relocalization_jump_and_drift(self):
         # Real time here, so that discovery (up to a few seconds) ends before the jump at 6 s.
