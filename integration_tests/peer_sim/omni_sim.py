@@ -38,15 +38,17 @@ def parse_args(argv):
     src.add_argument('--field-out', metavar='FILE', help='write the drawn field as a scenario file')
     src.add_argument('--generate-only', action='store_true',
                      help='with --random-field: write --field-out and exit without ROS')
-    src.add_argument('--n-circles', type=int, default=8, help='random field: number of circles')
-    src.add_argument('--circle-radius', type=float, nargs=2, default=(0.15, 0.45), metavar=('MIN_M', 'MAX_M'),
-                     help='random field: radius range')
-    src.add_argument('--field-bounds', type=float, nargs=4, default=(-0.5, -1.5, 5.5, 1.5),
+    spec = world.FieldSpec()
+    src.add_argument('--n-circles', type=int, default=spec.n_circles, help='random field: number of circles')
+    src.add_argument('--circle-radius', type=float, nargs=2, default=(spec.r_min, spec.r_max),
+                     metavar=('MIN_M', 'MAX_M'), help='random field: radius range')
+    src.add_argument('--field-bounds', type=float, nargs=4, default=(spec.xmin, spec.ymin, spec.xmax, spec.ymax),
                      metavar=('XMIN', 'YMIN', 'XMAX', 'YMAX'), help='random field: walled rectangle (m)')
-    src.add_argument('--field-start', type=float, nargs=3, default=(0.0, 0.0, 0.0), metavar=('X', 'Y', 'YAW'))
-    src.add_argument('--field-goal', type=float, nargs=3, default=(5.0, 0.0, 0.0), metavar=('X', 'Y', 'YAW'))
-    src.add_argument('--route-margin', type=float, default=0.10, metavar='M',
-                     help='random field: the checked route clears the footprint by this much')
+    src.add_argument('--field-start', type=float, nargs=3, default=spec.start, metavar=('X', 'Y', 'YAW'))
+    src.add_argument('--field-goal', type=float, nargs=3, default=spec.goal, metavar=('X', 'Y', 'YAW'))
+    src.add_argument('--route-margin', type=float, default=spec.route_margin_m, metavar='M',
+                     help='random field: the checked route clears the footprint by this much (our stack '
+                          'sees surfaces 0.2 m closer and keeps a 0.2 m safety radius)')
 
     base = p.add_argument_group('base')
     base.add_argument('--cmd-vel-type', choices=('stamped', 'twist'), default='stamped',
@@ -184,6 +186,7 @@ class Sim:
         self.t_ns = 0
         self.pose = tuple(scen.start)          # true pose in map
         self.wheels = np.zeros(4)              # wheel speeds now (rad/s)
+        self.twist = (0.0, 0.0, 0.0)           # body twist of the last step
         self.cmd_in = None                     # (twist, sim time) of the last accepted command
         self.cmd_active = False                # the last command is still being followed
         self.stats = {'commands': 0, 'commands_rejected': 0, 'commands_clipped': 0,
@@ -371,7 +374,7 @@ class Sim:
         m.child_frame_id = a.base_frame
         m.pose.pose.position.x, m.pose.pose.position.y = pose[0], pose[1]
         m.pose.pose.orientation.z, m.pose.pose.orientation.w = math.sin(pose[2] / 2), math.cos(pose[2] / 2)
-        vx, vy, wz = getattr(self, 'twist', (0.0, 0.0, 0.0))
+        vx, vy, wz = self.twist
         m.twist.twist.linear.x, m.twist.twist.linear.y, m.twist.twist.angular.z = vx, vy, wz
         big = 1e6   # z, roll, pitch: not estimated by a planar base
         m.pose.covariance = [0.0] * 36

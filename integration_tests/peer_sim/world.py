@@ -324,17 +324,19 @@ def route_exists(bounds, res, inflate, circles, walls, start, goal):
 class FieldSpec:
     """How to draw a random circle field in a walled rectangle."""
     seed: int = 1
-    n_circles: int = 8
+    n_circles: int = 6
     r_min: float = 0.15
-    r_max: float = 0.45
-    xmin: float = -0.5
-    ymin: float = -1.5
-    xmax: float = 5.5
-    ymax: float = 1.5
+    r_max: float = 0.4
+    xmin: float = -1.0
+    ymin: float = -2.0
+    xmax: float = 6.0
+    ymax: float = 2.0
     start: tuple = (0.0, 0.0, 0.0)
     goal: tuple = (5.0, 0.0, 0.0)
     keep_out_m: float = 0.35      # extra free space around start and goal, beyond the footprint
-    route_margin_m: float = 0.10  # the checked route keeps this much beyond the footprint radius
+    # The checked route keeps this much beyond the footprint radius: our stack sees a surface as
+    # 0.2 m scan circles centred on the hits and keeps a 0.2 m safety radius from them.
+    route_margin_m: float = 0.45
     grid_res_m: float = 0.05
     attempts: int = 200
 
