@@ -15,6 +15,7 @@
 
 pub mod args;
 pub mod clock;
+pub mod input;
 pub mod names;
 pub mod param_client;
 pub mod param_server;

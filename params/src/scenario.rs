@@ -1,9 +1,20 @@
 //! Scenario files (the paper's sim1 and corridor, and any file in the same schema): loading and
 //! validation. The schema is documented in `scenarios/README.md`.
 
+use crate::input::{self, InputError};
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 use thiserror::Error;
+
+/// A scenario file larger than this is refused before it is read (the shipped ones are ~2 KB;
+/// a 50 MB file cost 1.5 GB of memory in the parser).
+pub const MAX_SCENARIO_BYTES: u64 = 4 << 20;
+/// Collections in a scenario nest at most this deep (the schema needs 3).
+pub const MAX_SCENARIO_NESTING: usize = 32;
+/// At most this many entries in each of `obstacles`, `walls`, `wall_circles`.
+pub const MAX_SCENARIO_ITEMS: usize = 10_000;
+/// `max_time / controller.dt` (the simulated steps of a run) is at most this.
+pub const MAX_SCENARIO_STEPS: f64 = 1e6;
 
 /// A scenario file that could not be used.
 #[derive(Debug, Error)]
@@ -16,6 +27,14 @@ pub enum ScenarioError {
         /// What the OS said; part of the message, deliberately not an error `source` (an
         /// error-chain printer such as anyhow's `{:#}` would print it twice).
         reason: std::io::Error,
+    },
+    /// The file was refused before parsing: not a regular file, too large, nested too deep.
+    #[error("{path}: {reason}")]
+    Input {
+        /// The file.
+        path: PathBuf,
+        /// Which bound it broke (the message names the limit).
+        reason: InputError,
     },
     /// The YAML does not fit the schema (missing field, wrong type, unknown field); the message
     /// names the field and the line.
@@ -121,15 +140,32 @@ pub struct Scenario {
 impl Scenario {
     /// Reads and validates a scenario file.
     pub fn load(path: &Path) -> Result<Self, ScenarioError> {
-        let text = std::fs::read_to_string(path).map_err(|reason| ScenarioError::Io {
-            path: path.to_path_buf(),
-            reason,
+        let text = input::read_text_file(path, MAX_SCENARIO_BYTES).map_err(|reason| match reason {
+            InputError::Io(reason) => ScenarioError::Io {
+                path: path.to_path_buf(),
+                reason,
+            },
+            reason => ScenarioError::Input {
+                path: path.to_path_buf(),
+                reason,
+            },
         })?;
         Self::parse(&text, path)
     }
 
     /// Parses and validates scenario text; `path` is used in messages only.
     pub fn parse(text: &str, path: &Path) -> Result<Self, ScenarioError> {
+        let refused = |reason| ScenarioError::Input {
+            path: path.to_path_buf(),
+            reason,
+        };
+        if text.len() as u64 > MAX_SCENARIO_BYTES {
+            return Err(refused(InputError::TooLarge {
+                size_bytes: text.len() as u64,
+                limit_bytes: MAX_SCENARIO_BYTES,
+            }));
+        }
+        input::check_yaml_depth(text, MAX_SCENARIO_NESTING).map_err(refused)?;
         let s: Scenario = serde_yaml_ng::from_str(text).map_err(|e| ScenarioError::Schema {
             path: path.to_path_buf(),
             message: e.to_string(),
@@ -197,6 +233,15 @@ impl Scenario {
         }
         finite("start", &self.start)?;
         finite("goal", &self.goal)?;
+        for (name, len) in [
+            ("obstacles", self.obstacles.len()),
+            ("walls", self.walls.len()),
+            ("wall_circles", self.wall_circles.len()),
+        ] {
+            if len > MAX_SCENARIO_ITEMS {
+                return Err((name.into(), format!("{len} entries; at most {MAX_SCENARIO_ITEMS}")));
+            }
+        }
         for (name, list) in [("obstacles", &self.obstacles), ("wall_circles", &self.wall_circles)] {
             for (i, c) in list.iter().enumerate() {
                 finite(&format!("{name}[{i}]"), c)?;
@@ -209,6 +254,16 @@ impl Scenario {
         pos("tolerance.xy", self.tolerance.xy)?;
         pos("tolerance.yaw", self.tolerance.yaw)?;
         pos("max_time", self.max_time)?;
+        let steps = self.max_time / self.controller.dt;
+        if steps > MAX_SCENARIO_STEPS {
+            return Err((
+                "max_time".into(),
+                format!(
+                    "max_time / controller.dt = {steps:.3e} simulated steps; at most {MAX_SCENARIO_STEPS:.0e} \
+                     (raise controller.dt or lower max_time)"
+                ),
+            ));
+        }
         Ok(())
     }
 }
@@ -229,6 +284,23 @@ mod tests {
         assert!(text.contains("No such file"), "{text}");
         // The reason is in the message, not repeated as a source by error-chain printers.
         assert!(std::error::Error::source(&e).is_none());
+    }
+
+    #[test]
+    fn unbounded_inputs_are_refused_fast_naming_the_limit() {
+        let e = Scenario::load(Path::new("/dev/zero")).expect_err("a device");
+        assert!(e.to_string().contains("only regular files are read"), "{e}");
+        let deep = format!("name: x\nobstacles: {}", "[".repeat(100_000));
+        let e = Scenario::parse(&deep, Path::new("deep.yaml")).expect_err("deep");
+        assert!(e.to_string().contains("nesting deeper than the limit of 32"), "{e}");
+        let text = std::fs::read_to_string(shipped("paper_sim1.yaml")).expect("read");
+        let tiny_dt = text.replace("dt: 0.2", "dt: 0.000001");
+        assert_ne!(tiny_dt, text, "the shipped sim1 sets dt: 0.2");
+        let e = Scenario::parse(&tiny_dt, Path::new("s.yaml")).expect_err("1e8 steps");
+        assert!(
+            e.to_string().contains("field `max_time`") && e.to_string().contains("at most 1e6"),
+            "{e}"
+        );
     }
 
     #[test]

@@ -35,6 +35,14 @@ pub enum YamlError {
         /// What is wrong, naming the key.
         reason: String,
     },
+    /// The file was refused before parsing: not a regular file, too large, nested too deep.
+    #[error("{path}: {reason}")]
+    Input {
+        /// The file.
+        path: std::path::PathBuf,
+        /// Which bound it broke (the message names the limit).
+        reason: crate::input::InputError,
+    },
     /// The file could not be read.
     #[error("{path}: {source}")]
     Io {
@@ -210,12 +218,26 @@ fn flatten(v: &Value, prefix: &str, origin: &str, out: &mut Vec<(String, Paramet
     }
 }
 
-/// Reads and parses a parameter file.
+/// A parameter file larger than this is refused before it is read (Nav2's full params file is ~20 KB).
+pub const MAX_PARAMS_FILE_BYTES: u64 = 4 << 20;
+/// Collections in a parameter file nest at most this deep.
+pub const MAX_PARAMS_FILE_NESTING: usize = 64;
+
+/// Reads and parses a parameter file (a regular file within [`MAX_PARAMS_FILE_BYTES`]).
 pub fn load_params_file(path: &Path) -> Result<Vec<FileSection>, YamlError> {
-    let text = std::fs::read_to_string(path).map_err(|source| YamlError::Io {
+    use crate::input::{check_yaml_depth, read_text_file, InputError};
+    let refused = |reason| YamlError::Input {
         path: path.to_path_buf(),
-        source,
+        reason,
+    };
+    let text = read_text_file(path, MAX_PARAMS_FILE_BYTES).map_err(|e| match e {
+        InputError::Io(source) => YamlError::Io {
+            path: path.to_path_buf(),
+            source,
+        },
+        other => refused(other),
     })?;
+    check_yaml_depth(&text, MAX_PARAMS_FILE_NESTING).map_err(refused)?;
     parse_params_text(&text, &path.display().to_string())
 }
 
