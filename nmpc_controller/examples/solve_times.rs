@@ -1,6 +1,7 @@
 //! Closed-loop runs of the paper scenarios with the NMPC alone, printing outcome and solve-time
 //! figures (median / p95 / max ms per control step). Run in release:
-//! `cargo run --release -p nmpc_controller --example solve_times [-- rti|converged]`.
+//! `cargo run --release -p nmpc_controller --example solve_times [-- rti|converged [sim1:20 corridor:35 ...]]`
+//! (default: sim1:10 sim1:20 corridor:20 corridor:35).
 //! Knobs for experiments (environment): `NMPC_SLOTS`, `NMPC_QPTOL`, `NMPC_SQPTOL` override
 //! `obstacle_slots_per_stage`, `qp_tolerance`, `sqp_tolerance`; `NMPC_CURV=0|1` sets `obstacle_curvature`; `NMPC_TRACE=1` prints every step.
 
@@ -23,7 +24,9 @@ struct Outcome {
     fallbacks: usize,
     not_converged: usize,
     sqp_its: usize,
+    qp_its: u64,
     final_state: [f64; 3],
+    rebuilds: usize,
 }
 
 fn run(scenario: &Scenario, horizon: usize, mode: SqpMode) -> Outcome {
@@ -62,7 +65,9 @@ fn run(scenario: &Scenario, horizon: usize, mode: SqpMode) -> Outcome {
         fallbacks: 0,
         not_converged: 0,
         sqp_its: 0,
+        qp_its: 0,
         final_state: [0.0; 3],
+        rebuilds: 0,
     };
     let stall_window = (5.0 / s.dt_s).round() as usize;
     let mut best_hist: Vec<f64> = Vec::new();
@@ -91,6 +96,7 @@ fn run(scenario: &Scenario, horizon: usize, mode: SqpMode) -> Outcome {
         let r = nmpc.step(x, goal, &obstacles);
         o.solve_ms.push(t.elapsed().as_secs_f64() * 1e3);
         o.sqp_its += r.sqp_iterations;
+        o.qp_its += u64::from(r.qp_iterations);
         if std::env::var("NMPC_TRACE").is_ok() {
             eprintln!(
                 "step {} sqp {} qp {} norm {:.2e} x {:.3?}",
@@ -114,6 +120,7 @@ fn run(scenario: &Scenario, horizon: usize, mode: SqpMode) -> Outcome {
         o.steps += 1;
     }
     o.final_state = x;
+    o.rebuilds = nmpc.qp_rebuilds();
     let e = state_error(&x, &goal);
     o.final_pos_err = e[0].hypot(e[1]);
     o.final_yaw_err = e[2];
@@ -137,19 +144,31 @@ fn main() {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios");
     let sim1 = Scenario::load(&dir.join("paper_sim1.yaml")).expect("sim1");
     let corridor = Scenario::load(&dir.join("paper_corridor.yaml")).expect("corridor");
+    let mut cases: Vec<(String, usize)> = std::env::args()
+        .skip(2)
+        .filter_map(|a| {
+            let (name, n) = a.split_once(':')?;
+            Some((name.to_string(), n.parse().ok()?))
+        })
+        .collect();
+    if cases.is_empty() {
+        cases = vec![
+            ("sim1".into(), 10),
+            ("sim1".into(), 20),
+            ("corridor".into(), 20),
+            ("corridor".into(), 35),
+        ];
+    }
     println!("mode {mode:?}");
     println!("(final states printed after the table)");
     let mut finals = Vec::new();
-    println!("scenario        N  reached stalled steps  pos_err  yaw_err  min_clear  max|u|   cost      sqp/step fb nc  median_ms p95_ms max_ms");
-    for (name, sc, n) in [
-        ("sim1", &sim1, 10),
-        ("sim1", &sim1, 20),
-        ("corridor", &corridor, 20),
-        ("corridor", &corridor, 35),
-    ] {
+    println!("scenario        N  reached stalled steps  pos_err  yaw_err  min_clear  max|u|   cost      sqp/step ipm/qp fb nc rb  median_ms p95_ms max_ms");
+    for (name, n) in &cases {
+        let (name, n) = (name.as_str(), *n);
+        let sc = if name == "sim1" { &sim1 } else { &corridor };
         let o = run(sc, n, mode);
         println!(
-            "{name:<14} {n:>2}  {:<7} {:<7} {:>5}  {:>7.4}  {:>7.4}  {:>9.6}  {:>6.4}  {:>9.1}  {:>6.2}  {:>2} {:>2}  {:>9.3} {:>6.3} {:>6.3}",
+            "{name:<14} {n:>2}  {:<7} {:<7} {:>5}  {:>7.4}  {:>7.4}  {:>9.6}  {:>6.4}  {:>9.1}  {:>6.2}  {:>6.2} {:>2} {:>2} {:>2}  {:>9.3} {:>6.3} {:>6.3}",
             o.reached,
             o.stalled,
             o.steps,
@@ -159,8 +178,10 @@ fn main() {
             o.max_u,
             o.cost,
             o.sqp_its as f64 / o.steps.max(1) as f64,
+            o.qp_its as f64 / o.sqp_its.max(1) as f64,
             o.fallbacks,
             o.not_converged,
+            o.rebuilds,
             pct(&o.solve_ms, 0.5),
             pct(&o.solve_ms, 0.95),
             pct(&o.solve_ms, 1.0),

@@ -5,7 +5,7 @@
 #![allow(clippy::needless_range_loop)]
 
 use crate::model::{discrete_step_jac, stage_cost, terminal_cost, wrap_angle};
-use crate::obstacles::{keep_outs, tangent_half_plane, KeepOut, Obstacles};
+use crate::obstacles::{keep_outs, tangent_half_plane, Inflation, KeepOut, Obstacles};
 use crate::qp::{Layout, Qp, QpOptions, QpOutcome, A_PATTERN};
 use crate::settings::{NmpcSettings, SettingsError, SqpMode};
 use mecanum_base::MecanumGeometry;
@@ -110,10 +110,28 @@ pub struct Nmpc {
     duals: Vec<Option<(KeepOut, f64)>>,
     /// Linear cost term without curvature corrections.
     q_base: Vec<f64>,
+    /// Reference states r_0..r_N of the current step (all = the goal for [`Nmpc::step`]).
+    x_ref: Vec<[f64; 3]>,
+    /// Reference inputs v_0..v_{N-1} of the current step (zero for [`Nmpc::step`]).
+    u_ref: Vec<[f64; 4]>,
+    /// The plan before the current step's SQP, restored when a QP fails.
+    backup_xs: Vec<[f64; 3]>,
+    backup_us: Vec<[f64; 4]>,
+    /// QP solvers rebuilt for a new obstacle-slot count (see [`Nmpc::qp_rebuilds`]).
+    rebuilds: usize,
+    /// The obstacle slots and the multipliers (all rows) of the last QP, for the KKT test.
+    prev_slot_obs: Vec<Option<KeepOut>>,
+    y: Vec<f64>,
+    /// Largest |F(x_k, u_k) - x_{k+1}| of the plan at the last linearisation.
+    defect: f64,
+    /// Multipliers of the dynamics rows from the last QP (shifted with the plan).
+    y_dyn: Vec<[f64; 3]>,
+    residual: Vec<f64>,
 }
 
-fn build_qp(settings: &NmpcSettings, geometry: &MecanumGeometry) -> Result<Qp, SettingsError> {
-    let layout = Layout::new(settings.horizon, settings.obstacle_slots_per_stage);
+/// A QP solver for the settings with `slots` obstacle rows per predicted state.
+fn build_qp(settings: &NmpcSettings, geometry: &MecanumGeometry, slots: usize) -> Result<Qp, SettingsError> {
+    let layout = Layout::new(settings.horizon, slots);
     let (mut a, b) = Qp::pattern_values(&layout, settings.u_min_rad_s, settings.u_max_rad_s);
     // Nominal B blocks (theta = 0, u = 0) so equilibration sees representative magnitudes.
     let (_, jac) = discrete_step_jac(
@@ -177,7 +195,7 @@ impl Nmpc {
     pub fn new(settings: NmpcSettings, geometry: MecanumGeometry) -> Result<Self, SettingsError> {
         settings.validate()?;
         geometry.validate()?;
-        let qp = build_qp(&settings, &geometry)?;
+        let qp = build_qp(&settings, &geometry, settings.obstacle_slots_per_stage)?;
         let n = settings.horizon;
         Ok(Self {
             jmat: geometry.forward_matrix(),
@@ -193,6 +211,16 @@ impl Nmpc {
             slot_obs: Vec::new(),
             duals: Vec::new(),
             q_base: Vec::new(),
+            x_ref: vec![[0.0; 3]; n + 1],
+            u_ref: vec![[0.0; 4]; n],
+            backup_xs: Vec::new(),
+            backup_us: Vec::new(),
+            rebuilds: 0,
+            prev_slot_obs: Vec::new(),
+            y: Vec::new(),
+            defect: f64::INFINITY,
+            y_dyn: Vec::new(),
+            residual: Vec::new(),
         })
     }
 
@@ -202,6 +230,12 @@ impl Nmpc {
     pub fn from_scenario(s: &params::scenario::Scenario) -> Result<Self, SettingsError> {
         let g = MecanumGeometry::new(s.robot.r, s.robot.lx, s.robot.ly)?;
         Self::new(NmpcSettings::from_scenario(s), g)
+    }
+
+    /// How often the QP solver was rebuilt because the number of obstacles in reach fell below
+    /// or rose towards `obstacle_slots_per_stage` (the QP has min(K, obstacles in reach) slots).
+    pub fn qp_rebuilds(&self) -> usize {
+        self.rebuilds
     }
 
     /// The settings in use.
@@ -226,7 +260,7 @@ impl Nmpc {
             || s.qp_tolerance != self.settings.qp_tolerance
             || s.qp_iterative_refinement != self.settings.qp_iterative_refinement;
         if rebuild {
-            let qp = build_qp(&s, &self.geometry)?;
+            let qp = build_qp(&s, &self.geometry, s.obstacle_slots_per_stage)?;
             self.qp = qp;
             let n = s.horizon;
             let old_n = self.settings.horizon;
@@ -242,6 +276,8 @@ impl Nmpc {
                 }
             }
             self.plan_valid = self.plan_valid.min(n);
+            self.x_ref.resize(n + 1, [0.0; 3]);
+            self.u_ref.resize(n, [0.0; 4]);
         } else {
             self.qp.p_diag = hessian_diag(&s, &self.qp.layout);
             self.qp.push_p().map_err(|e| SettingsError::OutOfRange {
@@ -260,6 +296,7 @@ impl Nmpc {
         self.has_plan = false;
         self.plan_valid = 0;
         self.duals.clear();
+        self.y_dyn.clear();
     }
 
     /// Predicted states x_0..x_N of the current plan (N + 1 of them). Yaw is continuous along the
@@ -291,6 +328,11 @@ impl Nmpc {
         )
         .0;
         self.plan_valid = self.plan_valid.saturating_sub(1);
+        if self.y_dyn.len() == n {
+            self.y_dyn.rotate_left(1);
+        } else {
+            self.y_dyn.clear();
+        }
         let slots = self.qp.layout.slots;
         if self.duals.len() == n * slots {
             self.duals.rotate_left(slots);
@@ -327,24 +369,86 @@ impl Nmpc {
     /// [`StepStatus::Fallback`] with a safe command.
     pub fn step(&mut self, state: [f64; 3], goal: [f64; 3], obstacles: &Obstacles) -> StepResult {
         let t0 = Instant::now();
+        if let Some(i) = goal.iter().position(|v| !v.is_finite()) {
+            self.shift_plan();
+            self.candidates.clear();
+            return self.fallback(SolveError::InvalidInput(format!("goal[{i}] = {}", goal[i])), t0, 0, 0);
+        }
+        self.x_ref.iter_mut().for_each(|r| *r = goal);
+        self.u_ref.iter_mut().for_each(|u| *u = [0.0; 4]);
+        self.solve_step(t0, state, obstacles)
+    }
+
+    /// One control step tracking a time-parameterised reference instead of a fixed goal: the
+    /// stage cost is `(x_k - r_k)'Q(x_k - r_k) + (u_k - v_k)'R(u_k - v_k)`, the terminal cost
+    /// `(x_N - r_N)'P(x_N - r_N)` (yaw errors wrapped), with `reference_states` = r_0..r_N
+    /// (N + 1 poses; r_0 only enters the reported cost) and `reference_inputs` = v_0..v_{N-1}
+    /// (wheel speeds, rad/s). A reference whose inputs drive its states (e.g.
+    /// [`crate::PathReference::horizon`]) is followed at its own speed; with every r_k = goal and
+    /// v_k = 0 this is [`Nmpc::step`]. The last reference pose is checked like a goal
+    /// ([`SolveError::GoalInObstacle`]); wrong lengths or non-finite values are
+    /// [`SolveError::InvalidInput`].
+    pub fn step_tracking(
+        &mut self,
+        state: [f64; 3],
+        reference_states: &[[f64; 3]],
+        reference_inputs: &[[f64; 4]],
+        obstacles: &Obstacles,
+    ) -> StepResult {
+        let t0 = Instant::now();
+        let n = self.settings.horizon;
+        let reject = |msg: String| SolveError::InvalidInput(msg);
+        let err = if reference_states.len() != n + 1 || reference_inputs.len() != n {
+            Some(reject(format!(
+                "reference: {} states and {} inputs given, the horizon needs {} and {n}",
+                reference_states.len(),
+                reference_inputs.len(),
+                n + 1
+            )))
+        } else if let Some(k) = reference_states.iter().position(|r| !r.iter().all(|v| v.is_finite())) {
+            Some(reject(format!("reference state {k} = {:?}", reference_states[k])))
+        } else {
+            reference_inputs
+                .iter()
+                .position(|u| !u.iter().all(|v| v.is_finite()))
+                .map(|k| reject(format!("reference input {k} = {:?}", reference_inputs[k])))
+        };
+        if let Some(e) = err {
+            self.shift_plan();
+            self.candidates.clear();
+            return self.fallback(e, t0, 0, 0);
+        }
+        self.x_ref.copy_from_slice(reference_states);
+        self.u_ref.copy_from_slice(reference_inputs);
+        self.solve_step(t0, state, obstacles)
+    }
+
+    /// The SQP of one control step towards `self.x_ref` / `self.u_ref`.
+    fn solve_step(&mut self, t0: Instant, state: [f64; 3], obstacles: &Obstacles) -> StepResult {
         self.shift_plan();
         self.candidates.clear();
         if let Some(i) = state.iter().position(|v| !v.is_finite()) {
             return self.fallback(SolveError::InvalidInput(format!("state[{i}] = {}", state[i])), t0, 0, 0);
-        }
-        if let Some(i) = goal.iter().position(|v| !v.is_finite()) {
-            return self.fallback(SolveError::InvalidInput(format!("goal[{i}] = {}", goal[i])), t0, 0, 0);
         }
         if let Err(e) = obstacles.validate() {
             return self.fallback(SolveError::InvalidInput(e), t0, 0, 0);
         }
         let s = &self.settings;
         let n = s.horizon;
+        let goal = self.x_ref[n];
         // Goal feasibility and the reach filter.
         let reach = s.max_speed_m_s(&self.geometry) * n as f64 * s.dt_s + s.reach_margin_m;
-        let mut goal_clearance = f64::INFINITY;
-        for k in keep_outs(obstacles, s.robot_radius_m, s.safety_radius_m) {
-            goal_clearance = goal_clearance.min(k.gap([goal[0], goal[1]]));
+        // The goal is checked against the nominal discs: the robot rests there, and the grown
+        // ones only stop it on their boundary, within any position tolerance.
+        let goal_clearance = keep_outs(obstacles, s.robot_radius_m, s.safety_radius_m, Inflation::NONE)
+            .map(|k| k.gap([goal[0], goal[1]]))
+            .fold(f64::INFINITY, f64::min);
+        for k in keep_outs(
+            obstacles,
+            s.robot_radius_m,
+            s.safety_radius_m,
+            s.inflation(&self.geometry),
+        ) {
             if k.gap([state[0], state[1]]) <= reach {
                 self.candidates.push(k);
             }
@@ -359,6 +463,19 @@ impl Nmpc {
                 0,
             );
         }
+        // Slots no obstacle can fill are dead rows of every IPM iteration: size the QP to
+        // min(K, obstacles in reach) (at least 1), rebuilding the solver when that changes.
+        let slots = s.obstacle_slots_per_stage.min(self.candidates.len().max(1));
+        if slots != self.qp.layout.slots {
+            match build_qp(s, &self.geometry, slots) {
+                Ok(qp) => {
+                    self.qp = qp;
+                    self.duals.clear();
+                    self.rebuilds += 1;
+                }
+                Err(e) => return self.fallback(SolveError::Numerical(e.to_string()), t0, 0, 0),
+            }
+        }
         // Warm start: the shifted plan, or the state held with zero input.
         if !self.has_plan {
             self.xs.iter_mut().for_each(|x| *x = state);
@@ -370,11 +487,16 @@ impl Nmpc {
             }
         }
         self.xs[0] = state;
-        let backup = (self.xs.clone(), self.us.clone());
-        // Goal yaw unwrapped next to the measured yaw: the yaw error is wrapped to [-pi, pi]
-        // about the current heading, so the robot turns the short way.
-        let g = [goal[0], goal[1], state[2] + wrap_angle(goal[2] - state[2])];
-        self.fill_cost(&g);
+        self.backup_xs.clone_from(&self.xs);
+        self.backup_us.clone_from(&self.us);
+        // Reference yaws unwrapped along the chain from the measured yaw: each yaw error is
+        // wrapped to [-pi, pi] about the previous one, so the robot turns the short way.
+        let mut prev = state[2];
+        for r in self.x_ref.iter_mut() {
+            r[2] = prev + wrap_angle(r[2] - prev);
+            prev = r[2];
+        }
+        self.fill_cost();
         self.qp.b[..3].copy_from_slice(&state);
 
         let max_it = match self.settings.mode {
@@ -385,9 +507,10 @@ impl Nmpc {
         let mut step_norm = f64::INFINITY;
         let mut converged = false;
         let mut it = 0;
+        let mut linearised = self.linearise();
         while it < max_it {
             it += 1;
-            let outcome = match self.linearise() {
+            let outcome = match linearised {
                 Ok(()) => self.qp.solve(),
                 Err(m) => QpOutcome::Numerical(m),
             };
@@ -400,7 +523,8 @@ impl Nmpc {
                         QpOutcome::Numerical(m) => SolveError::Numerical(m),
                         QpOutcome::Solved { .. } => SolveError::Numerical("unreachable".into()),
                     };
-                    (self.xs, self.us) = backup;
+                    self.xs.clone_from(&self.backup_xs);
+                    self.us.clone_from(&self.backup_us);
                     self.duals.clear();
                     return self.fallback(err, t0, it, qp_iterations);
                 }
@@ -411,13 +535,20 @@ impl Nmpc {
                 converged = true;
                 break;
             }
+            // Linearise at the new iterate (the next QP needs it) and stop without that QP when
+            // the iterate already is a KKT point of the OCP to the tolerance.
+            self.prev_slot_obs.clone_from(&self.slot_obs);
+            self.y.clear();
+            self.y.extend_from_slice(self.qp.z());
+            linearised = self.linearise();
+            if linearised.is_ok() && self.kkt_estimate() <= self.settings.sqp_tolerance {
+                converged = true;
+                break;
+            }
         }
         self.has_plan = true;
         self.plan_valid = n;
-        let mut cost = terminal_cost(&self.settings, &self.xs[n], &goal);
-        for k in 0..n {
-            cost += stage_cost(&self.settings, &self.xs[k], &goal, &self.us[k]);
-        }
+        let cost = self.plan_cost();
         StepResult {
             command_rad_s: self.clamp(self.us[0]),
             status: if converged {
@@ -434,7 +565,8 @@ impl Nmpc {
         }
     }
 
-    fn fill_cost(&mut self, g: &[f64; 3]) {
+    /// The linear cost term of the references: -2 Q r_k (P at k = N) and -2 R v_k.
+    fn fill_cost(&mut self) {
         let s = &self.settings;
         let l = &self.qp.layout;
         self.q_base.clear();
@@ -442,15 +574,42 @@ impl Nmpc {
         for k in 0..=l.n {
             let w = if k < l.n { &s.q } else { &s.p };
             for i in 0..3 {
-                self.q_base[l.xcol(k) + i] = -2.0 * w[i] * g[i];
+                self.q_base[l.xcol(k) + i] = -2.0 * w[i] * self.x_ref[k][i];
+            }
+            if k < l.n {
+                for i in 0..4 {
+                    self.q_base[l.ucol(k) + i] = -2.0 * s.r[i] * self.u_ref[k][i];
+                }
             }
         }
+    }
+
+    /// The OCP objective of the current plan against the references (yaw errors wrapped).
+    fn plan_cost(&self) -> f64 {
+        let s = &self.settings;
+        let n = s.horizon;
+        let mut cost = terminal_cost(s, &self.xs[n], &self.x_ref[n]);
+        for k in 0..n {
+            let du: [f64; 4] = std::array::from_fn(|i| self.us[k][i] - self.u_ref[k][i]);
+            cost += stage_cost(s, &self.xs[k], &self.x_ref[k], &du);
+        }
+        cost
     }
 
     /// Stores the multipliers of the obstacle rows of the last QP with their obstacles.
     fn read_duals(&mut self) {
         let l = &self.qp.layout;
         let z = self.qp.z();
+        self.y_dyn.clear();
+        self.y_dyn.extend((0..l.n).map(|k| {
+            let r = l.row_dyn(k);
+            let y = [z[r], z[r + 1], z[r + 2]];
+            if y.iter().all(|v| v.is_finite()) {
+                y
+            } else {
+                [0.0; 3]
+            }
+        }));
         self.duals.clear();
         self.duals.resize(l.n * l.slots, None);
         for k in 1..=l.n {
@@ -497,13 +656,52 @@ impl Nmpc {
         c
     }
 
+    /// The dynamics' curvature in the Lagrangian's (theta_k, u_k) Hessian block from the stored
+    /// multipliers y_k of `x_{k+1} - F(x_k, u_k) = 0`: `-sum_i y_k,i d2 F_i` of the Euler step
+    /// (also used, as an approximation, with RK4), scaled down until the block with the cost's
+    /// own weights stays positive definite. Returns [tt, tu_0..tu_3].
+    fn dynamics_curvature(&self, k: usize, x: &[f64; 3], u: &[f64; 4]) -> [f64; 5] {
+        let s = &self.settings;
+        // x_0 is fixed: its block does not matter, and there is no weight to keep it definite.
+        if !s.dynamics_curvature || k == 0 || self.y_dyn.len() != s.horizon {
+            return [0.0; 5];
+        }
+        let y = self.y_dyn[k];
+        let j = &self.jmat;
+        let b: [f64; 2] = std::array::from_fn(|r| (0..4).map(|i| j[r][i] * u[i]).sum());
+        let (sn, cs) = x[2].sin_cos();
+        let dt = s.dt_s;
+        let mut h = [0.0; 5];
+        h[0] = dt * (y[0] * (cs * b[0] - sn * b[1]) + y[1] * (sn * b[0] + cs * b[1]));
+        for i in 0..4 {
+            h[1 + i] = dt * (y[0] * (sn * j[0][i] + cs * j[1][i]) - y[1] * (cs * j[0][i] - sn * j[1][i]));
+        }
+        // [a h'; h D], D = diag(2R): positive definite iff a > 0 and h' D^-1 h < a. Keep
+        // a >= half the base weight and h' D^-1 h <= 0.9 a.
+        let base = 2.0 * s.q[2];
+        let mut alpha = 1.0;
+        for _ in 0..12 {
+            let a = base + alpha * h[0];
+            let sigma: f64 = (0..4).map(|i| (alpha * h[1 + i]).powi(2) / (2.0 * s.r[i])).sum();
+            if a >= 0.5 * base && sigma <= 0.9 * a {
+                return h.map(|v| alpha * v);
+            }
+            alpha *= 0.5;
+        }
+        [0.0; 5]
+    }
+
     /// Linearises dynamics and obstacle constraints at the current plan (xs, us).
     fn linearise(&mut self) -> Result<(), String> {
         let s = &self.settings;
         let n = s.horizon;
         let layout = self.qp.layout.clone();
+        let mut defect: f64 = 0.0;
         for k in 0..n {
             let (next, jac) = discrete_step_jac(&self.jmat, s.integrator, s.dt_s, &self.xs[k], &self.us[k]);
+            for i in 0..3 {
+                defect = defect.max((next[i] - self.xs[k + 1][i]).abs());
+            }
             fill_dyn_entries(&mut self.qp.a_vals, k, &jac);
             let r0 = layout.row_dyn(k);
             for i in 0..3 {
@@ -512,12 +710,27 @@ impl Nmpc {
                 self.qp.b[r0 + i] = next[i] - ax - bu;
             }
         }
+        self.defect = defect;
         let slots = layout.slots;
         let x0 = self.xs[0];
         self.slot_obs.clear();
         self.slot_obs.resize(n * slots, None);
         self.qp.q.copy_from_slice(&self.q_base);
         let mut curved = false;
+        for k in 0..n {
+            let (x, u) = (self.xs[k], self.us[k]);
+            let h = self.dynamics_curvature(k, &x, &u);
+            if h != [0.0; 5] || self.qp.p_tu[k] != [0.0; 5] {
+                curved = true;
+            }
+            self.qp.p_tu[k] = h;
+            // Centred at the linearisation point, as the obstacle term below.
+            let (tc, uc) = (layout.xcol(k) + 2, layout.ucol(k));
+            self.qp.q[tc] -= h[0] * x[2] + (0..4).map(|i| h[1 + i] * u[i]).sum::<f64>();
+            for i in 0..4 {
+                self.qp.q[uc + i] -= h[1 + i] * x[2];
+            }
+        }
         for k in 1..=n {
             let p_bar = [self.xs[k][0], self.xs[k][1]];
             let w = if k < n { self.settings.q } else { self.settings.p };
@@ -558,6 +771,64 @@ impl Nmpc {
             self.qp.push_p()?;
         }
         Ok(())
+    }
+
+    /// How far the plan (just linearised) is from a KKT point of the OCP, in the units of the
+    /// SQP step: the largest of the dynamics defect and, per variable, |r_j| / H_jj, with `r`
+    /// the gradient of the OCP's Lagrangian at the plan with the last QP's multipliers (cost
+    /// gradient + constraint Jacobian at the plan' x multipliers) and `H` the cost Hessian's
+    /// diagonal (at least 2 min R): the size of the next SQP step, estimated without its QP. At
+    /// the OCP's solution the last QP returns the plan itself and both parts are zero.
+    fn kkt_estimate(&mut self) -> f64 {
+        let l = &self.qp.layout;
+        let z = &self.y;
+        let mut r = std::mem::take(&mut self.residual);
+        r.clear();
+        r.resize(l.nv, 0.0);
+        for k in 0..=l.n {
+            for i in 0..3 {
+                let c = l.xcol(k) + i;
+                r[c] = self.qp.p_diag[c] * self.xs[k][i] + self.q_base[c];
+            }
+            if k < l.n {
+                for i in 0..4 {
+                    let c = l.ucol(k) + i;
+                    r[c] = self.qp.p_diag[c] * self.us[k][i] + self.q_base[c];
+                }
+            }
+        }
+        self.qp.add_a_transpose_times(z, &mut r);
+        // Obstacle rows whose slot now holds another obstacle: the multiplier belongs to the old
+        // one, whose row at the plan is its own tangent normal.
+        let slots = l.slots;
+        if self.prev_slot_obs.len() == self.slot_obs.len() {
+            for k in 1..=l.n {
+                let p = [self.xs[k][0], self.xs[k][1]];
+                for sl in 0..slots {
+                    let i = (k - 1) * slots + sl;
+                    if self.prev_slot_obs[i] == self.slot_obs[i] {
+                        continue;
+                    }
+                    let w = z[l.row_obs(k, sl)];
+                    let e = Qp::obs_entry(l, k, sl);
+                    r[l.xcol(k)] -= self.qp.a_vals[e] * w;
+                    r[l.xcol(k) + 1] -= self.qp.a_vals[e + 1] * w;
+                    if let Some(old) = self.prev_slot_obs[i] {
+                        let (nrm, _) = tangent_half_plane(&old, p, [1.0, 0.0]);
+                        r[l.xcol(k)] -= nrm[0] * w;
+                        r[l.xcol(k) + 1] -= nrm[1] * w;
+                    }
+                }
+            }
+        }
+        let floor = 2.0 * self.settings.r.iter().fold(f64::INFINITY, |m, v| m.min(*v));
+        let mut est = self.defect;
+        // x_0 is fixed by its equality rows: its gradient component is that row's multiplier.
+        for (c, rc) in r.iter().enumerate().skip(3) {
+            est = est.max(rc.abs() / self.qp.p_diag[c].max(floor));
+        }
+        self.residual = r;
+        est
     }
 
     /// Copies the QP solution into the plan; returns max |change|.

@@ -19,6 +19,13 @@
 //!      |p_k - l_j| >= safety_radius             (laser points) k = 1..N
 //! ```
 //!
+//! Each keep-out radius also gets `obstacle_margin_m` (circles) and, with
+//! `continuous_time_clearance` (default), the growth that keeps the executed path clear between
+//! the samples ([`NmpcSettings::continuous_time_clearance`]). [`Nmpc::step_tracking`] replaces
+//! the goal by a time-parameterised reference (states r_k and inputs v_k: stage cost
+//! `(x_k - r_k)'Q(x_k - r_k) + (u_k - v_k)'R(u_k - v_k)`), e.g. a route followed at the wheel
+//! limit ([`PathReference`]).
+//!
 //! Yaw: the goal yaw is unwrapped next to the measured yaw, `g_theta = theta_0 +
 //! wrap(goal_theta - theta_0)` with [`wrap_angle`] into `[-pi, pi]`, so the tracking error is the
 //! wrapped error at x_0 and continuous along the plan: the robot turns the short way. The plan's yaw
@@ -35,15 +42,22 @@
 //! K >= 4, the default, no violation of any circle shows in the paper scenarios). Obstacles whose
 //! gap from the measured position exceeds
 //! `r * max|u| * N * dt + reach_margin_m` are dropped first (unreachable within the horizon).
-//! Unused slots get the row `0 <= 1`, so the QP's sparsity pattern never changes and one Clarabel
-//! solver is kept and updated in place (`update_A/b/q`, `update_P` on retuning).
+//! Unused slots get the row `0 <= 1`, so the QP's sparsity pattern stays fixed and one Clarabel
+//! solver is kept and updated in place (`update_A/b/q`, `update_P` on retuning); the QP has
+//! min(K, obstacles in reach) slots per state (sim1: 1), rebuilt when that number changes.
 //! QP Hessian: the cost's own (2Q, 2R, 2P; Gauss-Newton for the dynamics) plus, with
 //! `obstacle_curvature` (default on), the curvature of the obstacle constraints weighted by the
 //! previous QP's multipliers, `-lambda (I - n n') / |p - c|`, kept positive definite and centred
 //! at the linearisation point (so it changes the iteration count, not the solution).
+//! With `dynamics_curvature` (default on) the dynamics' own curvature in (theta_k, u_k), weighted
+//! by the previous QP's multipliers, is added the same way (a Newton-type SQP instead of
+//! Gauss-Newton where the robot turns while driving).
 //! Full steps, no line search. [`SqpMode::Converged`] (the default, used by the offline runner
 //! `omninav sim` and the CasADi comparison) iterates until max |change| <= `sqp_tolerance`
-//! (1e-2 by default) or `max_sqp_iterations` (20; then [`StepStatus::NotConverged`]);
+//! (1e-2 by default), or until the new iterate is a KKT point of the OCP to that tolerance
+//! (dynamics defect and the Lagrangian's gradient with the QP's multipliers, scaled by the cost
+//! Hessian: the next step's size, estimated without solving its QP), or `max_sqp_iterations`
+//! (20; then [`StepStatus::NotConverged`]);
 //! [`SqpMode::RealTimeIteration`] does one QP per control step.
 //!
 //! Settings can be changed live ([`Nmpc::set_settings`]): weights and limits are written into the
@@ -80,12 +94,14 @@
 mod controller;
 pub mod model;
 mod obstacles;
+pub mod path_reference;
 mod qp;
 pub mod settings;
 
 pub use controller::{Nmpc, SolveError, StepResult, StepStatus};
 pub use model::{dynamics, plant_step, stage_cost, state_error, terminal_cost, wrap_angle};
-pub use obstacles::{Circle, Obstacles};
+pub use obstacles::{segment_distance, Circle, Obstacles};
+pub use path_reference::{HorizonReference, PathReference, PathReferenceError};
 pub use settings::{Integrator, NmpcSettings, SettingsError, SqpMode};
 #[cfg(feature = "node")]
 pub mod node;

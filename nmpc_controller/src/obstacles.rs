@@ -1,6 +1,7 @@
 //! Obstacles handed to the NMPC (known circles and laser points, world frame) and their reduction
-//! to constraint data: the reach filter (drop what the robot cannot reach within the horizon) and
-//! the per-stage choice of the K nearest obstacles with their tangent half-planes.
+//! to constraint data: the keep-out discs (grown by a margin and for continuous time, see
+//! [`Inflation`]), the reach filter (drop what the robot cannot reach within the horizon) and the
+//! per-stage choice of the K nearest obstacles with their tangent half-planes.
 
 /// A circular obstacle in the world frame.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -81,6 +82,19 @@ impl Obstacles {
     }
 }
 
+/// Distance from `p` to the segment `a`-`b` (m): the closest approach of a base driving
+/// straight from `a` to `b` to an obstacle centre `p`.
+pub fn segment_distance(a: [f64; 2], b: [f64; 2], p: [f64; 2]) -> f64 {
+    let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
+    let len2 = dx * dx + dy * dy;
+    let t = if len2 > 0.0 {
+        (((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / len2).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    (a[0] + t * dx - p[0]).hypot(a[1] + t * dy - p[1])
+}
+
 /// One keep-out disc: the base centre must satisfy `|p - centre| >= min_dist`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct KeepOut {
@@ -95,22 +109,56 @@ impl KeepOut {
     }
 }
 
-/// Every keep-out disc of `obstacles` for these radii, in order circles then points.
+/// How far each keep-out disc is grown beyond its nominal radius.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Inflation {
+    /// Extra distance (m) kept from known circles (not laser points).
+    pub circle_margin_m: f64,
+    /// Longest distance (m) the base centre moves in one step (0 = samples only).
+    pub step_m: f64,
+    /// Largest distance (m) between the executed path within a step and the straight segment
+    /// between its end points (the arc of a turning base against the Euler chord).
+    pub arc_m: f64,
+}
+
+impl Inflation {
+    /// Nothing added: the OCP constrains the samples only, at the nominal radii.
+    pub const NONE: Self = Self {
+        circle_margin_m: 0.0,
+        step_m: 0.0,
+        arc_m: 0.0,
+    };
+
+    /// The radius that keeps a disc of radius `d` clear in continuous time: a segment of length
+    /// `<= step_m` whose end points are at least `d' = sqrt(d^2 + step_m^2 / 4)` from the centre
+    /// stays at least `d` away (its midpoint is the closest point at worst), and the executed
+    /// path stays within `arc_m` of that segment.
+    pub fn radius(&self, d: f64) -> f64 {
+        if self.step_m <= 0.0 && self.arc_m <= 0.0 {
+            return d;
+        }
+        (d * d + 0.25 * self.step_m * self.step_m).sqrt() + self.arc_m
+    }
+}
+
+/// Every keep-out disc of `obstacles` for these radii, in order circles then points, grown by
+/// `inflation`.
 pub(crate) fn keep_outs(
     obstacles: &Obstacles,
     robot_radius_m: f64,
     safety_radius_m: f64,
+    inflation: Inflation,
 ) -> impl Iterator<Item = KeepOut> + '_ {
     obstacles
         .circles
         .iter()
         .map(move |c| KeepOut {
             centre: [c.x_m, c.y_m],
-            min_dist: robot_radius_m + c.radius_m,
+            min_dist: inflation.radius(robot_radius_m + c.radius_m + inflation.circle_margin_m),
         })
         .chain(obstacles.points.iter().map(move |p| KeepOut {
             centre: *p,
-            min_dist: safety_radius_m,
+            min_dist: inflation.radius(safety_radius_m),
         }))
 }
 
@@ -133,4 +181,39 @@ pub(crate) fn tangent_half_plane(k: &KeepOut, p_bar: [f64; 2], fallback_dir: [f6
         }
     };
     (n, k.min_dist + n[0] * k.centre[0] + n[1] * k.centre[1])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn chords_between_samples_outside_the_grown_disc_stay_outside_the_nominal_one() {
+        let inf = Inflation {
+            circle_margin_m: 0.0,
+            step_m: 0.08,
+            arc_m: 0.0,
+        };
+        for d in [0.3, 0.4, 1.2] {
+            let grown = inf.radius(d);
+            // Two points on the grown circle one full step apart: the chord's midpoint is the
+            // closest point to the centre, exactly at the nominal radius.
+            let half = 0.5 * inf.step_m / grown;
+            let a = [grown * half.cos(), grown * half.sin()];
+            let b = [grown * half.cos(), -grown * half.sin()];
+            let mid = [(a[0] + b[0]) / 2.0, (a[1] + b[1]) / 2.0];
+            let chord = (a[0] - b[0]).hypot(a[1] - b[1]);
+            assert!(chord <= inf.step_m + 1e-12);
+            let closest = mid[0].hypot(mid[1]);
+            assert!(closest >= d - 1e-12 && closest - d < 1e-4, "d {d}: {closest}");
+            // The sagitta bound (v dt)^2 / (8 d) of the issue, to first order (within 1 %).
+            let sagitta = inf.step_m * inf.step_m / (8.0 * d);
+            assert!(
+                (grown - d - sagitta).abs() < 0.01 * sagitta,
+                "d {d}: {} vs {sagitta}",
+                grown - d
+            );
+        }
+        assert_eq!(Inflation::NONE.radius(0.4), 0.4);
+    }
 }

@@ -60,6 +60,8 @@ pub(crate) struct Qp {
     pub a_vals: Vec<f64>,
     /// CSC position of each logical entry.
     a_perm: Vec<usize>,
+    /// (row, column) of each logical entry.
+    a_coords: Vec<(usize, usize)>,
     a_csc: Vec<f64>,
     pub b: Vec<f64>,
     pub q: Vec<f64>,
@@ -68,9 +70,14 @@ pub(crate) struct Qp {
     /// Per state k = 0..N, a symmetric 2x2 correction [xx, xy, yy] of the (x, y) Hessian block
     /// (obstacle-constraint curvature); zero for Gauss-Newton.
     pub p_xy: Vec<[f64; 3]>,
+    /// Per stage k = 0..N-1, a correction [tt, tu_0..tu_3] of the (theta_k, u_k) Hessian block
+    /// (the dynamics' curvature); zero for Gauss-Newton.
+    pub p_tu: Vec<[f64; 5]>,
     p_csc: Vec<f64>,
     p_diag_pos: Vec<usize>,
     p_off_pos: Vec<usize>,
+    /// CSC positions of the (theta_k, u_k,j) entries, per stage.
+    p_tu_pos: Vec<[usize; 4]>,
     solver: DefaultSolver<f64>,
 }
 
@@ -141,10 +148,16 @@ impl Qp {
         let mut p_rowval = Vec::new();
         let mut p_diag_pos = vec![0; layout.nv];
         let mut p_off_pos = vec![0; layout.n + 1];
+        let mut p_tu_pos = vec![[0; 4]; layout.n];
         for c in 0..layout.nv {
             if c % 7 == 1 {
                 p_off_pos[c / 7] = p_rowval.len();
                 p_rowval.push(c - 1);
+            }
+            if c % 7 >= 3 {
+                // u_k,j's column holds the (theta_k, u_k,j) entry (theta_k is column 7k + 2).
+                p_tu_pos[c / 7][c % 7 - 3] = p_rowval.len();
+                p_rowval.push(7 * (c / 7) + 2);
             }
             p_diag_pos[c] = p_rowval.len();
             p_rowval.push(c);
@@ -179,14 +192,17 @@ impl Qp {
             layout,
             a_vals,
             a_perm,
+            a_coords: coords,
             a_csc,
             b,
             q,
             p_xy: vec![[0.0; 3]; p_off_pos.len()],
+            p_tu: vec![[0.0; 5]; p_tu_pos.len()],
             p_diag,
             p_csc,
             p_diag_pos,
             p_off_pos,
+            p_tu_pos,
             solver,
         })
     }
@@ -276,7 +292,8 @@ impl Qp {
         }
     }
 
-    /// Pushes the cost Hessian (base diagonal plus the 2x2 corrections) to the solver.
+    /// Pushes the cost Hessian (base diagonal plus the (x, y) and (theta, u) corrections) to
+    /// the solver.
     pub fn push_p(&mut self) -> Result<(), String> {
         for (c, &pos) in self.p_diag_pos.iter().enumerate() {
             self.p_csc[pos] = self.p_diag[c];
@@ -288,7 +305,21 @@ impl Qp {
             self.p_csc[self.p_diag_pos[col + 1]] += yy;
             self.p_csc[off] = xy;
         }
+        for (k, pos) in self.p_tu_pos.iter().enumerate() {
+            let c = self.p_tu[k];
+            self.p_csc[self.p_diag_pos[7 * k + 2]] += c[0];
+            for j in 0..4 {
+                self.p_csc[pos[j]] = c[1 + j];
+            }
+        }
         self.solver.update_P(&self.p_csc).map_err(|e| e.to_string())
+    }
+
+    /// `out += A' y` with the current `a_vals` (logical order).
+    pub fn add_a_transpose_times(&self, y: &[f64], out: &mut [f64]) {
+        for (&(row, col), v) in self.a_coords.iter().zip(&self.a_vals) {
+            out[col] += v * y[row];
+        }
     }
 
     /// The dual solution (multipliers, >= 0 on the inequality rows) of the last solve.

@@ -68,6 +68,16 @@ pub struct NmpcSettings {
     /// Safety radius R (m): laser points must stay this far from the base centre (Eq. 14).
     /// Allowed: finite, >= 0.
     pub safety_radius_m: f64,
+    /// Extra clearance (m) kept from known circles on top of `robot_radius_m + radius` (a real
+    /// base does not move exactly as the model). Allowed: finite, >= 0.
+    pub obstacle_margin_m: f64,
+    /// Keep clear in continuous time, not only at the samples every `dt_s`: every keep-out
+    /// radius `d` is grown to `sqrt(d^2 + (v dt / 2)^2) + e`, `v = max_speed_m_s`, so that the
+    /// straight segment between two admissible samples stays `d` away (the chord bound,
+    /// ~(v dt)^2 / (8 d)), and `e` bounds how far a base turning at constant twist strays from
+    /// that segment within a step: `w_max v dt^2 / 2` against the Euler model, `/ 8` against
+    /// RK4, `w_max v <= (r u)^2 / (4 (lx + ly))`. Default on (sim1: +0.7 mm + 1.6 mm).
+    pub continuous_time_clearance: bool,
     /// Discretisation of the prediction model.
     pub integrator: Integrator,
     /// One QP per control step, or iterate to tolerance.
@@ -95,6 +105,11 @@ pub struct NmpcSettings {
     /// QP times the Hessian of the distance, kept positive definite) to the SQP Hessian. Same
     /// OCP and same solutions; fewer SQP iterations near obstacles than plain Gauss-Newton.
     pub obstacle_curvature: bool,
+    /// Add the curvature of the dynamics (their multipliers from the previous QP times the
+    /// second derivatives of the Euler step in (theta, u), kept positive definite) to the SQP
+    /// Hessian. Same OCP and solutions; far fewer SQP iterations where the robot turns while
+    /// driving (the corridor: Gauss-Newton crept 8-15 QPs per step there).
+    pub dynamics_curvature: bool,
 }
 
 impl Default for NmpcSettings {
@@ -109,6 +124,8 @@ impl Default for NmpcSettings {
             u_max_rad_s: 4.0,
             robot_radius_m: 0.2,
             safety_radius_m: 0.3,
+            obstacle_margin_m: 0.0,
+            continuous_time_clearance: true,
             integrator: Integrator::Euler,
             mode: SqpMode::Converged,
             max_sqp_iterations: 20,
@@ -119,6 +136,7 @@ impl Default for NmpcSettings {
             qp_tolerance: 1e-6,
             qp_iterative_refinement: false,
             obstacle_curvature: true,
+            dynamics_curvature: true,
         }
     }
 }
@@ -165,6 +183,7 @@ impl NmpcSettings {
             ("robot_radius_m", self.robot_radius_m),
             ("safety_radius_m", self.safety_radius_m),
             ("reach_margin_m", self.reach_margin_m),
+            ("obstacle_margin_m", self.obstacle_margin_m),
         ] {
             if !(v.is_finite() && v >= 0.0) {
                 return Err(bad(name, v, "finite and >= 0"));
@@ -214,6 +233,29 @@ impl NmpcSettings {
     /// (|vx| + |vy| <= r max|u| follows from the inverse kinematics).
     pub fn max_speed_m_s(&self, geometry: &mecanum_base::MecanumGeometry) -> f64 {
         geometry.wheel_radius_m * self.u_min_rad_s.abs().max(self.u_max_rad_s.abs())
+    }
+
+    /// How far the keep-out discs are grown (see `obstacle_margin_m`, `continuous_time_clearance`).
+    pub(crate) fn inflation(&self, geometry: &mecanum_base::MecanumGeometry) -> crate::obstacles::Inflation {
+        if !self.continuous_time_clearance {
+            return crate::obstacles::Inflation {
+                circle_margin_m: self.obstacle_margin_m,
+                ..crate::obstacles::Inflation::NONE
+            };
+        }
+        let v = self.max_speed_m_s(geometry);
+        let k = geometry.half_wheelbase_m + geometry.half_track_m;
+        // max |v| |w| subject to |v| + k |w| <= v_max.
+        let turn_speed = v * v / (4.0 * k);
+        let per_step = match self.integrator {
+            Integrator::Euler => 0.5,
+            Integrator::Rk4 => 0.125,
+        };
+        crate::obstacles::Inflation {
+            circle_margin_m: self.obstacle_margin_m,
+            step_m: v * self.dt_s,
+            arc_m: per_step * turn_speed * self.dt_s * self.dt_s,
+        }
     }
 }
 

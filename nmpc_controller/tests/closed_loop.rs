@@ -1,11 +1,13 @@
 //! Closed-loop behaviour on the paper's scenarios: sim1 reaches its goal within the limits at
 //! N = 10 and 20 (both SQP modes); the corridor, given all 49 circles, stalls at the inner corner
-//! between obstacles 1 and 3 as the paper's own solver did.
+//! between obstacles 1 and 3 as the paper's own solver did, and along the global route it gets
+//! there at the wheel limit. Clearances are over the executed path (segments between samples).
 
 mod common;
 
-use common::{closed_loop, scenario};
-use nmpc_controller::{Integrator, NmpcSettings, SqpMode};
+use common::{closed_loop, closed_loop_along, scenario};
+use nmpc_controller::route::{plan_route, RouteSettings};
+use nmpc_controller::{Integrator, NmpcSettings, PathReference, SqpMode};
 
 fn assert_reaches(horizon: usize, mode: SqpMode, integrator: Integrator) {
     let s = scenario("paper_sim1.yaml");
@@ -101,4 +103,66 @@ fn obstacle_curvature_changes_iterations_not_the_solution() {
         b.1,
         a.1
     );
+}
+
+/// The global route of a scenario as a reference path (start yaw to goal yaw).
+fn route_of(s: &params::scenario::Scenario) -> PathReference {
+    let rs = RouteSettings {
+        robot_radius_m: s.robot.radius,
+        ..RouteSettings::default()
+    };
+    let r = plan_route([s.start[0], s.start[1]], [s.goal[0], s.goal[1]], &s.all_circles(), &rs).expect("route");
+    PathReference::from_waypoints(&r.waypoints, s.start[2], s.goal[2]).expect("path")
+}
+
+#[test]
+fn corridor_along_the_route_gets_there_at_the_wheel_limit() {
+    let s = scenario("paper_corridor.yaml");
+    let settings = NmpcSettings::from_scenario(&s);
+    let route = route_of(&s);
+    let run = closed_loop_along(&s, settings.clone(), Some(&route));
+    let t = (run.states.len() - 1) as f64 * settings.dt_s;
+    assert!(run.reached, "not reached, last {:?}", run.states.last());
+    // Simulated time (deterministic): the route at the wheel-limited speed and then the goal
+    // approach, against 72-77 s with the lookahead pose as the target.
+    assert!(t <= 30.0, "{t} s for a {:.2} m route", route.length_m());
+    assert!(
+        run.max_abs_u >= 3.99 && run.max_abs_u <= 4.0 + 1e-6,
+        "|u| {}",
+        run.max_abs_u
+    );
+    assert!(run.min_clearance_m >= 0.0, "clearance {}", run.min_clearance_m);
+    assert_eq!(run.fallbacks, 0);
+}
+
+#[test]
+fn sim1_keeps_clear_between_the_samples() {
+    // Without the continuous-time guard the chord between two samples on the circle cuts into it.
+    let s = scenario("paper_sim1.yaml");
+    let settings = NmpcSettings::from_scenario(&s);
+    let guarded = closed_loop(&s, settings.clone());
+    let sampled = closed_loop(
+        &s,
+        NmpcSettings {
+            continuous_time_clearance: false,
+            ..settings.clone()
+        },
+    );
+    assert!(guarded.reached && sampled.reached);
+    assert!(guarded.min_clearance_m >= 0.0, "guarded: {}", guarded.min_clearance_m);
+    assert!(
+        sampled.min_clearance_m < 0.0,
+        "samples only: {}",
+        sampled.min_clearance_m
+    );
+    // A margin on the known circles is kept on top.
+    let margin = closed_loop(
+        &s,
+        NmpcSettings {
+            obstacle_margin_m: 0.05,
+            ..settings
+        },
+    );
+    assert!(margin.reached);
+    assert!(margin.min_clearance_m >= 0.05, "margin: {}", margin.min_clearance_m);
 }

@@ -112,6 +112,20 @@ fn invalid_settings_name_the_field_and_range() {
             },
             "obstacle_slots_per_stage",
         ),
+        (
+            NmpcSettings {
+                obstacle_margin_m: -0.01,
+                ..d.clone()
+            },
+            "obstacle_margin_m",
+        ),
+        (
+            NmpcSettings {
+                obstacle_margin_m: f64::NAN,
+                ..d.clone()
+            },
+            "obstacle_margin_m",
+        ),
     ];
     for (s, field) in cases {
         let err = s.validate().expect_err(field);
@@ -191,6 +205,41 @@ fn nan_state_is_rejected_with_the_shifted_plan_then_zero() {
         assert_eq!(r.command_rad_s, expect, "fallback step {k}");
         assert!(r.cost.is_nan());
     }
+}
+
+#[test]
+fn bad_tracking_references_are_rejected_with_the_shifted_plan() {
+    let (mut nmpc, x, plan) = warmed_up();
+    let n = plan.len();
+    let obstacles = Obstacles::from_circles(&[[1.0, 0.0, 1.0]]);
+    let states = vec![[2.52, 0.79, 0.0]; n + 1];
+    let inputs = vec![[0.0; 4]; n];
+    let mut nan_state = states.clone();
+    nan_state[3][1] = f64::NAN;
+    let mut inf_input = inputs.clone();
+    inf_input[2][0] = f64::INFINITY;
+    type Case<'a> = (&'a [[f64; 3]], &'a [[f64; 4]], &'a str);
+    let cases: [Case; 4] = [
+        (&states[..n], &inputs, "the horizon needs"),
+        (&states, &inputs[..1], "the horizon needs"),
+        (&nan_state, &inputs, "reference state 3"),
+        (&states, &inf_input, "reference input 2"),
+    ];
+    for (k, (st, inp, what)) in cases.into_iter().enumerate() {
+        let r = nmpc.step_tracking(x, st, inp, &obstacles);
+        match &r.status {
+            StepStatus::Fallback(SolveError::InvalidInput(m)) => assert!(m.contains(what), "{m}"),
+            other => panic!("case {k}: {other:?}"),
+        }
+        assert_eq!(r.command_rad_s, plan[k + 1], "case {k}: the shifted plan");
+    }
+    // Every reference at the goal with zero inputs is the goal step itself.
+    let mut a = Nmpc::new(NmpcSettings::default(), paper_geometry()).expect("valid");
+    let mut b = Nmpc::new(NmpcSettings::default(), paper_geometry()).expect("valid");
+    let ra = a.step(x, [2.52, 0.79, 0.0], &obstacles);
+    let rb = b.step_tracking(x, &states, &inputs, &obstacles);
+    assert_eq!(ra.command_rad_s, rb.command_rad_s);
+    assert_eq!(ra.cost, rb.cost);
 }
 
 #[test]

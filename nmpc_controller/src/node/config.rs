@@ -55,7 +55,9 @@ pub struct NmpcNodeParams {
     pub odom_timeout_s: f64,
     /// `max_consecutive_failures` of the solver before aborting.
     pub max_consecutive_failures: u32,
-    /// `path_lookahead`: along a ReachPose reference path, track the pose this far ahead (m).
+    /// `path_lookahead`: along a ReachPose reference path, a controller without a tracking mode
+    /// drives to the path pose this far beyond the robot's progress (m); the NMPC tracks the
+    /// path at the wheel limit.
     pub path_lookahead_m: f64,
     /// `known_obstacles`: circles known beforehand, flat `[x, y, radius, x, y, radius, ...]` (m).
     pub known_obstacles: Vec<f64>,
@@ -246,6 +248,7 @@ impl NmpcNodeParams {
             odom_timeout_s: self.odom_timeout_s,
             max_consecutive_failures: self.max_consecutive_failures,
             path_lookahead_m: self.path_lookahead_m,
+            ..ExecutorSettings::default()
         }
     }
 

@@ -2,6 +2,7 @@
 //! the feasibility planner drive, so both are unit-tested with scripted controllers and run the
 //! real [`crate::Nmpc`] in the node.
 
+use crate::path_reference::{HorizonReference, PathReference};
 use mecanum_base::MecanumGeometry;
 
 /// Why one control step produced no optimal command.
@@ -38,11 +39,36 @@ pub struct ControlStep {
     pub iterations: u32,
 }
 
+/// How [`Controller::control_along`] follows a reference path.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AlongPath {
+    /// The robot's progress on the path (arc length, m).
+    pub progress_m: f64,
+    /// A controller without a tracking mode drives to the path pose this far beyond the
+    /// progress (m).
+    pub lookahead_m: f64,
+    /// A tracking controller's reference moves at this fraction of the wheel-limited speed.
+    pub speed_fraction: f64,
+}
+
 /// A receding-horizon controller of the base.
 pub trait Controller {
     /// One control step from `state` = [x (m), y (m), yaw (rad)] towards `goal` (same layout)
     /// around the circles `[x, y, radius]` (m), world frame.
     fn control(&mut self, state: &[f64; 3], goal: &[f64; 3], circles: &[[f64; 3]]) -> ControlStep;
+    /// One control step along the reference path `path` (ending on the goal). The default
+    /// drives to the path pose `along.lookahead_m` beyond the progress; [`NmpcController`]
+    /// tracks the path at the wheel limit ([`PathReference::horizon`]).
+    fn control_along(
+        &mut self,
+        state: &[f64; 3],
+        path: &PathReference,
+        along: &AlongPath,
+        circles: &[[f64; 3]],
+    ) -> ControlStep {
+        let target = path.pose_at(along.progress_m + along.lookahead_m);
+        self.control(state, &target, circles)
+    }
     /// The states predicted by the last step, from the current state over the horizon.
     fn prediction(&self) -> Vec<[f64; 3]>;
     /// Forgets the warm start (a new goal or a jump of the state).
@@ -65,17 +91,7 @@ pub fn overlapping_circle(p: [f64; 2], circles: &[[f64; 3]], robot_radius_m: f64
         .position(|c| (p[0] - c[0]).hypot(p[1] - c[1]) < c[2] + robot_radius_m)
 }
 
-/// Distance from `p` to the segment `a`-`b` (m).
-pub fn segment_distance(a: [f64; 2], b: [f64; 2], p: [f64; 2]) -> f64 {
-    let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
-    let len2 = dx * dx + dy * dy;
-    let t = if len2 > 0.0 {
-        (((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / len2).clamp(0.0, 1.0)
-    } else {
-        0.0
-    };
-    (a[0] + t * dx - p[0]).hypot(a[1] + t * dy - p[1])
-}
+pub use crate::obstacles::segment_distance;
 
 /// The first circle that the footprint swept along the polyline `states` overlaps by more than
 /// `tolerance_m` (the solver's constraint tolerance), if any.
@@ -132,6 +148,7 @@ pub struct NmpcController {
     /// The NMPC, kept alive between steps (warm start, one QP solver).
     pub nmpc: crate::Nmpc,
     obstacles: crate::Obstacles,
+    reference: HorizonReference,
 }
 
 impl NmpcController {
@@ -140,19 +157,21 @@ impl NmpcController {
         Self {
             nmpc,
             obstacles: crate::Obstacles::default(),
+            reference: HorizonReference::default(),
         }
     }
-}
 
-impl Controller for NmpcController {
-    fn control(&mut self, state: &[f64; 3], goal: &[f64; 3], circles: &[[f64; 3]]) -> ControlStep {
+    fn set_circles(&mut self, circles: &[[f64; 3]]) {
         self.obstacles.circles.clear();
         self.obstacles.circles.extend(circles.iter().map(|c| crate::Circle {
             x_m: c[0],
             y_m: c[1],
             radius_m: c[2],
         }));
-        let r = self.nmpc.step(*state, *goal, &self.obstacles);
+    }
+
+    /// The control step of an NMPC result.
+    fn finish(&self, r: crate::StepResult) -> ControlStep {
         let outcome = match &r.status {
             crate::StepStatus::Solved | crate::StepStatus::NotConverged => ControlOutcome::Solved,
             crate::StepStatus::Fallback(e) => {
@@ -180,6 +199,38 @@ impl Controller for NmpcController {
             solve_time_s: r.solve_time_s,
             iterations: u32::try_from(r.sqp_iterations).unwrap_or(u32::MAX),
         }
+    }
+}
+
+impl Controller for NmpcController {
+    fn control(&mut self, state: &[f64; 3], goal: &[f64; 3], circles: &[[f64; 3]]) -> ControlStep {
+        self.set_circles(circles);
+        let r = self.nmpc.step(*state, *goal, &self.obstacles);
+        self.finish(r)
+    }
+    fn control_along(
+        &mut self,
+        state: &[f64; 3],
+        path: &PathReference,
+        along: &AlongPath,
+        circles: &[[f64; 3]],
+    ) -> ControlStep {
+        self.set_circles(circles);
+        let r = match path.horizon(
+            along.progress_m,
+            self.nmpc.settings(),
+            self.nmpc.geometry(),
+            along.speed_fraction,
+            &mut self.reference,
+        ) {
+            Ok(()) => self
+                .nmpc
+                .step_tracking(*state, &self.reference.states, &self.reference.inputs, &self.obstacles),
+            // A speed fraction the executor's validate() lets through is in range; should it not
+            // be, drive to the end of the path as a plain goal.
+            Err(_) => self.nmpc.step(*state, path.end(), &self.obstacles),
+        };
+        self.finish(r)
     }
     fn prediction(&self) -> Vec<[f64; 3]> {
         self.nmpc.predicted_states().to_vec()
@@ -229,5 +280,33 @@ mod tests {
             state = c.model_step(&state, &w);
         }
         assert!(at_limit > 5, "the run drives at the wheel limit ({at_limit} steps)");
+    }
+
+    #[test]
+    fn along_a_path_it_runs_at_the_wheel_limit_and_stops_on_the_end() {
+        let g = MecanumGeometry::new(0.1, 0.3, 0.2).expect("geometry");
+        let settings = crate::NmpcSettings::default();
+        let mut c = NmpcController::new(crate::Nmpc::new(settings, g).expect("nmpc"));
+        let path = PathReference::from_waypoints(&[[0.0, 0.0], [2.0, 0.0]], 0.0, 0.0).expect("path");
+        let (mut state, mut progress_m) = ([0.0, 0.0, 0.0], 0.0);
+        let mut peak: f64 = 0.0;
+        for k in 0..60 {
+            progress_m = path.project([state[0], state[1]], progress_m, 1.0);
+            let along = AlongPath {
+                progress_m,
+                lookahead_m: 0.6,
+                speed_fraction: 1.0,
+            };
+            let step = c.control_along(&state, &path, &along, &[]);
+            assert_eq!(step.outcome, ControlOutcome::Solved, "step {k}");
+            peak = step.wheels_rad_s.iter().fold(peak, |m, w| m.max(w.abs()));
+            state = c.model_step(&state, &step.wheels_rad_s);
+            if k == 9 {
+                // 2 s at 0.4 m/s (the wheel limit along body x), less a few mm of start-up.
+                assert!(state[0] > 0.78 && state[0] <= 0.8 + 1e-9, "{state:?} after 2 s");
+            }
+        }
+        assert!(peak > 3.99, "peak wheel speed {peak}");
+        assert!((state[0] - 2.0).abs() < 0.01 && state[1].abs() < 0.01, "{state:?}");
     }
 }

@@ -1,11 +1,13 @@
 //! The ReachPose goal as a state machine without DDS: fed odometry samples and stepped at the
-//! sampling time, it runs the controller towards the goal (or along the goal's reference path),
-//! succeeds inside the tolerance, and aborts with a ReachPose error code when the OCP turns
+//! sampling time, it runs the controller towards the goal, or along the goal's reference path
+//! (the global route) from the robot's progress on it ([`Controller::control_along`]: the NMPC
+//! tracks the path at the wheel limit, [`crate::PathReference`]), succeeds inside the tolerance, and aborts with a ReachPose error code when the OCP turns
 //! infeasible, the robot stalls, odometry goes stale or the solver fails repeatedly. Every end
 //! (success, abort, cancel, preemption) commands zero.
 
 use super::controller::{pose_error as state_error, wrap_angle};
-use super::controller::{ControlOutcome, Controller, FailureKind};
+use super::controller::{AlongPath, ControlOutcome, Controller, FailureKind};
+use crate::path_reference::PathReference;
 use thiserror::Error;
 
 /// ReachPose result codes (omninav_msgs/action/ReachPose.action).
@@ -60,10 +62,19 @@ pub struct ExecutorSettings {
     /// Abort after this many consecutive failed solves (INFEASIBLE if the last was infeasible,
     /// else SOLVER_FAILED). Allowed: >= 1.
     pub max_consecutive_failures: u32,
-    /// Along a reference path, track the first path pose at least this far ahead (m).
-    /// Allowed: finite, > 0.
+    /// Along a reference path, a controller without a tracking mode drives to the path pose
+    /// this far beyond the robot's progress (m); the NMPC tracks the path itself. Allowed:
+    /// finite, > 0.
     pub path_lookahead_m: f64,
+    /// Along a reference path, the NMPC's reference moves at this fraction of the speed the wheel
+    /// limits allow (1 = at the limit). Allowed: finite, in (0, 1].
+    pub path_speed_fraction: f64,
 }
+
+/// The robot's progress along the path is searched this far (m) beyond the previous progress:
+/// far more than one control step moves it, little enough not to jump to a later part of a
+/// path that passes close by.
+pub const PATH_PROJECTION_WINDOW_M: f64 = 1.0;
 
 impl Default for ExecutorSettings {
     fn default() -> Self {
@@ -76,6 +87,7 @@ impl Default for ExecutorSettings {
             odom_timeout_s: 0.5,
             max_consecutive_failures: 5,
             path_lookahead_m: 0.6,
+            path_speed_fraction: 1.0,
         }
     }
 }
@@ -124,6 +136,14 @@ impl ExecutorSettings {
         nonneg("stall_min_progress_rad", self.stall_min_progress_rad)?;
         pos("odom_timeout_s", self.odom_timeout_s)?;
         pos("path_lookahead_m", self.path_lookahead_m)?;
+        if !(self.path_speed_fraction.is_finite() && self.path_speed_fraction > 0.0 && self.path_speed_fraction <= 1.0)
+        {
+            return Err(ExecutorSettingsError {
+                field: "path_speed_fraction",
+                value: self.path_speed_fraction,
+                allowed: "finite, in (0, 1]",
+            });
+        }
         if self.max_consecutive_failures < 1 {
             return Err(ExecutorSettingsError {
                 field: "max_consecutive_failures",
@@ -183,8 +203,11 @@ pub struct Feedback {
     pub iterations: u32,
     /// Whether the solve succeeded (else the command is the controller's fallback).
     pub solved: bool,
-    /// The pose the controller tracked this step (the goal, or a path pose ahead).
+    /// The pose the controller steered to this step: the goal, or along a reference path the
+    /// path pose at the robot's progress.
     pub target: [f64; 3],
+    /// Along a reference path, the robot's progress on it (arc length, m); 0 without a path.
+    pub path_progress_m: f64,
 }
 
 /// How a goal ended.
@@ -231,7 +254,11 @@ struct Active {
     best_yaw_rad: f64,
     last_progress_s: f64,
     failures: u32,
-    path_index: usize,
+    /// The goal's path (ending on the goal pose), if it has one.
+    path: Option<PathReference>,
+    /// Progress along `path` (arc length, m), never decreasing.
+    path_s: f64,
+    best_path_s: f64,
 }
 
 /// The ReachPose state machine. One goal at a time: [`ReachPoseExecutor::start`] preempts.
@@ -308,6 +335,23 @@ impl ReachPoseExecutor {
         if let Err(why) = validate_goal(&goal) {
             return (preempted, Err((ReachPoseError::InvalidGoal, why)));
         }
+        let path = if goal.path.is_empty() {
+            None
+        } else {
+            let mut poses = goal.path.clone();
+            if poses
+                .last()
+                .is_some_and(|p| (p[0] - goal.pose[0]).hypot(p[1] - goal.pose[1]) > 1e-9)
+            {
+                poses.push(goal.pose);
+            } else if let Some(last) = poses.last_mut() {
+                last[2] = goal.pose[2];
+            }
+            match PathReference::new(&poses) {
+                Ok(p) => Some(p),
+                Err(e) => return (preempted, Err((ReachPoseError::InvalidGoal, e.to_string()))),
+            }
+        };
         controller.reset();
         let xy_tol_m = if goal.xy_tolerance_m > 0.0 {
             goal.xy_tolerance_m
@@ -328,7 +372,9 @@ impl ReachPoseExecutor {
             best_yaw_rad: f64::INFINITY,
             last_progress_s: now_s,
             failures: 0,
-            path_index: 0,
+            path,
+            path_s: 0.0,
+            best_path_s: 0.0,
         });
         (preempted, Ok(()))
     }
@@ -391,6 +437,15 @@ impl ReachPoseExecutor {
             active.best_yaw_rad = yaw_rad;
             active.last_progress_s = now_s;
         }
+        // Along a path, getting further along it is progress too (a route may first lead away
+        // from the goal).
+        if let Some(path) = &active.path {
+            active.path_s = path.project([pose[0], pose[1]], active.path_s, PATH_PROJECTION_WINDOW_M);
+            if active.path_s > active.best_path_s + settings.stall_min_progress_m {
+                active.best_path_s = active.path_s;
+                active.last_progress_s = now_s;
+            }
+        }
         if now_s - active.last_progress_s > settings.stall_time_s {
             let msg = format!(
                 "no progress for {:.1} s at ({:.3}, {:.3}); {:.3} m and {:.3} rad from the goal",
@@ -406,8 +461,20 @@ impl ReachPoseExecutor {
                 final_pose: Some(pose),
             };
         }
-        let target = path_target(active, &pose, settings.path_lookahead_m);
-        let step = controller.control(&pose, &target, circles);
+        let (target, step) = match &active.path {
+            Some(path) => {
+                let along = AlongPath {
+                    progress_m: active.path_s,
+                    lookahead_m: settings.path_lookahead_m,
+                    speed_fraction: settings.path_speed_fraction,
+                };
+                (
+                    path.pose_at(active.path_s),
+                    controller.control_along(&pose, path, &along, circles),
+                )
+            }
+            None => (active.goal.pose, controller.control(&pose, &active.goal.pose, circles)),
+        };
         match &step.outcome {
             ControlOutcome::Solved => active.failures = 0,
             ControlOutcome::Failed(kind, why) => {
@@ -454,6 +521,7 @@ impl ReachPoseExecutor {
                 iterations: step.iterations,
                 solved: step.outcome == ControlOutcome::Solved,
                 target,
+                path_progress_m: active.path_s,
             },
         }
     }
@@ -475,20 +543,6 @@ fn validate_goal(goal: &ReachGoal) -> Result<(), String> {
         return Err(format!("path pose {i} is not finite"));
     }
     Ok(())
-}
-
-/// The pose to track along the goal's path: the first path pose at least `lookahead_m` away,
-/// never going back; the goal itself once the remaining path is shorter than that.
-fn path_target(active: &mut Active, pose: &[f64; 3], lookahead_m: f64) -> [f64; 3] {
-    let path = &active.goal.path;
-    while active.path_index < path.len() {
-        let p = path[active.path_index];
-        if (p[0] - pose[0]).hypot(p[1] - pose[1]) >= lookahead_m {
-            return p;
-        }
-        active.path_index += 1;
-    }
-    active.goal.pose
 }
 
 #[cfg(test)]
@@ -830,14 +884,40 @@ mod tests {
             ),
             "{tick:?}"
         );
-        // It went up the y axis first: the first targets are path poses on x = 0, ahead by >= lookahead.
+        // It went up the y axis first: the first targets are path poses on x = 0, the lookahead
+        // (0.6 m) beyond the robot's progress (the path starts at y = 0.1).
         assert!(
-            (c.targets[0][1] - 0.6).abs() < 1e-9 && c.targets[0][0] == 0.0,
+            (c.targets[0][1] - 0.7).abs() < 1e-9 && c.targets[0][0] == 0.0,
             "{:?}",
             c.targets[0]
         );
         assert!(c.targets.iter().take(5).all(|t| t[0] == 0.0));
         assert_eq!(c.targets.last(), Some(&[1.0, 2.0, 0.0]));
+    }
+
+    #[test]
+    fn progress_along_a_path_leading_away_from_the_goal_is_not_a_stall() {
+        // 3 m away from the goal and back: 10 s of the distance to the goal not shrinking.
+        let (mut ex, mut c) = (exec(), Scripted::new());
+        let mut path: Vec<[f64; 3]> = (0..=30).map(|k| [0.1 * k as f64, 0.0, 0.0]).collect();
+        path.extend((0..=30).map(|k| [3.0 - 0.1 * k as f64, 1.0, 0.0]));
+        let goal = ReachGoal {
+            path,
+            ..ReachGoal::at([0.0, 1.0, 0.0])
+        };
+        let _ = ex.start(0.0, goal, &mut c);
+        let (tick, t) = run(&mut ex, &mut c, [0.0, 0.0, 0.0], 0.0, 1000);
+        assert!(
+            matches!(
+                tick,
+                Tick::Done {
+                    end: GoalEnd::Succeeded,
+                    ..
+                }
+            ),
+            "{tick:?}"
+        );
+        assert!(t > 15.0, "went the whole way round: {t} s");
     }
 
     #[test]
@@ -856,5 +936,14 @@ mod tests {
         }
         .validate()
         .is_err());
+        for f in [0.0, 1.5, f64::NAN] {
+            let e = ExecutorSettings {
+                path_speed_fraction: f,
+                ..ExecutorSettings::default()
+            }
+            .validate()
+            .expect_err("speed fraction out of range");
+            assert_eq!(e.field, "path_speed_fraction");
+        }
     }
 }

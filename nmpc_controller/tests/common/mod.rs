@@ -2,7 +2,10 @@
 #![allow(dead_code)]
 
 use mecanum_base::MecanumGeometry;
-use nmpc_controller::{plant_step, state_error, Nmpc, NmpcSettings, Obstacles, StepStatus};
+use nmpc_controller::{
+    plant_step, segment_distance, state_error, HorizonReference, Nmpc, NmpcSettings, Obstacles, PathReference,
+    StepStatus,
+};
 use params::scenario::Scenario;
 use std::path::Path;
 
@@ -25,22 +28,31 @@ pub struct Run {
 
 /// Closed loop until reached, stalled (best distance not down by 1 cm over 5 s) or max_time.
 pub fn closed_loop(s: &Scenario, settings: NmpcSettings) -> Run {
+    closed_loop_along(s, settings, None)
+}
+
+/// [`closed_loop`], tracking `route` at the wheel limit when given. `min_clearance_m` is over
+/// the executed path: the straight segments between the samples (the Euler plant).
+pub fn closed_loop_along(s: &Scenario, settings: NmpcSettings, route: Option<&PathReference>) -> Run {
     let g = geometry(s);
     let mut nmpc = Nmpc::new(settings.clone(), g).expect("valid settings");
     let obstacles = Obstacles::from_scenario(s);
-    let clearance = |x: &[f64; 3]| {
+    let clearance = |a: &[f64; 3], b: &[f64; 3]| {
         obstacles
             .circles
             .iter()
-            .map(|c| (x[0] - c.x_m).hypot(x[1] - c.y_m) - c.radius_m - settings.robot_radius_m)
+            .map(|c| {
+                segment_distance([a[0], a[1]], [b[0], b[1]], [c.x_m, c.y_m]) - c.radius_m - settings.robot_radius_m
+            })
             .fold(f64::INFINITY, f64::min)
     };
+    let (mut progress_m, mut reference) = (0.0, HorizonReference::default());
     let mut x = s.start;
     let mut run = Run {
         reached: false,
         stalled: false,
         states: vec![x],
-        min_clearance_m: clearance(&x),
+        min_clearance_m: clearance(&x, &x),
         max_abs_u: 0.0,
         fallbacks: 0,
     };
@@ -59,13 +71,22 @@ pub fn closed_loop(s: &Scenario, settings: NmpcSettings) -> Run {
             run.stalled = true;
             break;
         }
-        let r = nmpc.step(x, s.goal, &obstacles);
+        let r = match route {
+            Some(path) => {
+                progress_m = path.project([x[0], x[1]], progress_m, 1.0);
+                path.horizon(progress_m, &settings, &g, 1.0, &mut reference)
+                    .expect("speed fraction in range");
+                nmpc.step_tracking(x, &reference.states, &reference.inputs, &obstacles)
+            }
+            None => nmpc.step(x, s.goal, &obstacles),
+        };
         if let StepStatus::Fallback(_) = r.status {
             run.fallbacks += 1;
         }
         run.max_abs_u = r.command_rad_s.iter().fold(run.max_abs_u, |m, v| m.max(v.abs()));
-        x = plant_step(&g, settings.integrator, settings.dt_s, &x, &r.command_rad_s);
-        run.min_clearance_m = run.min_clearance_m.min(clearance(&x));
+        let next = plant_step(&g, settings.integrator, settings.dt_s, &x, &r.command_rad_s);
+        run.min_clearance_m = run.min_clearance_m.min(clearance(&x, &next));
+        x = next;
         run.states.push(x);
     }
     run
