@@ -541,7 +541,10 @@ impl Nmpc {
             self.y.clear();
             self.y.extend_from_slice(self.qp.z());
             linearised = self.linearise();
-            if linearised.is_ok() && self.kkt_estimate() <= self.settings.sqp_tolerance {
+            if linearised.is_ok()
+                && self.settings.sqp_kkt_tolerance > 0.0
+                && self.kkt_estimate() <= self.settings.sqp_kkt_tolerance
+            {
                 converged = true;
                 break;
             }

@@ -54,7 +54,7 @@
 //! Gauss-Newton where the robot turns while driving).
 //! Full steps, no line search. [`SqpMode::Converged`] (the default, used by the offline runner
 //! `omninav sim` and the CasADi comparison) iterates until max |change| <= `sqp_tolerance`
-//! (1e-2 by default), or until the new iterate is a KKT point of the OCP to that tolerance
+//! (1e-2 by default), or until the new iterate is a KKT point of the OCP to `sqp_kkt_tolerance`
 //! (dynamics defect and the Lagrangian's gradient with the QP's multipliers, scaled by the cost
 //! Hessian: the next step's size, estimated without solving its QP), or `max_sqp_iterations`
 //! (20; then [`StepStatus::NotConverged`]);

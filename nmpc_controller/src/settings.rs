@@ -88,6 +88,12 @@ pub struct NmpcSettings {
     /// iteration <= this. Default 1e-2: on sim1 N = 20 its closed-loop cost is within 0.02 % of
     /// the one at 1e-4, with fewer QPs. Allowed: finite, > 0.
     pub sqp_tolerance: f64,
+    /// Converged mode also stops, without solving the confirming QP, when the new iterate is a
+    /// KKT point of the OCP to this (its dynamics defect and the estimated size of the next
+    /// step, from the Lagrangian's gradient with the QP's multipliers; m, rad, rad/s). Default
+    /// 1e-3: on sim1 N = 20, 1.39 QPs per step instead of 1.99 at the same closed-loop cost
+    /// (1e-2 saved more QPs but cost 4.7e-4 more). 0 = off. Allowed: finite, >= 0.
+    pub sqp_kkt_tolerance: f64,
     /// Obstacle constraint rows per predicted state: the K obstacles (circles or points) nearest
     /// to that state are constrained; the QP's sparsity pattern stays fixed. Allowed: 1..=1000.
     pub obstacle_slots_per_stage: usize,
@@ -130,6 +136,7 @@ impl Default for NmpcSettings {
             mode: SqpMode::Converged,
             max_sqp_iterations: 20,
             sqp_tolerance: 1e-2,
+            sqp_kkt_tolerance: 1e-3,
             obstacle_slots_per_stage: 4,
             reach_margin_m: 0.1,
             qp_max_iterations: 100,
@@ -194,6 +201,9 @@ impl NmpcSettings {
         }
         if !(self.sqp_tolerance.is_finite() && self.sqp_tolerance > 0.0) {
             return Err(bad("sqp_tolerance", self.sqp_tolerance, "finite and > 0"));
+        }
+        if !(self.sqp_kkt_tolerance.is_finite() && self.sqp_kkt_tolerance >= 0.0) {
+            return Err(bad("sqp_kkt_tolerance", self.sqp_kkt_tolerance, "finite and >= 0"));
         }
         if !(1..=1000).contains(&self.obstacle_slots_per_stage) {
             return Err(bad(

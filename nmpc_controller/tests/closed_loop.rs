@@ -82,6 +82,7 @@ fn obstacle_curvature_changes_iterations_not_the_solution() {
         let settings = NmpcSettings {
             obstacle_curvature: curvature,
             sqp_tolerance: 1e-7,
+            sqp_kkt_tolerance: 0.0,
             max_sqp_iterations: 200,
             ..NmpcSettings::from_scenario(&s)
         };

@@ -114,6 +114,13 @@ fn invalid_settings_name_the_field_and_range() {
         ),
         (
             NmpcSettings {
+                sqp_kkt_tolerance: -1e-3,
+                ..d.clone()
+            },
+            "sqp_kkt_tolerance",
+        ),
+        (
+            NmpcSettings {
                 obstacle_margin_m: -0.01,
                 ..d.clone()
             },
