@@ -7,7 +7,10 @@
 //! 1 cm over the last 5 s), or when `max_time` of simulated time is used up; otherwise solve
 //! (timed), apply the first wheel-speed command, add its stage cost, integrate. The controller
 //! runs in its default mode, converged SQP (`SqpMode::Converged`), with every circle of the
-//! scenario (`obstacles` and `wall_circles`) as known obstacles.
+//! scenario (`obstacles` and `wall_circles`) as known obstacles. With `--route` it plans the
+//! global route around them first (`nmpc_controller::route`, as `compute_path_to_pose` with
+//! planner_id "route") and tracks it at the wheel limit (`Nmpc::step_tracking` with
+//! `PathReference::horizon`, as ReachPose along a path); the closed-loop cost stays the goal's.
 //!
 //! Exit code: 0 when the goal was reached, 1 when it was not (stalled or out of time), 2 on an
 //! error (bad scenario or argument: the message names the field; a start or goal whose footprint
@@ -18,7 +21,10 @@ use super::sim_report::{self, Report, SolveStats, StallDetector, StepRecord, Sum
 use anyhow::Context;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use mecanum_base::MecanumGeometry;
-use nmpc_controller::{plant_step, stage_cost, Nmpc, NmpcSettings, Obstacles, SolveError, StepStatus};
+use nmpc_controller::{
+    plant_step, segment_distance, stage_cost, HorizonReference, Nmpc, NmpcSettings, Obstacles, PathReference,
+    SolveError, StepStatus,
+};
 use params::scenario::Scenario;
 use std::collections::BTreeMap;
 use std::io::IsTerminal;
@@ -43,6 +49,9 @@ pub struct SimArgs {
     /// Simulated time allowed (s), instead of the scenario's `max_time`.
     #[arg(long)]
     pub max_time: Option<f64>,
+    /// Follow the global route (planned around the circles) instead of driving to the goal directly.
+    #[arg(long)]
+    pub route: bool,
 }
 
 /// The outcome of one closed-loop run.
@@ -87,7 +96,24 @@ pub fn run(args: SimArgs) -> anyhow::Result<u8> {
     );
     bar.set_prefix(format!("{} N={}", scenario.name, scenario.controller.n));
 
-    let result = simulate(&scenario, geometry, settings, &bar)?;
+    let route = if args.route {
+        let rs = nmpc_controller::route::RouteSettings {
+            robot_radius_m: scenario.robot.radius,
+            ..Default::default()
+        };
+        let start = [scenario.start[0], scenario.start[1]];
+        let goal = [scenario.goal[0], scenario.goal[1]];
+        let r = nmpc_controller::route::plan_route(start, goal, &scenario.all_circles(), &rs)
+            .with_context(|| format!("{}: --route", args.scenario.display()))?;
+        Some(PathReference::from_waypoints(
+            &r.waypoints,
+            scenario.start[2],
+            scenario.goal[2],
+        )?)
+    } else {
+        None
+    };
+    let result = simulate(&scenario, geometry, settings, route.as_ref(), &bar)?;
     bar.finish_and_clear();
 
     let summary = &result.summary;
@@ -162,11 +188,13 @@ fn steps_time(result: &RunResult, scenario: &Scenario) -> f64 {
 }
 
 /// The closed loop: the NMPC against the plant from `start` until reached, stalled or
-/// `max_time`. `bar` shows progress (pass `ProgressBar::hidden()` for none).
+/// `max_time`, to the goal directly or along `route`. `bar` shows progress (pass
+/// `ProgressBar::hidden()` for none).
 pub fn simulate(
     scenario: &Scenario,
     geometry: MecanumGeometry,
     settings: NmpcSettings,
+    route: Option<&PathReference>,
     bar: &ProgressBar,
 ) -> anyhow::Result<RunResult> {
     let dt = settings.dt_s;
@@ -185,6 +213,7 @@ pub fn simulate(
     let mut cost = 0.0;
     let mut max_abs_u = 0.0_f64;
     let (mut reached, mut stalled) = (false, false);
+    let (mut progress_m, mut reference) = (0.0, HorizonReference::default());
 
     loop {
         let (pos_err, yaw_err) = sim_report::goal_error(&state, &goal);
@@ -200,7 +229,14 @@ pub fn simulate(
             break;
         }
         let t0 = Instant::now();
-        let out = nmpc.step(state, goal, &obstacles);
+        let out = match route {
+            Some(path) => {
+                progress_m = path.project([state[0], state[1]], progress_m, 1.0);
+                path.horizon(progress_m, &settings, &geometry, 1.0, &mut reference)?;
+                nmpc.step_tracking(state, &reference.states, &reference.inputs, &obstacles)
+            }
+            None => nmpc.step(state, goal, &obstacles),
+        };
         let solve_ms = t0.elapsed().as_secs_f64() * 1e3;
         match &out.status {
             StepStatus::Solved => {}
@@ -227,10 +263,18 @@ pub fn simulate(
         });
         cost += stage_cost(&settings, &state, &goal, &u);
         max_abs_u = u.iter().fold(max_abs_u, |m, w| m.max(w.abs()));
-        state = plant_step(&geometry, integrator, dt, &state, &u);
-        if let Some(c) = sim_report::clearance(&state, scenario.robot.radius, &circles) {
+        let next = plant_step(&geometry, integrator, dt, &state, &u);
+        // The executed path between two samples is the straight segment (the Euler plant).
+        if let Some(c) = circles
+            .iter()
+            .map(|c| {
+                segment_distance([state[0], state[1]], [next[0], next[1]], [c[0], c[1]]) - scenario.robot.radius - c[2]
+            })
+            .min_by(f64::total_cmp)
+        {
             min_clearance = Some(min_clearance.map_or(c, |m: f64| m.min(c)));
         }
+        state = next;
         bar.inc(1);
         bar.set_message(format!("|p - goal| = {pos_err:.3} m, {solve_ms:.2} ms"));
     }

@@ -75,8 +75,9 @@ pub struct Summary {
     /// |final yaw - goal yaw| wrapped to [0, pi] (rad).
     pub final_yaw_error_rad: f64,
     /// Closest approach of the robot's footprint (a circle of `robot.radius`) to the surface of
-    /// any circle (obstacles and wall_circles) over every visited state, negative when
-    /// overlapping (m); `null` when the scenario has no circle.
+    /// any circle (obstacles and wall_circles) over the executed path (every visited state and
+    /// the straight segments between them), negative when overlapping (m); `null` when the
+    /// scenario has no circle.
     pub min_clearance_m: Option<f64>,
     /// Largest |wheel speed| applied (rad/s).
     pub max_abs_wheel_speed_rad_s: f64,
