@@ -1,4 +1,4 @@
-//! std_msgs: Header, ColorRGBA, Empty.
+//! std_msgs: Header, ColorRGBA, Empty, String (as [`StringMsg`]).
 
 use crate::builtin_interfaces::Time;
 
@@ -44,5 +44,15 @@ ros_msg! {
     pub struct Empty("std_msgs", "Empty") {
         /// rosidl's placeholder member.
         pub structure_needs_at_least_one_member: u8,
+    }
+}
+
+ros_msg! {
+    /// std_msgs/String (named `StringMsg` here so it does not shadow Rust's `String`): what
+    /// Nav2's selector topics (`planner_selector`, `controller_selector`, ...) carry.
+    #[derive(Default)]
+    pub struct StringMsg("std_msgs", "String") {
+        /// The text.
+        pub data: String,
     }
 }

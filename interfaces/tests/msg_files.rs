@@ -1,6 +1,6 @@
 //! Checks the Rust structs against the interface files: every `.msg`/`.action` in `omninav_msgs/`
 //! (all of them, so a new file without a struct fails), Nav2's Kilted actions when the ROS peer's
-//! copies are present, and hand-written field lists of the standard messages we use.
+//! copies are present (fields and error codes), and hand-written field lists of the standard messages we use.
 
 use interfaces::nav2_msgs::*;
 use interfaces::omninav_msgs::*;
@@ -118,13 +118,39 @@ fn every_omninav_msgs_file_matches_its_struct() {
     }
 }
 
+/// Nav2's Kilted interface files, when the ROS peer's copies are present: in `OMNINAV_PEER_DIR`
+/// (default `<workspace>/../shared/ros-peer`); required when `OMNINAV_REQUIRE_PEER` is set, as CI
+/// does after the peer's setup.
+fn nav2_kilted_dir() -> Option<PathBuf> {
+    let peer = std::env::var_os("OMNINAV_PEER_DIR").map_or_else(|| repo().join("../shared/ros-peer"), PathBuf::from);
+    let dir = peer.join("nav2_msgs/kilted");
+    if dir.is_dir() {
+        return Some(dir);
+    }
+    assert!(
+        std::env::var_os("OMNINAV_REQUIRE_PEER").is_none(),
+        "OMNINAV_REQUIRE_PEER is set but {} is missing",
+        dir.display()
+    );
+    println!("skipped: {} not present", dir.display());
+    None
+}
+
+fn check_service<Q: MsgFields + RosMessage, P: MsgFields + RosMessage>(path: &Path, pkg: &str) {
+    let text = std::fs::read_to_string(path).unwrap();
+    let parts: Vec<&str> = text.split("\n---").collect();
+    assert_eq!(parts.len(), 2, "{}: request/response", path.display());
+    let what = path.display().to_string();
+    check::<Q>(parts[0], pkg, &what);
+    check::<P>(parts[1], pkg, &what);
+}
+
 #[test]
 fn nav2_kilted_actions_match_when_the_peer_files_are_present() {
-    let dir = repo().join("../shared/ros-peer/nav2_msgs/kilted/action");
-    if !dir.is_dir() {
-        println!("skipped: {} not present", dir.display());
+    let Some(kilted) = nav2_kilted_dir() else {
         return;
-    }
+    };
+    let dir = kilted.join("action");
     check_action::<NavigateToPoseGoal, NavigateToPoseResult, NavigateToPoseFeedback>(
         &dir.join("NavigateToPose.action"),
         "nav2_msgs",
@@ -133,13 +159,127 @@ fn nav2_kilted_actions_match_when_the_peer_files_are_present() {
         &dir.join("ComputePathToPose.action"),
         "nav2_msgs",
     );
-    let ntp = dir.join("NavigateThroughPoses.action");
-    if ntp.is_file() {
-        check_action::<NavigateThroughPosesGoal, NavigateThroughPosesResult, NavigateThroughPosesFeedback>(
-            &ntp,
-            "nav2_msgs",
-        );
-    }
+    check_action::<NavigateThroughPosesGoal, NavigateThroughPosesResult, NavigateThroughPosesFeedback>(
+        &dir.join("NavigateThroughPoses.action"),
+        "nav2_msgs",
+    );
+    check_action::<ComputePathThroughPosesGoal, ComputePathThroughPosesResult, ComputePathThroughPosesFeedback>(
+        &dir.join("ComputePathThroughPoses.action"),
+        "nav2_msgs",
+    );
+    check_action::<FollowPathGoal, FollowPathResult, FollowPathFeedback>(&dir.join("FollowPath.action"), "nav2_msgs");
+    check_action::<SpinGoal, SpinResult, SpinFeedback>(&dir.join("Spin.action"), "nav2_msgs");
+    check_action::<BackUpGoal, BackUpResult, BackUpFeedback>(&dir.join("BackUp.action"), "nav2_msgs");
+    check_action::<DriveOnHeadingGoal, DriveOnHeadingResult, DriveOnHeadingFeedback>(
+        &dir.join("DriveOnHeading.action"),
+        "nav2_msgs",
+    );
+    check_action::<WaitGoal, WaitResult, WaitFeedback>(&dir.join("Wait.action"), "nav2_msgs");
+    let status = std::fs::read_to_string(kilted.join("msg/WaypointStatus.msg")).unwrap();
+    check::<WaypointStatus>(&status, "nav2_msgs", "WaypointStatus.msg");
+    check_service::<IsPathValidRequest, IsPathValidResponse>(&kilted.join("srv/IsPathValid.srv"), "nav2_msgs");
+    check_service::<ClearEntireCostmapRequest, ClearEntireCostmapResponse>(
+        &kilted.join("srv/ClearEntireCostmap.srv"),
+        "nav2_msgs",
+    );
+}
+
+/// The error-code constants of each Kilted result section equal ours, name for name.
+#[test]
+fn nav2_kilted_error_codes_match_when_the_peer_files_are_present() {
+    let Some(kilted) = nav2_kilted_dir() else {
+        return;
+    };
+    let result_constants = |file: &str| {
+        let text = std::fs::read_to_string(kilted.join("action").join(file)).unwrap();
+        parse_constants(text.split("---").nth(1).expect("a result section"))
+    };
+    let named =
+        |v: &[(&str, u16)]| -> Vec<(String, i64)> { v.iter().map(|(n, c)| (n.to_string(), i64::from(*c))).collect() };
+    type Cp = ComputePathThroughPosesResult;
+    assert_eq!(
+        result_constants("ComputePathThroughPoses.action"),
+        named(&[
+            ("NONE", Cp::NONE),
+            ("UNKNOWN", Cp::UNKNOWN),
+            ("INVALID_PLANNER", Cp::INVALID_PLANNER),
+            ("TF_ERROR", Cp::TF_ERROR),
+            ("START_OUTSIDE_MAP", Cp::START_OUTSIDE_MAP),
+            ("GOAL_OUTSIDE_MAP", Cp::GOAL_OUTSIDE_MAP),
+            ("START_OCCUPIED", Cp::START_OCCUPIED),
+            ("GOAL_OCCUPIED", Cp::GOAL_OCCUPIED),
+            ("TIMEOUT", Cp::TIMEOUT),
+            ("NO_VALID_PATH", Cp::NO_VALID_PATH),
+            ("NO_VIAPOINTS_GIVEN", Cp::NO_VIAPOINTS_GIVEN),
+        ])
+    );
+    type Fp = FollowPathResult;
+    assert_eq!(
+        result_constants("FollowPath.action"),
+        named(&[
+            ("NONE", Fp::NONE),
+            ("UNKNOWN", Fp::UNKNOWN),
+            ("INVALID_CONTROLLER", Fp::INVALID_CONTROLLER),
+            ("TF_ERROR", Fp::TF_ERROR),
+            ("INVALID_PATH", Fp::INVALID_PATH),
+            ("PATIENCE_EXCEEDED", Fp::PATIENCE_EXCEEDED),
+            ("FAILED_TO_MAKE_PROGRESS", Fp::FAILED_TO_MAKE_PROGRESS),
+            ("NO_VALID_CONTROL", Fp::NO_VALID_CONTROL),
+            ("CONTROLLER_TIMED_OUT", Fp::CONTROLLER_TIMED_OUT),
+        ])
+    );
+    assert_eq!(
+        result_constants("Spin.action"),
+        named(&[
+            ("NONE", SpinResult::NONE),
+            ("UNKNOWN", SpinResult::UNKNOWN),
+            ("TIMEOUT", SpinResult::TIMEOUT),
+            ("TF_ERROR", SpinResult::TF_ERROR),
+            ("COLLISION_AHEAD", SpinResult::COLLISION_AHEAD),
+        ])
+    );
+    assert_eq!(
+        result_constants("BackUp.action"),
+        named(&[
+            ("NONE", BackUpResult::NONE),
+            ("UNKNOWN", BackUpResult::UNKNOWN),
+            ("TIMEOUT", BackUpResult::TIMEOUT),
+            ("TF_ERROR", BackUpResult::TF_ERROR),
+            ("INVALID_INPUT", BackUpResult::INVALID_INPUT),
+            ("COLLISION_AHEAD", BackUpResult::COLLISION_AHEAD),
+        ])
+    );
+    type Dh = DriveOnHeadingResult;
+    assert_eq!(
+        result_constants("DriveOnHeading.action"),
+        named(&[
+            ("NONE", Dh::NONE),
+            ("UNKNOWN", Dh::UNKNOWN),
+            ("TIMEOUT", Dh::TIMEOUT),
+            ("TF_ERROR", Dh::TF_ERROR),
+            ("COLLISION_AHEAD", Dh::COLLISION_AHEAD),
+            ("INVALID_INPUT", Dh::INVALID_INPUT),
+        ])
+    );
+    assert_eq!(
+        result_constants("Wait.action"),
+        named(&[
+            ("NONE", WaitResult::NONE),
+            ("UNKNOWN", WaitResult::UNKNOWN),
+            ("TIMEOUT", WaitResult::TIMEOUT),
+        ])
+    );
+    type Np = NavigateThroughPosesResult;
+    assert_eq!(
+        result_constants("NavigateThroughPoses.action"),
+        named(&[
+            ("NONE", Np::NONE),
+            ("UNKNOWN", Np::UNKNOWN),
+            ("FAILED_TO_LOAD_BEHAVIOR_TREE", Np::FAILED_TO_LOAD_BEHAVIOR_TREE),
+            ("TF_ERROR", Np::TF_ERROR),
+            ("TIMEOUT", Np::TIMEOUT),
+        ])
+    );
 }
 
 /// Field lists of the standard messages as in ROS 2 Kilted (= Jazzy), written out by hand.
@@ -214,6 +354,7 @@ fn standard_messages_have_the_kilted_fields() {
         "visualization_msgs",
         "Marker",
     );
+    check::<std_msgs::StringMsg>("string data", "std_msgs", "String");
     check::<viz::MarkerArray>("Marker[] markers", "visualization_msgs", "MarkerArray");
 }
 
