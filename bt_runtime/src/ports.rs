@@ -23,12 +23,13 @@ impl PortDirection {
             PortDirection::InOut => "inout_port",
         }
     }
-    /// Inverse of [`PortDirection::xml_tag`].
+    /// Inverse of [`PortDirection::xml_tag`]; also reads `bidirectional_port`, the tag Nav2's
+    /// `nav2_tree_nodes.xml` (main) and Groot2 use for an InOut port.
     pub fn from_xml_tag(tag: &str) -> Option<Self> {
         Some(match tag {
             "input_port" => PortDirection::Input,
             "output_port" => PortDirection::Output,
-            "inout_port" => PortDirection::InOut,
+            "inout_port" | "bidirectional_port" => PortDirection::InOut,
             _ => return None,
         })
     }

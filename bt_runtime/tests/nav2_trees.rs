@@ -108,3 +108,41 @@ fn type_mismatch_through_the_model() {
     );
     assert_eq!((diags[0].line, diags[0].column), (5, 19));
 }
+
+/// Nav2 main's `nav2_tree_nodes.xml` writes an InOut port as `<bidirectional_port>` (Groot2's
+/// tag): the model is read (it used to be refused as an unknown tag), so a tree using the port
+/// checks clean and a misspelt port is still caught.
+#[test]
+fn bidirectional_port_in_a_model_is_read() {
+    let check_body = |attr: &str| {
+        let tmp = std::env::temp_dir().join(format!("bt_nav2_bidir_{}_{attr}.xml", std::process::id()));
+        std::fs::write(
+            &tmp,
+            format!(
+                r#"<root BTCPP_format="4">
+  <TreeNodesModel>
+    <Control ID="PersistentSequence">
+      <bidirectional_port name="current_child_idx" type="int">The index of the current child.</bidirectional_port>
+    </Control>
+  </TreeNodesModel>
+  <BehaviorTree ID="Main">
+    <PersistentSequence {attr}="{{idx}}">
+      <AlwaysSuccess/>
+    </PersistentSequence>
+  </BehaviorTree>
+</root>"#
+            ),
+        )
+        .unwrap();
+        let diags = Factory::new().check_files(&[&tmp], None);
+        let _ = std::fs::remove_file(&tmp);
+        diags
+            .into_iter()
+            .filter(|d| d.severity == Severity::Error)
+            .map(|d| d.message)
+            .collect::<Vec<_>>()
+    };
+    assert_eq!(check_body("current_child_idx"), Vec::<String>::new());
+    let typo = check_body("current_child_idz");
+    assert!(typo.iter().any(|m| m.contains("current_child_idz")), "{typo:#?}");
+}
