@@ -5,6 +5,9 @@
 //! * [`register_nodes`] adds the library to a `bt_runtime::Factory` given a [`NavContext`]
 //!   (the ROS link and the navigator's shared state). Without a ROS link the factory still
 //!   knows every ID and port, which is enough to check trees.
+//! * [`state::NavState`]: what nodes read of the robot (pose in any frame through
+//!   [`frames::TransformSource`], smoothed speed, goals) and the navigator parameters Nav2's
+//!   nodes read ([`TreeNodeParams`]).
 //! * [`tree_nodes_model_xml`]: the library's TreeNodesModel for Groot2.
 //! * [`trees_dir`]: the shipped trees (`navigate_paper.xml`, `navigate_w_global_route.xml`,
 //!   `navigate_through_poses_paper.xml`).
@@ -23,22 +26,30 @@
 //! ```
 
 pub mod action_node;
+pub mod frames;
+pub mod leaf_inputs;
 #[cfg(feature = "node")]
 pub mod navigator;
 pub mod nodes;
+pub mod odometry;
 pub mod ros;
+pub mod selector;
+pub mod service_call;
 pub mod state;
+pub mod tick_run;
+pub mod topic_reader;
 pub mod types;
 
 use std::path::PathBuf;
 
 use bt_runtime::Factory;
 
+pub use frames::{TransformError, TransformSource};
 #[cfg(feature = "node")]
 pub use navigator::{run_from_args, spawn_bt_navigator, start, NavigatorError, NavigatorHandle, NavigatorParams};
 pub use ros::RosLink;
-pub use state::NavState;
-pub use types::{GoalsPort, Millis, PathPort, PosePort};
+pub use state::{NavState, TreeNodeParams};
+pub use types::{GoalsPort, IntListPort, Millis, PathPort, PosePort, WaypointStatusesPort};
 
 /// What the library's nodes need: the ROS link (absent in check-only factories) and the shared state.
 #[derive(Debug, Clone, Default)]

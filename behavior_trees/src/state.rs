@@ -1,11 +1,89 @@
 //! The navigator's shared state that tree nodes read without DDS calls: the latest robot pose,
-//! the latest obstacle circles, the current navigation goal(s) and a zero-velocity command hook.
-//! The navigator (or a test) writes it from its subscriptions; nodes read it on every tick.
+//! the latest obstacle circles, the current navigation goal(s), a zero-velocity command hook, the
+//! odometry velocity history, an optional TF source and the navigator parameters Nav2's nodes
+//! read ([`TreeNodeParams`]). The navigator (or a test) writes it from its subscriptions; nodes
+//! read it on every tick. [`NavState::robot_pose_in`] is the one place a node gets the robot pose.
 
 use std::sync::{Arc, Mutex, MutexGuard};
 
-use interfaces::geometry_msgs::PoseStamped;
+use interfaces::builtin_interfaces::Time;
+use interfaces::geometry_msgs::{PoseStamped, Twist};
 use interfaces::omninav_msgs::ObstacleArray;
+
+use crate::frames::{pose_of_transform, PoseUnavailable, TransformSource};
+use crate::odometry::{OdomHistory, VelocitySample};
+
+/// The bt_navigator parameters that Nav2's tree nodes read from their ROS node (Nav2's names),
+/// copied here by the navigator. Defaults: Nav2's, frames as our navigator's.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TreeNodeParams {
+    /// `global_frame`: used by nodes whose `global_frame` port is empty or absent. Default `odom`.
+    pub global_frame: String,
+    /// `robot_base_frame`: used by nodes whose `robot_base_frame` port is empty. Default `base_link`.
+    pub robot_base_frame: String,
+    /// `goal_reached_tol` (m) of `GoalReached`, > 0. Default 0.25.
+    pub goal_reached_tol_m: f64,
+    /// `filter_duration` (s) of the odometry smoother read by `SpeedController`, > 0. Default 0.3.
+    pub filter_duration_s: f64,
+    /// `goal_updater_topic` (geometry_msgs/PoseStamped) of `GoalUpdater`. Default `goal_update`.
+    pub goal_updater_topic: String,
+    /// `goals_updater_topic` (nav_msgs/Goals) of `GoalUpdater`. Default `goals_update`.
+    pub goals_updater_topic: String,
+}
+
+impl Default for TreeNodeParams {
+    fn default() -> Self {
+        TreeNodeParams {
+            global_frame: "odom".into(),
+            robot_base_frame: "base_link".into(),
+            goal_reached_tol_m: 0.25,
+            filter_duration_s: 0.3,
+            goal_updater_topic: "goal_update".into(),
+            goals_updater_topic: "goals_update".into(),
+        }
+    }
+}
+
+/// A [`TreeNodeParams`] value out of range.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("parameter `{key}`: {message}")]
+pub struct InvalidTreeNodeParam {
+    /// Parameter name.
+    pub key: &'static str,
+    /// What is wrong and the allowed range.
+    pub message: String,
+}
+
+impl TreeNodeParams {
+    /// Checks every value: frames and topics non-empty, tolerances finite and > 0.
+    pub fn validate(&self) -> Result<(), InvalidTreeNodeParam> {
+        for (key, v) in [
+            ("global_frame", &self.global_frame),
+            ("robot_base_frame", &self.robot_base_frame),
+            ("goal_updater_topic", &self.goal_updater_topic),
+            ("goals_updater_topic", &self.goals_updater_topic),
+        ] {
+            if v.trim().is_empty() {
+                return Err(InvalidTreeNodeParam {
+                    key,
+                    message: "must not be empty".into(),
+                });
+            }
+        }
+        for (key, v) in [
+            ("goal_reached_tol", self.goal_reached_tol_m),
+            ("filter_duration", self.filter_duration_s),
+        ] {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(InvalidTreeNodeParam {
+                    key,
+                    message: format!("must be a finite number > 0, got {v}"),
+                });
+            }
+        }
+        Ok(())
+    }
+}
 
 /// A hook that commands zero velocity (the navigator publishes a zero `cmd_vel`).
 pub type StopHook = Arc<dyn Fn() + Send + Sync>;
@@ -25,6 +103,12 @@ pub struct NavStateData {
     pub goals: Vec<PoseStamped>,
     /// Incremented every time the navigator accepts a goal or a preemption.
     pub goal_seq: u64,
+    /// Odometry velocity history (see [`NavState::record_velocity`]).
+    pub odom_history: OdomHistory,
+    /// Navigator parameters read by Nav2's nodes.
+    pub params: TreeNodeParams,
+    /// The TF buffer, when the navigator has one.
+    pub tf: Option<Arc<dyn TransformSource>>,
 }
 
 impl std::fmt::Debug for NavStateData {
@@ -35,6 +119,8 @@ impl std::fmt::Debug for NavStateData {
             .field("goal", &self.goal.as_ref().map(|p| p.pose.xy_yaw()))
             .field("goals", &self.goals.len())
             .field("goal_seq", &self.goal_seq)
+            .field("params", &self.params)
+            .field("tf", &self.tf.is_some())
             .finish()
     }
 }
@@ -100,6 +186,90 @@ impl NavState {
                 true
             }
             None => false,
+        }
+    }
+
+    /// Records one odometry velocity (body frame) for the smoother and the stuck detector: the
+    /// navigator calls it for every accepted odometry message.
+    pub fn record_velocity(&self, stamp: Time, twist: &Twist) {
+        let mut d = self.lock();
+        let filter = d.params.filter_duration_s;
+        d.odom_history.push(
+            VelocitySample {
+                stamp_s: stamp.to_secs_f64(),
+                vx_m_s: twist.linear.x,
+                vy_m_s: twist.linear.y,
+                wz_rad_s: twist.angular.z,
+            },
+            filter,
+        );
+    }
+
+    /// Planar speed (m/s) of the mean twist over `filter_duration` (Nav2's OdomSmoother); the
+    /// latest odometry speed while no velocity was recorded.
+    pub fn smoothed_speed_m_s(&self) -> f64 {
+        let d = self.lock();
+        d.odom_history
+            .smoothed_twist()
+            .map_or(d.robot_speed_m_s, |(vx, vy, _)| vx.hypot(vy))
+    }
+
+    /// Forward acceleration between the two latest recorded velocities (m/s^2).
+    pub fn accel_x_m_s2(&self) -> Option<f64> {
+        self.lock().odom_history.accel_x_m_s2()
+    }
+
+    /// The navigator parameters Nav2's nodes read.
+    pub fn tree_node_params(&self) -> TreeNodeParams {
+        self.lock().params.clone()
+    }
+
+    /// Replaces them after [`TreeNodeParams::validate`]; on error the old values stay.
+    pub fn set_tree_node_params(&self, p: TreeNodeParams) -> Result<(), InvalidTreeNodeParam> {
+        p.validate()?;
+        self.lock().params = p;
+        Ok(())
+    }
+
+    /// Installs the TF source robot poses and `TransformAvailable` use.
+    pub fn set_transform_source(&self, tf: Arc<dyn TransformSource>) {
+        self.lock().tf = Some(tf);
+    }
+
+    /// The TF source, if installed.
+    pub fn transform_source(&self) -> Option<Arc<dyn TransformSource>> {
+        self.lock().tf.clone()
+    }
+
+    /// The robot pose in `global_frame` (Nav2's `getCurrentPose(global_frame, robot_base_frame)`);
+    /// an empty frame means the navigator's parameter. With a TF source installed the pose is
+    /// looked up there; without one it is the odometry pose, if that is in `global_frame`.
+    pub fn robot_pose_in(&self, global_frame: &str, robot_base_frame: &str) -> Result<PoseStamped, PoseUnavailable> {
+        let (odom, tf, params) = {
+            let d = self.lock();
+            (d.robot_pose.clone(), d.tf.clone(), d.params.clone())
+        };
+        let global = if global_frame.is_empty() {
+            params.global_frame.as_str()
+        } else {
+            global_frame
+        };
+        let base = if robot_base_frame.is_empty() {
+            params.robot_base_frame.as_str()
+        } else {
+            robot_base_frame
+        };
+        if let Some(tf) = tf {
+            return Ok(pose_of_transform(&tf.lookup_latest(global, base)?));
+        }
+        let odom = odom.ok_or(PoseUnavailable::NoOdometry)?;
+        if odom.header.frame_id == global {
+            Ok(odom)
+        } else {
+            Err(PoseUnavailable::NoTransformSource {
+                asked: global.to_string(),
+                odometry_frame: odom.header.frame_id,
+            })
         }
     }
 }

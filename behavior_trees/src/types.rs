@@ -1,12 +1,14 @@
-//! Port value types with Nav2's type names: poses, paths, goal lists and millisecond durations as
-//! BT port values (newtypes around the `interfaces` messages, because of Rust's orphan rule).
+//! Port value types with Nav2's type names: poses, paths, goal lists, waypoint statuses, integer
+//! lists and millisecond durations as BT port values (newtypes around the `interfaces` messages,
+//! because of Rust's orphan rule), and the planar distances Nav2's nodes measure with.
 
 use std::time::Duration;
 
 use bt_runtime::PortValue;
 use interfaces::builtin_interfaces::Time;
 use interfaces::geometry_msgs::PoseStamped;
-use interfaces::nav_msgs::Path;
+use interfaces::nav2_msgs::WaypointStatus;
+use interfaces::nav_msgs::{Goals, Path};
 
 /// A `geometry_msgs/PoseStamped` port (Nav2's `geometry_msgs::msg::PoseStamped`).
 ///
@@ -113,6 +115,52 @@ impl PortValue for GoalsPort {
     }
 }
 
+impl GoalsPort {
+    /// As `nav_msgs/Goals`; the header is the first pose's (the list carries none of its own).
+    pub fn into_msg(self) -> Goals {
+        Goals {
+            header: self.0.first().map(|g| g.header.clone()).unwrap_or_default(),
+            goals: self.0,
+        }
+    }
+}
+
+/// Nav2 Kilted's `std::vector<nav2_msgs::msg::WaypointStatus>` (NavigateThroughPoses' per-pose
+/// outcome, read and written by `RemovePassedGoals`). No literal form: bind it to an entry.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct WaypointStatusesPort(pub Vec<WaypointStatus>);
+
+impl PortValue for WaypointStatusesPort {
+    const TYPE_NAME: &'static str = "std::vector<nav2_msgs::msg::WaypointStatus>";
+    fn from_port_str(s: &str) -> Result<Self, String> {
+        Err(format!(
+            "waypoint statuses have no literal form; bind the port to a blackboard entry, got `{s}`"
+        ))
+    }
+    fn to_port_string(&self) -> String {
+        format!("{} waypoint statuses", self.0.len())
+    }
+}
+
+/// BT.CPP's `std::vector<int>`; literal `101;102;105` (`;`-separated, as BT.CPP's `convertFromString`).
+#[derive(Debug, Clone, PartialEq, Eq, Default)]
+pub struct IntListPort(pub Vec<i32>);
+
+impl PortValue for IntListPort {
+    const TYPE_NAME: &'static str = "std::vector<int>";
+    fn from_port_str(s: &str) -> Result<Self, String> {
+        s.split(';')
+            .map(str::trim)
+            .filter(|p| !p.is_empty())
+            .map(|p| p.parse::<i32>().map_err(|e| format!("`{p}` is not an integer ({e})")))
+            .collect::<Result<Vec<_>, _>>()
+            .map(IntListPort)
+    }
+    fn to_port_string(&self) -> String {
+        self.0.iter().map(i32::to_string).collect::<Vec<_>>().join(";")
+    }
+}
+
 /// A duration in whole milliseconds (Nav2's `std::chrono::milliseconds`: `server_timeout`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub struct Millis(pub Duration);
@@ -148,6 +196,11 @@ pub fn planar_distance(a: &PoseStamped, b: &PoseStamped) -> f64 {
     (a.pose.position.x - b.pose.position.x).hypot(a.pose.position.y - b.pose.position.y)
 }
 
+/// Length of a polyline of poses (m, planar; Nav2's `calculate_path_length`).
+pub fn path_length(poses: &[PoseStamped]) -> f64 {
+    poses.windows(2).map(|w| planar_distance(&w[0], &w[1])).sum()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -173,5 +226,11 @@ mod tests {
         assert_eq!(p.0.poses.len(), 3);
         assert_eq!(Millis::from_port_str("250").unwrap(), Millis::from_ms(250));
         assert!(Millis::from_port_str("-1").is_err());
+        assert_eq!(
+            IntListPort::from_port_str("101; 104;105").unwrap().0,
+            vec![101, 104, 105]
+        );
+        assert!(IntListPort::from_port_str("1;x").unwrap_err().contains("`x`"));
+        assert!(WaypointStatusesPort::from_port_str("1").is_err());
     }
 }

@@ -1,20 +1,16 @@
 //! `ClearEntireCostmap` (Nav2's ID and ports `service_name`, `server_timeout`): calls the obstacle
 //! layer's clear service (nav2_msgs/srv/ClearEntireCostmap) so detections are forgotten. RUNNING
-//! while waiting for the response (the call runs on tokio, re-sent every [`RESEND_AFTER`] while
-//! unanswered, since a request written before discovery is lost), SUCCESS on the response,
+//! while waiting for the response (a [`ServiceCaller`]: on tokio, re-sent while unanswered, since
+//! a request written before discovery is lost), SUCCESS on the response,
 //! FAILURE after `server_timeout`. Counts one recovery (`number_recoveries`), as Nav2's does.
-
-use std::sync::Arc;
-use std::time::{Duration, Instant};
 
 use bt_runtime::ports::input_port;
 use bt_runtime::{Factory, NodeKind, NodeStatus, PortSpec, Stateful, StatefulAction, TickContext, TickError};
 use interfaces::nav2_msgs::{ClearEntireCostmap as Service, ClearEntireCostmapRequest};
-use tokio::sync::oneshot;
 
-use crate::action_node::{server_timeout, RESEND_AFTER};
+use crate::action_node::server_timeout;
 use crate::nodes::increment_recoveries;
-use crate::ros::{RosLink, ServiceClientOf};
+use crate::service_call::ServiceCaller;
 use crate::types::Millis;
 use crate::NavContext;
 
@@ -34,77 +30,19 @@ pub const PORTS: &[PortSpec] = &[
         .describe("Time (ms) to wait for the service response, discovery included"),
 ];
 
-/// A call in flight: its outcome channel and its task.
-type Pending = (oneshot::Receiver<Result<(), String>>, tokio::task::JoinHandle<()>);
-
 /// The node.
 pub struct ClearEntireCostmap {
-    ros: Option<RosLink>,
-    client: Option<(String, Arc<ServiceClientOf<Service>>)>,
-    pending: Option<Pending>,
+    call: ServiceCaller<Service>,
 }
 
 impl ClearEntireCostmap {
-    fn start(&mut self, ctx: &TickContext<'_>) -> Result<(), String> {
-        let name = ctx
-            .try_input::<String>("service_name")
-            .map_err(|e| e.to_string())?
-            .unwrap_or(DEFAULT_SERVICE.into());
-        let timeout = server_timeout(ctx).map_err(|e| e.to_string())?;
-        let ros = self.ros.clone().ok_or("no ROS link (tree built for checking only)")?;
-        let client = match &self.client {
-            Some((n, c)) if *n == name => c.clone(),
-            _ => {
-                let c = ros.service_client::<Service>(&name).map_err(|e| e.to_string())?;
-                self.client = Some((name.clone(), c.clone()));
-                c
-            }
-        };
-        let (tx, rx) = oneshot::channel();
-        let task = ros.handle().spawn(async move {
-            let deadline = Instant::now() + timeout;
-            loop {
-                let now = Instant::now();
-                if now >= deadline {
-                    let _ = tx.send(Err(format!("service {name} did not answer within {timeout:?}")));
-                    return;
-                }
-                let wait = (deadline - now).min(RESEND_AFTER);
-                match tokio::time::timeout(wait, client.async_call_service(ClearEntireCostmapRequest::default())).await
-                {
-                    Ok(Ok(_)) => {
-                        let _ = tx.send(Ok(()));
-                        return;
-                    }
-                    Ok(Err(e)) => {
-                        let _ = tx.send(Err(format!("service {name}: {e:?}")));
-                        return;
-                    }
-                    Err(_) => tokio::time::sleep(Duration::from_millis(1)).await,
-                }
-            }
-        });
-        self.pending = Some((rx, task));
-        Ok(())
-    }
-
     fn poll(&mut self, ctx: &TickContext<'_>) -> NodeStatus {
-        let Some((rx, _)) = self.pending.as_mut() else {
-            return NodeStatus::Failure;
-        };
-        match rx.try_recv() {
-            Err(oneshot::error::TryRecvError::Empty) => NodeStatus::Running,
-            Ok(Ok(())) => {
-                self.pending = None;
-                NodeStatus::Success
-            }
-            Ok(Err(msg)) => {
-                tracing::warn!("{}: {msg}", ctx.path());
-                self.pending = None;
-                NodeStatus::Failure
-            }
-            Err(oneshot::error::TryRecvError::Closed) => {
-                self.pending = None;
+        match self.call.poll() {
+            None if self.call.is_pending() => NodeStatus::Running,
+            None => NodeStatus::Failure,
+            Some(Ok(_)) => NodeStatus::Success,
+            Some(Err(e)) => {
+                tracing::warn!("{}: {e}", ctx.path());
                 NodeStatus::Failure
             }
         }
@@ -114,8 +52,12 @@ impl ClearEntireCostmap {
 impl StatefulAction for ClearEntireCostmap {
     fn on_start(&mut self, ctx: &mut TickContext<'_>) -> Result<NodeStatus, TickError> {
         increment_recoveries(ctx);
-        if let Err(msg) = self.start(ctx) {
-            tracing::warn!("{}: {msg}", ctx.path());
+        let name = ctx
+            .try_input::<String>("service_name")?
+            .unwrap_or(DEFAULT_SERVICE.into());
+        let timeout = server_timeout(ctx)?;
+        if let Err(e) = self.call.start(&name, ClearEntireCostmapRequest::default(), timeout) {
+            tracing::warn!("{}: {e}", ctx.path());
             return Ok(NodeStatus::Failure);
         }
         ctx.set_running();
@@ -125,9 +67,7 @@ impl StatefulAction for ClearEntireCostmap {
         Ok(self.poll(ctx))
     }
     fn on_halted(&mut self, _ctx: &mut TickContext<'_>) {
-        if let Some((_, task)) = self.pending.take() {
-            task.abort();
-        }
+        self.call.abort();
     }
 }
 
@@ -136,9 +76,7 @@ pub fn register(f: &mut Factory, cx: &NavContext) {
     let ros = cx.ros.clone();
     f.register_node(ID, NodeKind::Action, PORTS, move |_| {
         Ok(Box::new(Stateful(ClearEntireCostmap {
-            ros: ros.clone(),
-            client: None,
-            pending: None,
+            call: ServiceCaller::new(ros.clone()),
         })))
     });
 }

@@ -2,17 +2,17 @@
 //! the previous tick. The first tick of a run only remembers them and returns FAILURE, as Nav2's
 //! `GoalUpdatedCondition` does.
 //!
-//! What starts a run differs from Nav2 on purpose: Nav2 re-remembers whenever the node's status
-//! is IDLE, but BT.CPP 4's decorators (`Inverter`, `ForceFailure`) and reactive controls reset a
-//! completed child to IDLE on every tick, so beside a RUNNING sibling (`ReactiveSequence` with
-//! `Inverter` + `GoalUpdated` + `ReachPose`, the paper's tree) that version could never return
-//! SUCCESS. Here a run is a stretch of consecutive tree ticks that tick this node: a node that
-//! was not ticked on the previous tree tick (the branch was just entered, or a new navigation
-//! started) starts a new run.
+//! What starts a run differs from Nav2 on purpose ([`crate::tick_run::TickRun`]): Nav2
+//! re-remembers whenever the node's status is IDLE, but BT.CPP 4's decorators (`Inverter`,
+//! `ForceFailure`) and reactive controls reset a completed child to IDLE on every tick, so beside
+//! a RUNNING sibling (`ReactiveSequence` with `Inverter` + `GoalUpdated` + `ReachPose`, the
+//! paper's tree) that version could never return SUCCESS. Here a node that was not ticked on the
+//! previous tree tick (the branch was just entered, or a new navigation started) starts a new run.
 
 use bt_runtime::ports::input_port;
 use bt_runtime::{Factory, NodeKind, NodeStatus, PortSpec, TickContext, TickError, TreeNode};
 
+use crate::tick_run::TickRun;
 use crate::types::{GoalsPort, PosePort};
 use crate::NavContext;
 
@@ -34,18 +34,14 @@ pub const PORTS: &[PortSpec] = &[
 pub struct GoalUpdated {
     goal: Option<PosePort>,
     goals: Option<GoalsPort>,
-    /// The tree tick this node was last ticked on (0 = never).
-    last_tree_tick: u64,
+    run: TickRun,
 }
 
 impl TreeNode for GoalUpdated {
     fn tick(&mut self, ctx: &mut TickContext<'_>) -> Result<NodeStatus, TickError> {
         let goal = ctx.try_input::<PosePort>("goal")?;
         let goals = ctx.try_input::<GoalsPort>("goals")?;
-        let now = ctx.tree_tick();
-        let continuing = self.last_tree_tick != 0 && now.saturating_sub(self.last_tree_tick) <= 1;
-        self.last_tree_tick = now;
-        if !continuing {
+        if !self.run.continues(ctx) {
             self.goal = goal;
             self.goals = goals;
             return Ok(NodeStatus::Failure);
