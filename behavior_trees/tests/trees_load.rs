@@ -38,7 +38,9 @@ fn a_misspelt_node_is_reported_with_file_line_and_column() {
 }
 
 /// Without servers every ComputePathToPose fails: the task is tried 1 + 3 times, the global
-/// recovery runs once and the task again 1 + 3 times, then the tree fails. Recoveries counted.
+/// recovery runs once and the task again 1 + 3 times, then the tree fails. The global recovery's
+/// actions are counted (GlobalRecoveryAction, ClearEntireCostmap); the pauses between retries
+/// are the tree's own Sleep, not recovery actions.
 #[test]
 fn paper_tree_retries_then_fails_when_nothing_answers() {
     for t in &TREES[..2] {
@@ -72,9 +74,9 @@ fn paper_tree_retries_then_fails_when_nothing_answers() {
             .count();
         assert_eq!(plans, 8, "{t}: 2 x (1 + 3) planning attempts");
         let recoveries: i32 = tree.get("number_recoveries").unwrap_or(0);
-        assert!(
-            recoveries >= 7,
-            "{t}: 6 contextual + 1 global recoveries at least, got {recoveries}"
+        assert_eq!(
+            recoveries, 2,
+            "{t}: GlobalRecoveryAction and ClearEntireCostmap once each"
         );
     }
 }

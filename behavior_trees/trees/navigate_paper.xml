@@ -29,6 +29,8 @@
     path="{path}", the controller would chase a pose path_lookahead ahead on it, and a target
     never more than 0.6 m away makes the NMPC drive at a third of its wheel-speed limit: sim1
     took 46 s instead of 29 s.)
+  Pauses are BT.CPP's Sleep, timed in the tree: Nav2's Wait is the behavior server's action
+  and fails without that server.
 -->
 <root BTCPP_format="4" main_tree_to_execute="NavigatePaper">
 
@@ -43,7 +45,7 @@
           <ForceSuccess>
             <ClearEntireCostmap name="ClearObstacles-Global" service_name="obstacle_layer/clear_entirely_obstacle_layer"/>
           </ForceSuccess>
-          <Wait wait_duration="2.0"/>
+          <Sleep msec="2000"/>
         </Sequence>
       </RecoveryNode>
     </Sequence>
@@ -70,16 +72,16 @@
           <ForceSuccess>
             <ClearEntireCostmap name="ClearObstacles-Plan" service_name="obstacle_layer/clear_entirely_obstacle_layer"/>
           </ForceSuccess>
-          <Wait wait_duration="0.5"/>
+          <Sleep msec="500"/>
         </Sequence>
         <Sequence name="ReachFailed">
           <ScriptCondition code="reach_pose_error_code == 9202 || reach_pose_error_code == 9201"/>
           <ForceSuccess>
             <ClearEntireCostmap name="ClearObstacles-Reach" service_name="obstacle_layer/clear_entirely_obstacle_layer"/>
           </ForceSuccess>
-          <Wait wait_duration="1.0"/>
+          <Sleep msec="1000"/>
         </Sequence>
-        <Wait name="WaitAndRetry" wait_duration="1.0"/>
+        <Sleep name="WaitAndRetry" msec="1000"/>
       </Fallback>
     </RecoveryNode>
   </BehaviorTree>

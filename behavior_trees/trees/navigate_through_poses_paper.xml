@@ -7,6 +7,8 @@
   FAILED, PENDING) in the feedback and the result. A failing pose fails the
   loop; the global recovery then runs and the loop starts again from the first pose not yet
   reached (poses within 0.3 m of the robot are skipped).
+  Pauses are BT.CPP's Sleep, timed in the tree: Nav2's Wait is the behavior server's action
+  and fails without that server.
 -->
 <root BTCPP_format="4" main_tree_to_execute="NavigateThroughPosesPaper">
   <include path="navigate_paper.xml"/>
@@ -24,7 +26,7 @@
           <ForceSuccess>
             <ClearEntireCostmap name="ClearObstacles-Global" service_name="obstacle_layer/clear_entirely_obstacle_layer"/>
           </ForceSuccess>
-          <Wait wait_duration="2.0"/>
+          <Sleep msec="2000"/>
         </Sequence>
       </RecoveryNode>
     </Sequence>

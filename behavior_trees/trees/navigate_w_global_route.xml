@@ -11,6 +11,8 @@
   goal replans the route. (Handing the route's 0.1 m-spaced poses one by one to ReachPose made
   the robot stop at each: 280 s through the corridor against 73 s along the route.) Keys as in
   navigate_paper.xml, plus {route}.
+  Pauses are BT.CPP's Sleep, timed in the tree: Nav2's Wait is the behavior server's action
+  and fails without that server.
 -->
 <root BTCPP_format="4" main_tree_to_execute="NavigateWithGlobalRoute">
 
@@ -25,7 +27,7 @@
           <ForceSuccess>
             <ClearEntireCostmap name="ClearObstacles-Global" service_name="obstacle_layer/clear_entirely_obstacle_layer"/>
           </ForceSuccess>
-          <Wait wait_duration="2.0"/>
+          <Sleep msec="2000"/>
         </Sequence>
       </RecoveryNode>
     </Sequence>
@@ -73,16 +75,16 @@
           <ForceSuccess>
             <ClearEntireCostmap name="ClearObstacles-Plan" service_name="obstacle_layer/clear_entirely_obstacle_layer"/>
           </ForceSuccess>
-          <Wait wait_duration="0.5"/>
+          <Sleep msec="500"/>
         </Sequence>
         <Sequence name="ReachFailed">
           <ScriptCondition code="reach_pose_error_code == 9202 || reach_pose_error_code == 9201"/>
           <ForceSuccess>
             <ClearEntireCostmap name="ClearObstacles-Reach" service_name="obstacle_layer/clear_entirely_obstacle_layer"/>
           </ForceSuccess>
-          <Wait wait_duration="1.0"/>
+          <Sleep msec="1000"/>
         </Sequence>
-        <Wait name="WaitAndRetry" wait_duration="1.0"/>
+        <Sleep name="WaitAndRetry" msec="1000"/>
       </Fallback>
     </RecoveryNode>
   </BehaviorTree>

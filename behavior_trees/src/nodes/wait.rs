@@ -1,89 +1,58 @@
-//! `Wait` (Nav2's ID and ports): RUNNING for `wait_duration` seconds on the tree's clock, then
-//! SUCCESS. Nav2 runs it on its behavior server; we time it in the node (no server), and accept
-//! `server_name` / `server_timeout` / `error_code_id` / `error_msg` so Nav2 trees load. Counts one
-//! recovery (`number_recoveries`), as Nav2's does.
-
-use std::time::Duration;
+//! `Wait` (Nav2's ID, ports, default and error codes): asks the behavior server's `wait` action
+//! (nav2_msgs/action/Wait, Kilted layout) to wait `wait_duration` s; a negative duration is
+//! taken as its absolute value, as Nav2 does. Each start counts one recovery in the root
+//! blackboard's `number_recoveries`, as Nav2's does. No server: FAILURE with `TIMEOUT` (741)
+//! after `server_timeout`.
+//!
+//! No local fallback: Nav2's Wait is the server's behavior (a Nav2 tree with Wait does not even
+//! load without a `wait` server), and waiting in the tree when the server is missing would hide
+//! a missing behavior server behind a SUCCESS. For a pause in the tree itself, BT.CPP's
+//! `<Sleep msec="..."/>` is the node.
+//!
+//! Usage in XML:
+//! ```xml
+//! <Wait wait_duration="5.0" error_code_id="{wait_error_code}" error_msg="{wait_error_msg}"/>
+//! ```
 
 use bt_runtime::ports::input_port;
-use bt_runtime::{Factory, NodeStatus, PortSpec, Stateful, StatefulAction, TickContext, TickError};
+use bt_runtime::{PortSpec, TickContext};
+use interfaces::nav2_msgs::{Wait as Action, WaitGoal, WaitResult};
 
-use crate::action_node::generic_ports;
-use crate::nodes::increment_recoveries;
-use crate::NavContext;
+use crate::action_node::{ActionLeaf, LeafError};
+use crate::leaf_inputs::{finite_input, result_error, seconds_to_duration};
 
 /// XML ID.
 pub const ID: &str = "Wait";
 
-/// Ports (Nav2's).
-pub fn ports() -> &'static [PortSpec] {
-    let mut v = vec![input_port::<f64>("wait_duration")
-        .default_value("1.0")
-        .describe("Wait time (s)")];
-    v.extend(generic_ports("wait"));
-    Box::leak(v.into_boxed_slice())
-}
-
-/// The node.
+/// The leaf.
 #[derive(Debug, Default)]
-pub struct Wait {
-    until: Option<Duration>,
-}
+pub struct Wait;
 
-impl StatefulAction for Wait {
-    fn on_start(&mut self, ctx: &mut TickContext<'_>) -> Result<NodeStatus, TickError> {
-        let s: f64 = ctx.try_input("wait_duration")?.unwrap_or(1.0);
-        if !s.is_finite() || s < 0.0 {
-            return Err(ctx.error(format!("wait_duration must be a number of seconds >= 0, got {s}")));
-        }
-        increment_recoveries(ctx);
-        if s == 0.0 {
-            return Ok(NodeStatus::Success);
-        }
-        let Some(until) = Duration::try_from_secs_f64(s)
-            .ok()
-            .and_then(|d| ctx.now().checked_add(d))
-        else {
-            return Err(ctx.error(format!("wait_duration {s} s is too large to wait for")));
-        };
-        ctx.set_running();
-        self.until = Some(until);
-        Ok(NodeStatus::Running)
+impl ActionLeaf for Wait {
+    type Action = Action;
+    const ID: &'static str = ID;
+    const DEFAULT_SERVER_NAME: &'static str = "wait";
+    const TIMEOUT_CODE: u16 = WaitResult::TIMEOUT;
+    const UNKNOWN_CODE: u16 = WaitResult::UNKNOWN;
+
+    fn own_ports() -> Vec<PortSpec> {
+        vec![input_port::<f64>("wait_duration")
+            .default_value("1.0")
+            .describe("Wait time (s)")]
     }
-    fn on_running(&mut self, ctx: &mut TickContext<'_>) -> Result<NodeStatus, TickError> {
-        match self.until {
-            Some(t) if ctx.now() < t => Ok(NodeStatus::Running),
-            _ => {
-                self.until = None;
-                Ok(NodeStatus::Success)
-            }
+
+    fn goal_from_ports(&mut self, ctx: &TickContext<'_>) -> Result<WaitGoal, LeafError> {
+        let code = WaitResult::UNKNOWN;
+        let s = finite_input(ctx, "wait_duration", 1.0, code)?;
+        if s < 0.0 && !ctx.status().is_active() {
+            tracing::warn!("{}: wait_duration {s} is negative, waiting {} s", ctx.path(), -s);
         }
+        Ok(WaitGoal {
+            time: seconds_to_duration(ctx, "wait_duration", s.abs(), code)?,
+        })
     }
-    fn on_halted(&mut self, _ctx: &mut TickContext<'_>) {
-        self.until = None;
-    }
-}
 
-/// Registers `Wait`.
-pub fn register(f: &mut Factory, _cx: &NavContext) {
-    f.register_node(ID, bt_runtime::NodeKind::Action, ports(), |_| {
-        Ok(Box::new(Stateful(Wait::default())))
-    });
-}
-
-#[cfg(test)]
-mod tests {
-    use crate::NavContext;
-
-    #[test]
-    fn a_huge_wait_duration_is_an_error_not_a_panic() {
-        let xml = r#"<root BTCPP_format="4"><BehaviorTree ID="T">
-            <Wait wait_duration="1e30"/>
-          </BehaviorTree></root>"#;
-        let mut t = crate::factory(&NavContext::offline())
-            .create_tree_from_text(xml, None)
-            .expect("tree");
-        let e = t.tick_once().expect_err("cannot wait 1e30 s");
-        assert!(e.to_string().contains("too large"), "{e}");
+    fn result_error(r: &WaitResult) -> LeafError {
+        result_error(r.error_code, &r.error_msg)
     }
 }

@@ -9,7 +9,7 @@
           <RecoveryNode number_of_retries="1">
             <ComputePathToPose goal="{goal}" path="{path}"
                                error_code_id="{compute_path_error_code}" error_msg="{compute_path_error_msg}"/>
-            <Wait wait_duration="0.05"/>
+            <Sleep msec="50"/>
           </RecoveryNode>
           <ReactiveSequence>
             <Inverter _onFailure="replan := true"><GoalUpdated goal="{goal}"/></Inverter>
