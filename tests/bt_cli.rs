@@ -152,3 +152,25 @@ fn nodes_prints_the_model_xml() {
     assert!(out.contains(r#"<input_port name="number_of_retries" type="int" default="1">"#));
     assert!(out.contains(r#"<Action ID="Sleep">"#));
 }
+
+#[test]
+fn check_knows_the_navigators_nodes_and_nav2s_catalogue() {
+    let trees = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("behavior_trees/trees");
+    for t in [
+        "navigate_paper.xml",
+        "navigate_to_pose_nav2_style.xml",
+        "navigate_through_poses_nav2_style.xml",
+    ] {
+        let (code, out, err) = omninav(&["bt", "check", trees.join(t).to_str().unwrap()]);
+        assert_eq!((code, out.as_str()), (0, ""), "{t}: {err}");
+    }
+    let typo = write(
+        "typo.xml",
+        r#"<root BTCPP_format="4"><BehaviorTree ID="M"><FollowPath path="{path}" controler_id="X"/></BehaviorTree></root>"#,
+    );
+    let (code, out, _) = omninav(&["bt", "check", typo.to_str().unwrap()]);
+    assert_eq!(code, 1);
+    assert!(out.contains("controler_id"), "{out}");
+    let (_, nodes, _) = omninav(&["bt", "nodes"]);
+    assert!(nodes.contains(r#"<Action ID="FollowPath">"#), "{nodes}");
+}

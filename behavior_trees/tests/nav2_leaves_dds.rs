@@ -1,6 +1,6 @@
 //! Nav2's action leaves, selectors, `GoalUpdater` and `IsPathValid` against real ros2-client
 //! servers and publishers in the same process over DDS on loopback (each node its own Context,
-//! domains 160..168): the Kilted goal each leaf sends from its ports, the result codes it writes,
+//! domains 160..171): the Kilted goal each leaf sends from its ports, the result codes it writes,
 //! the timeout codes without a server, FollowPath's re-send rules, topic-driven selection.
 
 mod common;
@@ -444,4 +444,114 @@ async fn is_path_valid_asks_the_service_and_fails_without_it() {
     bad.set("path", PathPort(line(2)));
     let e = bad.tick_once().unwrap_err().to_string();
     assert!(e.contains("max_cost"), "{e}");
+}
+
+/// How many goals `server` received so far.
+fn goals_seen<A: RosAction>(server: &mut common::FakeServer<A>) -> usize {
+    let mut n = 0;
+    while let Ok(ev) = server.seen.try_recv() {
+        if matches!(ev, Seen::Goal(..)) {
+            n += 1;
+        }
+    }
+    n
+}
+
+/// The obstacle layer's clear service on `domain`, answering every request.
+fn clear_service(domain: u16) -> (NodeRuntime, tokio::task::JoinHandle<()>) {
+    let (mut rt, _) = NodeRuntime::new::<NoParams>(NodeConfig::new("obstacle_layer", domain)).unwrap();
+    let server = rt
+        .service_server::<ClearEntireCostmap>("~/clear_entirely_obstacle_layer")
+        .unwrap();
+    let task = tokio::spawn(async move {
+        while let Ok((id, _)) = server.async_receive_request().await {
+            let _ = server
+                .async_send_response(id, ClearEntireCostmapResponse::default())
+                .await;
+        }
+    });
+    (rt, task)
+}
+
+fn nav2_style_tree(domain: u16) -> (RosLink, Tree) {
+    let (rt, _) = NodeRuntime::new::<NoParams>(NodeConfig::new("bt_navigator", domain)).unwrap();
+    let ros = RosLink::new(rt, tokio::runtime::Handle::current());
+    let cx = NavContext {
+        ros: Some(ros.clone()),
+        ..NavContext::default()
+    };
+    let mut tree = behavior_trees::factory(&cx)
+        .create_tree_from_file(
+            behavior_trees::trees_dir().join("navigate_to_pose_nav2_style.xml"),
+            None,
+        )
+        .unwrap_or_else(|e| panic!("{e}"));
+    tree.set("goal", PosePort(pose(3.0, 0.0)));
+    tree.set("number_recoveries", 0i32);
+    tree.set("server_timeout", Millis::from_ms(3000));
+    (ros, tree)
+}
+
+/// Our Nav2-style tree against servers: a planner that never finds a path makes every round
+/// plan, clear, replan, then run the next general recovery; after 1 + 6 rounds it fails.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn nav2_style_tree_recovers_in_rounds_while_planning_fails() {
+    let no_path = ComputePathToPoseResult {
+        error_code: ComputePathToPoseResult::NO_VALID_PATH,
+        ..Default::default()
+    };
+    let ok = Duration::from_millis(10);
+    let _planner = fake_server::<ComputePathToPose, _>(170, "planner_server", "compute_path_to_pose", move |_| {
+        Script::Abort(ok, no_path.clone())
+    });
+    let _clear = clear_service(170);
+    let mut spin = fake_server::<Spin, _>(170, "behavior_spin", "spin", move |_| {
+        Script::Succeed(ok, SpinResult::default())
+    });
+    let mut wait = fake_server::<Wait, _>(170, "behavior_wait", "wait", move |_| {
+        Script::Succeed(ok, WaitResult::default())
+    });
+    let mut backup = fake_server::<BackUp, _>(170, "behavior_backup", "backup", move |_| {
+        Script::Succeed(ok, BackUpResult::default())
+    });
+    let (_ros, mut tree) = nav2_style_tree(170);
+    assert_eq!(
+        tick_until_done(&mut tree, Duration::from_secs(40)).await,
+        NodeStatus::Failure
+    );
+    assert_eq!(
+        tree.get::<u16>("compute_path_error_code"),
+        Some(ComputePathToPoseResult::NO_VALID_PATH)
+    );
+    // Six general recoveries in turn: clear, spin, wait, backup, clear, spin.
+    assert_eq!(
+        (goals_seen(&mut spin), goals_seen(&mut wait), goals_seen(&mut backup)),
+        (2, 1, 1)
+    );
+    // 7 contextual clears + 2 general clears + spin, spin, wait, backup.
+    assert_eq!(tree.get::<i32>("number_recoveries"), Some(13));
+}
+
+/// And with a planner and a controller that succeed: the path is planned, followed, SUCCESS.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn nav2_style_tree_plans_and_follows_the_path() {
+    let _planner = fake_server::<ComputePathToPose, _>(171, "planner_server", "compute_path_to_pose", |_| {
+        Script::Succeed(
+            Duration::from_millis(10),
+            ComputePathToPoseResult {
+                path: line(4),
+                ..Default::default()
+            },
+        )
+    });
+    let mut controller = fake_server::<FollowPath, _>(171, "controller_server", "follow_path", |_| {
+        Script::Succeed(Duration::from_millis(200), FollowPathResult::default())
+    });
+    let (_ros, mut tree) = nav2_style_tree(171);
+    assert_eq!(tick_until_done(&mut tree, LIMIT).await, NodeStatus::Success);
+    assert_eq!(tree.get::<i32>("number_recoveries"), Some(0));
+    match controller.seen.try_recv() {
+        Ok(Seen::Goal(_, g)) => assert_eq!(g.path.poses.len(), 4, "the planned path"),
+        other => panic!("expected a FollowPath goal, got {other:?}"),
+    }
 }

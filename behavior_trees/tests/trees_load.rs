@@ -12,6 +12,8 @@ const TREES: &[&str] = &[
     "navigate_paper.xml",
     "navigate_w_global_route.xml",
     "navigate_through_poses_paper.xml",
+    "navigate_to_pose_nav2_style.xml",
+    "navigate_through_poses_nav2_style.xml",
 ];
 
 #[test]
@@ -79,4 +81,64 @@ fn paper_tree_retries_then_fails_when_nothing_answers() {
             "{t}: GlobalRecoveryAction and ClearEntireCostmap once each"
         );
     }
+}
+
+/// Our Nav2-style tree without servers (no ROS link: every leaf fails at once): the planning
+/// failure (UNKNOWN 200, one a planner recovery can help with) runs the contextual clear, which
+/// fails too; then every general recovery is tried in turn (RoundRobin), all fail, and the tree
+/// fails. Each recovery action counts itself, as in Nav2.
+#[test]
+fn nav2_style_tree_tries_every_recovery_then_fails_when_nothing_answers() {
+    let cx = NavContext::offline();
+    let mut f = factory(&cx);
+    let clock = ManualClock::new();
+    f.set_clock(Arc::new(clock.clone()));
+    let mut tree = f
+        .create_tree_from_file(trees_dir().join("navigate_to_pose_nav2_style.xml"), None)
+        .unwrap();
+    tree.set(
+        "goal",
+        PosePort(PoseStamped::from_xy_yaw("odom", Default::default(), 1.0, 0.0, 0.0)),
+    );
+    tree.set("number_recoveries", 0i32);
+    let rec = bt_runtime::TransitionRecorder::new();
+    let log = rec.transitions.clone();
+    tree.add_observer(Box::new(rec));
+    assert_eq!(tree.tick_once().unwrap(), NodeStatus::Failure);
+    let failed: Vec<String> = log
+        .lock()
+        .unwrap()
+        .iter()
+        .filter(|tr| tr.new == NodeStatus::Failure)
+        .map(|tr| tr.path.rsplit('/').next().unwrap_or("").to_string())
+        .filter(|n| {
+            [
+                "ComputePathToPose",
+                "ClearObstacles",
+                "Spin",
+                "Wait",
+                "BackUp",
+                "FollowPath",
+            ]
+            .iter()
+            .any(|k| n.starts_with(k))
+        })
+        .collect();
+    let names: Vec<&str> = failed.iter().map(|n| n.split("::").next().unwrap_or("")).collect();
+    assert_eq!(
+        names,
+        [
+            "ComputePathToPose",
+            "ClearObstacles-Planning",
+            "ClearObstacles-General",
+            "Spin",
+            "Wait",
+            "BackUp"
+        ]
+    );
+    assert_eq!(
+        tree.get::<i32>("number_recoveries"),
+        Some(5),
+        "the clears, Spin, Wait and BackUp"
+    );
 }

@@ -1,4 +1,6 @@
-//! `omninav bt`: check, list and run behavior trees with the built-in nodes.
+//! `omninav bt`: check, list and run behavior trees. `check` and `nodes` know bt_navigator's
+//! node library (ours and Nav2's catalogue, `behavior_trees`) besides the built-in nodes; `run`
+//! ticks trees of built-in nodes only (our nodes need the navigator's servers).
 
 use std::path::PathBuf;
 
@@ -14,7 +16,8 @@ pub struct BtArgs {
 /// The `omninav bt` subcommands.
 #[derive(clap::Subcommand)]
 pub enum BtCommand {
-    /// Load and check tree files; print every error as `file:line:column: message`.
+    /// Load and check tree files against bt_navigator's node library; print every error as
+    /// `file:line:column: message`.
     Check {
         /// Tree files (BT.CPP 4 or 3 XML).
         #[arg(required = true)]
@@ -23,7 +26,7 @@ pub enum BtCommand {
         #[arg(long)]
         model: Option<PathBuf>,
     },
-    /// Print the registry's TreeNodesModel XML (built-in nodes).
+    /// Print the TreeNodesModel XML of bt_navigator's node library (built-in nodes included).
     Nodes,
     /// Build a tree with the built-in nodes and tick it until it is not RUNNING; print JSON.
     Run {
@@ -43,7 +46,7 @@ pub fn run(args: BtArgs) -> anyhow::Result<u8> {
     match args.command {
         BtCommand::Check { files, model } => Ok(check(&files, model.as_deref())),
         BtCommand::Nodes => {
-            print!("{}", Factory::new().tree_nodes_model_xml(true));
+            print!("{}", navigator_factory().tree_nodes_model_xml(true));
             Ok(0)
         }
         BtCommand::Run { file, tree, max_ticks } => {
@@ -54,8 +57,13 @@ pub fn run(args: BtArgs) -> anyhow::Result<u8> {
     }
 }
 
+/// The factory bt_navigator builds its trees with, without a ROS link (enough to check trees).
+fn navigator_factory() -> Factory {
+    behavior_trees::factory(&behavior_trees::NavContext::offline())
+}
+
 fn check(files: &[PathBuf], model: Option<&std::path::Path>) -> u8 {
-    let factory = Factory::new();
+    let factory = navigator_factory();
     let paths: Vec<&std::path::Path> = files.iter().map(PathBuf::as_path).collect();
     let diags = factory.check_files(&paths, model);
     let mut errors = 0;
