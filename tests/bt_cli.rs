@@ -42,7 +42,7 @@ fn run_prints_status_ticks_and_sorted_blackboard() {
     assert_eq!(code, 0, "{out}");
     assert_eq!(
         out.trim(),
-        r#"{"status": "FAILURE", "ticks": ["RUNNING","RUNNING","RUNNING","FAILURE"], "blackboard": {"big":"1e21","half":"0.5","n":"3","name":"bot","ok":"true"}}"#
+        r#"{"status": "FAILURE", "ticks": ["RUNNING","RUNNING","RUNNING","FAILURE"], "blackboard": {"big":"1e21","half":"0.5","n":"3","name":"bot","ok":"1"}}"#
     );
 }
 
@@ -151,4 +151,142 @@ fn nodes_prints_the_model_xml() {
     assert!(out.contains(r#"<Control ID="RecoveryNode">"#));
     assert!(out.contains(r#"<input_port name="number_of_retries" type="int" default="1">"#));
     assert!(out.contains(r#"<Action ID="Sleep">"#));
+}
+
+/// Issue 14: `Repeat num_cycles="-1"` over a synchronous child yields between cycles (BT.CPP 4's
+/// RUNNING + wake-up), so `bt run` stops at `--max-ticks` instead of spinning inside one tick.
+#[test]
+fn run_stops_an_endless_repeat_at_max_ticks() {
+    let f = write(
+        "endless.xml",
+        r#"<root BTCPP_format="4"><BehaviorTree ID="Main">
+  <Repeat num_cycles="-1"><Script code="n := 1"/></Repeat>
+</BehaviorTree></root>"#,
+    );
+    let (code, out, _) = omninav(&["bt", "run", f.to_str().unwrap(), "--max-ticks", "4"]);
+    assert_eq!(code, 0, "{out}");
+    assert_eq!(
+        out.trim(),
+        r#"{"status": "RUNNING", "ticks": ["RUNNING","RUNNING","RUNNING","RUNNING"], "blackboard": {"n":"1"}}"#
+    );
+}
+
+/// A FIFO, `/dev/zero`, a too large file, as the tree or as an `<include>`: refused at once with
+/// a located error naming the limit (a FIFO would block the read, `/dev/zero` never ends).
+#[cfg(unix)]
+#[test]
+fn run_refuses_unbounded_tree_files_at_once() {
+    let dir = std::env::temp_dir().join(format!("bt_cli_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let fifo = dir.join("tree.fifo");
+    let _ = std::fs::remove_file(&fifo);
+    let made = Command::new("mkfifo").arg(&fifo).status().expect("mkfifo runs");
+    assert!(made.success());
+    let started = std::time::Instant::now();
+    for path in [fifo.to_str().unwrap(), "/dev/zero"] {
+        let (code, out, _) = omninav(&["bt", "run", path]);
+        assert_eq!(code, 1, "{out}");
+        assert!(out.contains("not a regular file"), "{path}: {out}");
+        let include = write(
+            "include_dev.xml",
+            &format!(r#"<root BTCPP_format="4"><include path="{path}"/><BehaviorTree ID="M"><AlwaysSuccess/></BehaviorTree></root>"#),
+        );
+        let (code, out, _) = omninav(&["bt", "check", include.to_str().unwrap()]);
+        assert_eq!(code, 1, "{out}");
+        assert!(
+            out.contains("include_dev.xml:1:24: cannot read included file") && out.contains("not a regular file"),
+            "{path}: {out}"
+        );
+    }
+    let big = dir.join("big.xml");
+    let mut text = String::from(r#"<root BTCPP_format="4"><BehaviorTree ID="M"><AlwaysSuccess/></BehaviorTree>"#);
+    text.push_str(&"<!-- padding -->".repeat(600_000));
+    text.push_str("</root>");
+    std::fs::write(&big, text).unwrap();
+    let (code, out, _) = omninav(&["bt", "run", big.to_str().unwrap()]);
+    assert_eq!(code, 1, "{out}");
+    assert!(out.contains("8388608-byte limit (LoaderSettings::max_file_bytes)"), "{out}");
+    assert!(started.elapsed() < std::time::Duration::from_secs(20), "{:?}", started.elapsed());
+}
+
+/// 100,000 attributes on one element, 100,000 nested elements: rejected fast, located, naming
+/// the limit.
+#[test]
+fn check_rejects_huge_attribute_counts_and_nesting_fast() {
+    let mut attrs = String::new();
+    for i in 0..100_000 {
+        attrs.push_str(&format!(" a{i}=\"1\""));
+    }
+    let wide = write(
+        "wide.xml",
+        &format!(r#"<root BTCPP_format="4"><BehaviorTree ID="M"><AlwaysSuccess{attrs}/></BehaviorTree></root>"#),
+    );
+    let deep = write(
+        "deep.xml",
+        &format!(
+            r#"<root BTCPP_format="4"><BehaviorTree ID="M">{}{}</BehaviorTree></root>"#,
+            "<Inverter>".repeat(100_000),
+            "</Inverter>".repeat(100_000)
+        ),
+    );
+    let started = std::time::Instant::now();
+    let (code, out, _) = omninav(&["bt", "check", wide.to_str().unwrap()]);
+    assert_eq!(code, 1, "{out}");
+    assert!(
+        out.contains("wide.xml:1:45: <AlwaysSuccess> has more than 256 attributes (LoaderSettings::max_attributes)"),
+        "{out}"
+    );
+    let (code, out, _) = omninav(&["bt", "check", deep.to_str().unwrap()]);
+    assert_eq!(code, 1, "{out}");
+    assert!(
+        out.contains("elements nested deeper than 256 levels (LoaderSettings::max_depth)"),
+        "{out}"
+    );
+    assert!(started.elapsed() < std::time::Duration::from_secs(10), "{:?}", started.elapsed());
+}
+
+/// Nav2's `nav2_tree_nodes.xml` shape (issue 12): comments, `<bidirectional_port>`, empty
+/// `<Decorator>` bodies, descriptions in quotes, `default` attributes, built-in IDs declared again.
+#[test]
+fn check_accepts_a_nav2_style_model_file() {
+    let model = write(
+        "nav2_model.xml",
+        r#"<?xml version="1.0"?>
+<!-- a model in the shape of nav2_behavior_tree/nav2_tree_nodes.xml -->
+<root BTCPP_format="4">
+  <TreeNodesModel>
+    <!-- ####### ACTION NODES ####### -->
+    <Action ID="SmoothPath">
+      <input_port name="smoother_id" default="SmoothPath"/>
+      <output_port name="error_code_id">"Smooth Path error code"</output_port>
+    </Action>
+    <Condition ID="IsStuck"/>
+    <Control ID="RoundRobin">
+      <input_port name="wrap_around" default="false">Enable wrap-around</input_port>
+    </Control>
+    <Control ID="PersistentSequence">
+      <bidirectional_port name="current_child_idx">Index of the child to execute</bidirectional_port>
+    </Control>
+    <Decorator ID="SingleTrigger">
+    </Decorator>
+  </TreeNodesModel>
+</root>"#,
+    );
+    let tree = write(
+        "nav2_use.xml",
+        r#"<root BTCPP_format="4"><BehaviorTree ID="M">
+  <PersistentSequence current_child_idx="{idx}">
+    <SmoothPath error_code_id="{code}"/>
+    <SingleTrigger><IsStuck/></SingleTrigger>
+  </PersistentSequence>
+</BehaviorTree></root>"#,
+    );
+    let (code, out, _) = omninav(&[
+        "bt",
+        "check",
+        tree.to_str().unwrap(),
+        "--model",
+        model.to_str().unwrap(),
+    ]);
+    assert_eq!((code, out.as_str()), (0, ""));
 }

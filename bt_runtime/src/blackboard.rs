@@ -30,6 +30,9 @@ pub struct Entry {
     pub stamp: Duration,
     /// Scope that owns the entry.
     pub scope: ScopeId,
+    /// Removed by `UnsetBlackboard` (BT.CPP erases the key): the entry reads as absent until
+    /// written again (it keeps its index, so ports bound to it stay bound).
+    pub unset: bool,
 }
 
 /// One blackboard (BT.CPP's `Blackboard`): its own keys plus how it reaches its parent.
@@ -48,10 +51,27 @@ pub struct Scope {
 }
 
 /// All blackboards of one tree.
-#[derive(Debug, Clone)]
+#[derive(Debug)]
 pub struct BlackboardStore {
     pub(crate) scopes: Vec<Scope>,
     pub(crate) entries: Vec<Entry>,
+    /// Unique per store (a clone gets its own): scripts cache entry handles per `(uid, scope)`.
+    uid: u64,
+}
+
+fn next_store_uid() -> u64 {
+    static NEXT: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(1);
+    NEXT.fetch_add(1, std::sync::atomic::Ordering::Relaxed)
+}
+
+impl Clone for BlackboardStore {
+    fn clone(&self) -> Self {
+        BlackboardStore {
+            scopes: self.scopes.clone(),
+            entries: self.entries.clone(),
+            uid: next_store_uid(),
+        }
+    }
 }
 
 impl Default for BlackboardStore {
@@ -66,6 +86,7 @@ impl BlackboardStore {
         BlackboardStore {
             scopes: vec![Scope::default()],
             entries: Vec::new(),
+            uid: next_store_uid(),
         }
     }
 
@@ -77,6 +98,11 @@ impl BlackboardStore {
             ..Scope::default()
         });
         self.scopes.len() - 1
+    }
+
+    /// Number of scopes (the root tree's and one per SubTree instance).
+    pub fn scope_count(&self) -> usize {
+        self.scopes.len()
     }
 
     /// The scope `id`.
@@ -105,7 +131,9 @@ impl BlackboardStore {
         }
         let s = &self.scopes[scope];
         if let Some(id) = s.entries.get(key) {
-            return Some(*id);
+            if !self.entries[*id].unset {
+                return Some(*id);
+            }
         }
         let parent = s.parent?;
         if let Some(ext) = s.remap.get(key) {
@@ -123,8 +151,9 @@ impl BlackboardStore {
         if let Some(k) = key.strip_prefix('@') {
             return self.get_or_create(0, k, type_name, parse);
         }
-        if let Some(id) = self.scopes[scope].entries.get(key) {
-            return *id;
+        if let Some(&id) = self.scopes[scope].entries.get(key) {
+            self.entries[id].unset = false;
+            return id;
         }
         if let Some(parent) = self.scopes[scope].parent {
             if let Some(ext) = self.scopes[scope].remap.get(key).cloned() {
@@ -143,6 +172,7 @@ impl BlackboardStore {
             sequence_id: 0,
             stamp: Duration::ZERO,
             scope,
+            unset: false,
         });
         self.scopes[scope].entries.insert(key.to_string(), id);
         id
@@ -162,6 +192,7 @@ impl BlackboardStore {
             sequence_id: 0,
             stamp: Duration::ZERO,
             scope,
+            unset: false,
         });
         self.scopes[scope].entries.insert(key.to_string(), id);
         id
@@ -173,12 +204,23 @@ impl BlackboardStore {
             .and_then(|id| T::from_value(&self.entries[id].value))
     }
 
-    /// Writes `key` (creating it with type `T` if needed).
+    /// Writes `key` (creating it with type `T` if needed). A string written into an entry whose
+    /// port declared another type is converted with that type's parser, as BT.CPP's
+    /// `Blackboard::set` does (kept as a string when it does not parse).
     pub fn set<T: PortValue>(&mut self, scope: ScopeId, key: &str, value: T, now: Duration) {
         let id = match self.resolve(scope, key) {
             Some(id) => id,
             None => self.get_or_create(scope, key, T::TYPE_NAME, Some(crate::value::parse_as::<T>)),
         };
+        let e = &self.entries[id];
+        if T::TYPE_NAME == String::TYPE_NAME && is_strongly_typed(&e.type_name) && e.type_name != T::TYPE_NAME {
+            if let (Some(parse), Value::Str(s)) = (e.parse, value.clone().into_value()) {
+                if let Ok(v) = parse(&s) {
+                    self.write_value(id, &v, now);
+                    return;
+                }
+            }
+        }
         self.write(id, value, now);
     }
 
@@ -188,6 +230,7 @@ impl BlackboardStore {
         value.assign_into(&mut e.value);
         e.sequence_id += 1;
         e.stamp = now;
+        e.unset = false;
     }
 
     /// Writes a raw value into entry `id`.
@@ -196,15 +239,29 @@ impl BlackboardStore {
         e.value.assign_from(value);
         e.sequence_id += 1;
         e.stamp = now;
+        e.unset = false;
     }
 
-    /// Removes the value of `key` (BT.CPP's `unset`): the entry reads as absent afterwards.
+    /// Removes `key` (BT.CPP's `unset`): the entry reads as absent until written again.
     pub fn unset(&mut self, scope: ScopeId, key: &str) {
         if let Some(id) = self.resolve(scope, key) {
             let e = &mut self.entries[id];
             e.value = Value::Empty;
             e.sequence_id += 1;
+            e.unset = true;
         }
+    }
+
+    /// The keys of `scope` that exist (not unset), with their entries, sorted by key.
+    pub fn scope_entries(&self, scope: ScopeId) -> Vec<(&str, &Entry)> {
+        let mut out: Vec<(&str, &Entry)> = self.scopes[scope]
+            .entries
+            .iter()
+            .filter(|(_, id)| !self.entries[**id].unset)
+            .map(|(k, id)| (k.as_str(), &self.entries[*id]))
+            .collect();
+        out.sort_by(|a, b| a.0.cmp(b.0));
+        out
     }
 
     /// `(key, value as text)` of the non-empty entries of `scope`, sorted by key.
@@ -231,52 +288,8 @@ pub fn value_to_script(v: &Value) -> ScriptValue {
     }
 }
 
-/// Converts a script value into the type of `entry` (when it is typed).
-fn coerce(entry: &Entry, v: ScriptValue) -> Result<Value, String> {
-    let plain = match v {
-        ScriptValue::Empty => Value::Empty,
-        ScriptValue::Bool(b) => Value::Bool(b),
-        ScriptValue::Int(i) => Value::Int(i),
-        ScriptValue::Double(d) => Value::Double(d),
-        ScriptValue::Str(s) => Value::Str(s),
-    };
-    if !is_strongly_typed(&entry.type_name) {
-        return Ok(plain);
-    }
-    let t = entry.type_name.as_str();
-    let bad = |p: &Value| format!("cannot store {:?} into entry `{}` of type {t}", p, entry.key);
-    match t {
-        "std::string" | "string" => Ok(match plain {
-            Value::Str(_) => plain,
-            other => Value::Str(other.to_text().unwrap_or_default()),
-        }),
-        "double" | "float" => match plain {
-            Value::Int(i) => Ok(Value::Double(i as f64)),
-            Value::Double(_) => Ok(plain),
-            Value::Bool(b) => Ok(Value::Double(f64::from(u8::from(b)))),
-            ref p => Err(bad(p)),
-        },
-        "bool" => match plain {
-            Value::Bool(_) => Ok(plain),
-            Value::Int(i) if i == 0 || i == 1 => Ok(Value::Bool(i == 1)),
-            ref p => Err(bad(p)),
-        },
-        "int" | "unsigned int" | "int64_t" | "uint64_t" | "short" | "unsigned short" | "unsigned char" | "size_t" => {
-            match plain {
-                Value::Int(_) => Ok(plain),
-                Value::Bool(b) => Ok(Value::Int(i64::from(b))),
-                Value::Double(d) if d.fract() == 0.0 && d.is_finite() => Ok(Value::Int(d as i64)),
-                ref p => Err(bad(p)),
-            }
-        }
-        _ => match (&plain, entry.parse) {
-            (Value::Str(s), Some(parse)) => parse(s),
-            _ => Err(bad(&plain)),
-        },
-    }
-}
-
-/// The script environment of one node: its scope, the user enums and the clock time.
+/// The script environment of one node: its scope, the user enums and the clock (read only when
+/// a script writes, for the entry's stamp).
 pub struct ScopeEnv<'a> {
     /// The tree's blackboards.
     pub store: &'a mut BlackboardStore,
@@ -284,8 +297,38 @@ pub struct ScopeEnv<'a> {
     pub scope: ScopeId,
     /// Registered enums.
     pub enums: &'a HashMap<String, i64>,
-    /// Time stamped on writes.
-    pub now: Duration,
+    /// Stamps writes.
+    pub clock: &'a dyn crate::clock::Clock,
+}
+
+impl ScopeEnv<'_> {
+    /// Stores a value the evaluator already converted (BT.CPP's rules live in `script/eval.rs`).
+    fn write_entry(&mut self, id: EntryId, v: ScriptValue) -> Result<(), ScriptError> {
+        if matches!(v, ScriptValue::Empty) {
+            // `:=` creating the entry before its right side is evaluated: no write yet.
+            self.store.entries[id].unset = false;
+            return Ok(());
+        }
+        let value = match v {
+            ScriptValue::Empty => Value::Empty,
+            ScriptValue::Bool(b) => Value::Bool(b),
+            ScriptValue::Int(i) => Value::Int(i),
+            ScriptValue::Double(d) => Value::Double(d),
+            ScriptValue::Str(s) => Value::Str(s),
+        };
+        let e = &mut self.store.entries[id];
+        match (&mut e.value, value) {
+            (Value::Str(dst), Value::Str(src)) => {
+                dst.clear();
+                dst.push_str(&src);
+            }
+            (slot, value) => *slot = value,
+        }
+        e.sequence_id += 1;
+        e.stamp = self.clock.now();
+        e.unset = false;
+        Ok(())
+    }
 }
 
 impl ScriptEnv for ScopeEnv<'_> {
@@ -300,21 +343,63 @@ impl ScriptEnv for ScopeEnv<'_> {
             Some(id) => id,
             None => self.store.get_or_create(self.scope, key, "", None),
         };
-        let value = coerce(&self.store.entries[id], v).map_err(ScriptError::env)?;
-        let e = &mut self.store.entries[id];
-        match (&mut e.value, value) {
-            (Value::Str(dst), Value::Str(src)) => {
-                dst.clear();
-                dst.push_str(&src);
-            }
-            (slot, value) => *slot = value,
-        }
-        e.sequence_id += 1;
-        e.stamp = self.now;
-        Ok(())
+        self.write_entry(id, v)
     }
 
     fn enum_value(&self, name: &str) -> Option<i64> {
+        if self.enums.is_empty() {
+            return None;
+        }
         self.enums.get(name).copied()
+    }
+
+    fn entry_is_typed(&self, key: &str) -> bool {
+        self.store
+            .resolve(self.scope, key)
+            .is_some_and(|id| is_strongly_typed(&self.store.entries[id].type_name))
+    }
+
+    fn store_converted(&mut self, key: &str, s: &str) -> Option<Result<(), ScriptError>> {
+        let id = self.store.resolve(self.scope, key)?;
+        let e = &self.store.entries[id];
+        let parse = e.parse.filter(|_| is_strongly_typed(&e.type_name))?;
+        Some(match parse(s) {
+            Ok(v) => {
+                let now = self.clock.now();
+                self.store.write_value(id, &v, now);
+                Ok(())
+            }
+            Err(m) => Err(ScriptError::env(format!(
+                "cannot convert the string '{s}' for entry '{key}' of type {}: {m}",
+                e.type_name
+            ))),
+        })
+    }
+
+    fn resolution_owner(&self) -> Option<u64> {
+        // Scopes are fewer than 2^16 (a tree has at most 65,534 nodes).
+        Some((self.store.uid << 16) | self.scope as u64)
+    }
+
+    fn resolve_handle(&self, key: &str) -> Option<u32> {
+        self.store
+            .resolve(self.scope, key)
+            .and_then(|id| u32::try_from(id).ok())
+    }
+
+    fn get_by_handle(&self, handle: u32) -> Option<ScriptValue> {
+        self.store
+            .entries
+            .get(handle as usize)
+            .filter(|e| !e.unset)
+            .map(|e| value_to_script(&e.value))
+    }
+
+    fn set_by_handle(&mut self, handle: u32, key: &str, v: ScriptValue) -> Result<(), ScriptError> {
+        if (handle as usize) < self.store.entries.len() {
+            self.write_entry(handle as usize, v)
+        } else {
+            self.set(key, v)
+        }
     }
 }

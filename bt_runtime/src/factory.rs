@@ -12,7 +12,7 @@ use crate::model::{tree_nodes_model_xml, NodeModel};
 use crate::ports::PortSpec;
 use crate::status::{NodeKind, NodeStatus};
 use crate::tree::{TickContext, Tree, TreeNode};
-use crate::xml::loader::Project;
+use crate::xml::loader::{LoaderSettings, Project, SettingsError};
 
 /// What a builder gets to construct one node instance.
 #[derive(Debug)]
@@ -37,6 +37,7 @@ impl BuildInfo<'_> {
 /// Creates one node instance.
 pub type Builder = Arc<dyn Fn(&BuildInfo<'_>) -> Result<Box<dyn TreeNode>, String> + Send + Sync>;
 
+/// One registered node type.
 pub(crate) struct Registration {
     pub model: NodeModel,
     pub builder: Builder,
@@ -48,6 +49,8 @@ pub struct Factory {
     pub(crate) regs: BTreeMap<String, Registration>,
     pub(crate) enums: HashMap<String, i64>,
     pub(crate) clock: Arc<dyn Clock>,
+    pub(crate) loader: LoaderSettings,
+    pub(crate) tree_settings: crate::tree::TreeSettings,
 }
 
 impl Default for Factory {
@@ -78,12 +81,31 @@ impl Factory {
             regs: BTreeMap::new(),
             enums: HashMap::new(),
             clock: system_clock(),
+            loader: LoaderSettings::default(),
+            tree_settings: crate::tree::TreeSettings::default(),
         }
     }
 
     /// Uses `clock` for the trees created from now on (a [`crate::ManualClock`] in tests).
     pub fn set_clock(&mut self, clock: Arc<dyn Clock>) {
         self.clock = clock;
+    }
+
+    /// Sets the limits on what loading reads (file size, attributes, nesting, included files).
+    pub fn set_loader_settings(&mut self, settings: LoaderSettings) -> Result<(), SettingsError> {
+        settings.validate()?;
+        self.loader = settings;
+        Ok(())
+    }
+
+    /// Run-time settings given to the trees created from now on.
+    pub fn set_tree_settings(&mut self, settings: crate::tree::TreeSettings) {
+        self.tree_settings = settings;
+    }
+
+    /// The loader's limits.
+    pub fn loader_settings(&self) -> &LoaderSettings {
+        &self.loader
     }
 
     /// The clock.
@@ -205,30 +227,40 @@ impl Factory {
         tree_nodes_model_xml(self.models().filter(|m| include_builtins || !m.builtin))
     }
 
-    pub(crate) fn model_map(&self) -> BTreeMap<String, NodeModel> {
-        self.regs.iter().map(|(k, r)| (k.clone(), r.model.clone())).collect()
+    /// The registrations' models, borrowed.
+    pub(crate) fn models_view(&self) -> crate::model::Models<'_> {
+        crate::model::Models {
+            regs: &self.regs,
+            extra: None,
+        }
     }
 
     /// Loads a file (and its includes) and checks everything in it; `Err` holds every error.
     pub fn load_file(&self, path: impl AsRef<Path>) -> Result<Project, LoadError> {
-        let project = Project::load_file(path.as_ref());
-        self.finish_load(project)
+        let project = Project::load_file_with(path.as_ref(), &self.loader);
+        self.finish_load(project, true)
     }
 
     /// Loads XML text (`display` names it in diagnostics; includes resolve against the working dir).
     pub fn load_str(&self, xml: &str, display: &str) -> Result<Project, LoadError> {
-        let project = Project::load_str(xml, display);
-        self.finish_load(project)
+        let project = Project::load_str_with(xml, display, &self.loader);
+        self.finish_load(project, true)
     }
 
-    fn finish_load(&self, mut project: Project) -> Result<Project, LoadError> {
-        let models = self.model_map();
-        let diags = crate::xml::check::check_all(&project, &models, None);
+    /// Checks a loaded project: every static check, then the blackboard type check of the trees
+    /// to run (`type_check`; skipped when a tree is built right after, since building does the
+    /// same walk).
+    fn finish_load(&self, mut project: Project, type_check: bool) -> Result<Project, LoadError> {
+        let diags = crate::xml::check::check_all(&project, self.models_view(), None, type_check);
         project.diagnostics.extend(diags);
         if project.has_errors() {
             return Err(LoadError {
                 errors: project.errors(),
             });
+        }
+        project.statically_checked = true;
+        if type_check {
+            project.checked_roots = crate::xml::build::roots_to_check(&project, None);
         }
         Ok(project)
     }
@@ -236,24 +268,28 @@ impl Factory {
     /// Checks files against the registry plus `extra_models` (a Groot2-style `<TreeNodesModel>`
     /// file: nodes known only by their model). Returns all diagnostics (errors and warnings).
     pub fn check_files(&self, files: &[&Path], extra_models: Option<&Path>) -> Vec<Diagnostic> {
-        let mut models = self.model_map();
+        let mut models: BTreeMap<String, NodeModel> = BTreeMap::new();
         let mut out = Vec::new();
         if let Some(model_path) = extra_models {
-            let mp = Project::load_file(model_path);
+            let mp = Project::load_file_with(model_path, &self.loader);
             out.extend(mp.diagnostics.iter().cloned());
             for m in &mp.declared_models {
                 models.entry(m.id.clone()).or_insert_with(|| m.clone());
             }
         }
         for f in files {
-            let project = Project::load_file(f);
+            let project = Project::load_file_with(f, &self.loader);
             let mut diags = project.diagnostics.clone();
             // Nodes declared in the file's own <TreeNodesModel> are known too (as in Groot2).
             let mut file_models = models.clone();
             for m in project.declared_models.iter().filter(|m| m.kind != NodeKind::SubTree) {
                 file_models.entry(m.id.clone()).or_insert_with(|| m.clone());
             }
-            diags.extend(crate::xml::check::check_all(&project, &file_models, None));
+            let view = crate::model::Models {
+                regs: &self.regs,
+                extra: Some(&file_models),
+            };
+            diags.extend(crate::xml::check::check_all(&project, view, None, true));
             out.extend(diags);
         }
         out
@@ -266,13 +302,16 @@ impl Factory {
 
     /// [`Factory::load_file`] then [`Factory::create_tree`].
     pub fn create_tree_from_file(&self, path: impl AsRef<Path>, tree_id: Option<&str>) -> Result<Tree, LoadError> {
-        let p = self.load_file(path)?;
+        let p = Project::load_file_with(path.as_ref(), &self.loader);
+        let p = self.finish_load(p, false)?;
         self.create_tree(&p, tree_id)
     }
 
-    /// [`Factory::load_str`] then [`Factory::create_tree`].
+    /// [`Factory::load_str`] then [`Factory::create_tree`] (the blackboard type check is done
+    /// once, by the build).
     pub fn create_tree_from_text(&self, xml: &str, tree_id: Option<&str>) -> Result<Tree, LoadError> {
-        let p = self.load_str(xml, "<string>")?;
+        let p = Project::load_str_with(xml, "<string>", &self.loader);
+        let p = self.finish_load(p, false)?;
         self.create_tree(&p, tree_id)
     }
 }

@@ -87,18 +87,37 @@
 //! thread, leaving the tick runtime-free; [`Tree::to_xml`] and
 //! [`loggers::tree_xml`] write the built tree back as XML.
 //!
-//! # Differences from BT.CPP
+//! # Wake-up and tick options
+//!
+//! A node may ask for the tree to be ticked again at once ([`TickContext::emit_wake_up_signal`],
+//! BT.CPP's `emitWakeUpSignal`): `Repeat` and `RetryUntilSuccessful` between cycles,
+//! `SequenceWithMemory`, `AsyncSequence` and `AsyncFallback` between children that completed in
+//! one tick, an async action that finished. [`Tree::tick_once`] is BT.CPP's `tickOnce` (it
+//! re-ticks while RUNNING and woken, at most [`TreeSettings::max_wake_up_reticks`] times, so an
+//! endless `Repeat` runs across calls instead of inside one); [`Tree::tick_exactly_once`] is
+//! `tickExactlyOnce`.
+//!
+//! # Agreement with BT.CPP, and the differences
+//!
+//! `tests/differential/` holds ~300 cases recorded on BehaviorTree.CPP 4.10.0 (every built-in
+//! node, port conversions, every scripting operator, halting rules, wake-up, SubTree remapping),
+//! which `tests/differential.rs` replays: statuses, transitions, blackboards and counters agree.
+//! Scripts follow BT.CPP's value model (numbers from operators are doubles, `true` is 1.0,
+//! doubles print `%f`-style in strings, `1/0` is `inf`; see `script/eval.rs`). BT.CPP behaviour
+//! that can be switched off is in [`TreeSettings`] (default: as BT.CPP). Deliberate differences:
 //!
 //! * No threads/timers: Delay, Timeout, Sleep and RateController compare the injected [`Clock`]
-//!   at each tick (a timeout is noticed at the first tick after it expired); there is no wake-up
-//!   signal, so `tick_once` is BT.CPP's `tickExactlyOnce`.
+//!   at each tick (a timeout is noticed at the first tick after it expired).
+//! * `tick_once` bounds its wake-up re-ticks ([`TreeSettings::max_wake_up_reticks`]); BT.CPP's
+//!   `tickOnce` of `<Repeat num_cycles="-1">` over a synchronous child never returns.
+//! * Load-time errors where BT.CPP fails on the first tick: a required port left out, a literal
+//!   its port type cannot read, a script that does not parse.
 //! * IfThenElse / WhileDoElse whose condition is SKIPPED return SKIPPED (BT.CPP throws).
 //! * Errors BT.CPP throws while ticking are returned as [`TickError`].
-//! * The loops' `queue` port is typed `SharedQueue<T>` as in BT.CPP up to 4.9, so LoopInt and
-//!   LoopDouble naming the same entry is a load error; BT.CPP 4.10 made the port untyped (to take
-//!   `std::vector<T>` entries, its issue #969), which defers that error to the tick.
-//! * A write through an output port remapped to `{@key}` reaches the root blackboard, as BT.CPP
-//!   documents; BT.CPP 4.10 itself writes it to a parent-scope entry named `@key`.
+//! * A SubTree port remapped to `{@key}` reaches the root blackboard, as BT.CPP documents; BT.CPP
+//!   4.10 itself creates a parent-scope entry named `@key`.
+//! * `SetBlackboard` of a status name into a `BT::NodeStatus` entry stores the status (BT.CPP
+//!   4.10 throws a type mismatch).
 
 pub mod action;
 pub mod blackboard;
@@ -126,6 +145,6 @@ pub use model::{NodeModel, PortModel};
 pub use observer::{NodeInfo, Transition, TransitionRecorder, TreeObserver};
 pub use ports::{PortDirection, PortSpec, PortType};
 pub use status::{NodeKind, NodeStatus};
-pub use tree::{ObserverId, TickContext, Tree, TreeNode};
+pub use tree::{ObserverId, TickContext, Tree, TreeNode, TreeSettings};
 pub use value::{PortValue, SharedQueue, Value};
-pub use xml::loader::Project;
+pub use xml::loader::{LoaderSettings, Project, SettingsError};

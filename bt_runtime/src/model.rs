@@ -141,6 +141,37 @@ impl NodeModel {
     }
 }
 
+/// The node models a load is checked and built against: a factory's registrations plus (for
+/// `check_files`) models read from `<TreeNodesModel>` files, which never shadow a registration.
+/// Borrowed, so loading never copies the catalogue.
+#[derive(Clone, Copy)]
+pub(crate) struct Models<'a> {
+    pub(crate) regs: &'a std::collections::BTreeMap<String, crate::factory::Registration>,
+    pub(crate) extra: Option<&'a std::collections::BTreeMap<String, NodeModel>>,
+}
+
+impl<'a> Models<'a> {
+    /// The model of `id`.
+    pub(crate) fn get(&self, id: &str) -> Option<&'a NodeModel> {
+        self.regs
+            .get(id)
+            .map(|r| &r.model)
+            .or_else(|| self.extra.and_then(|e| e.get(id)))
+    }
+    /// Whether `id` is known.
+    pub(crate) fn contains_key(&self, id: &str) -> bool {
+        self.get(id).is_some()
+    }
+    /// Every known ID (for suggestions).
+    pub(crate) fn names(&self) -> Vec<&'a str> {
+        let mut v: Vec<&str> = self.regs.keys().map(String::as_str).collect();
+        if let Some(e) = self.extra {
+            v.extend(e.keys().map(String::as_str).filter(|k| !self.regs.contains_key(*k)));
+        }
+        v
+    }
+}
+
 fn escape(s: &str) -> std::borrow::Cow<'_, str> {
     quick_xml::escape::escape(s)
 }

@@ -23,12 +23,13 @@ impl PortDirection {
             PortDirection::InOut => "inout_port",
         }
     }
-    /// Inverse of [`PortDirection::xml_tag`].
+    /// Inverse of [`PortDirection::xml_tag`]; also reads `bidirectional_port`, the tag Nav2's
+    /// `nav2_tree_nodes.xml` uses for in/out ports.
     pub fn from_xml_tag(tag: &str) -> Option<Self> {
         Some(match tag {
             "input_port" => PortDirection::Input,
             "output_port" => PortDirection::Output,
-            "inout_port" => PortDirection::InOut,
+            "inout_port" | "bidirectional_port" => PortDirection::InOut,
             _ => return None,
         })
     }
@@ -122,6 +123,21 @@ impl PortSpec {
             name,
             direction,
             ty: PortType::ANY,
+            default: None,
+            description: "",
+            required: false,
+        }
+    }
+    /// An untyped port (no blackboard type check, like BT.CPP's `AnyTypeAllowed`) whose literals
+    /// are still parsed, and checked at load, as `T` (the loops' `queue`).
+    pub const fn untyped_with_literals<T: PortValue>(direction: PortDirection, name: &'static str) -> Self {
+        PortSpec {
+            name,
+            direction,
+            ty: PortType {
+                name: "",
+                parse: Some(parse_as::<T>),
+            },
             default: None,
             description: "",
             required: false,

@@ -80,6 +80,41 @@ pub(crate) struct Core {
     pub executed: u64,
     /// Number of root ticks ([`Tree::tick_once`]) started so far.
     pub root_ticks: u64,
+    /// A node asked for the tree to be ticked again at once (BT.CPP's `emitWakeUpSignal`); taken
+    /// by [`Tree::tick_once`] (and by [`Tree::take_wake_up`] for a caller that sleeps between
+    /// ticks).
+    pub wake_up: bool,
+    /// Run-time settings.
+    pub settings: TreeSettings,
+}
+
+/// Run-time settings of a [`Tree`]: the tick loop's limit and the BT.CPP behaviours that can be
+/// switched off (each defaults to what BT.CPP 4.10 does). Set for new trees with
+/// [`crate::Factory::set_tree_settings`], or on a tree with [`Tree::set_tree_settings`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct TreeSettings {
+    /// Most re-ticks of the root within one [`Tree::tick_once`] after nodes emitted a wake-up
+    /// signal (a `Repeat` or `RetryUntilSuccessful` between cycles, `SequenceWithMemory`,
+    /// `AsyncSequence` and `AsyncFallback` between children, an async action that finished).
+    /// BT.CPP re-ticks without limit, so `<Repeat num_cycles="-1">` over a synchronous child never
+    /// returns from its `tickOnce`; here `tick_once` returns RUNNING after this many re-ticks and
+    /// the loop goes on at the next call. Trees that settle within the limit behave exactly as in
+    /// BT.CPP. Allowed: any value; 0 makes `tick_once` the same as [`Tree::tick_exactly_once`].
+    pub max_wake_up_reticks: u32,
+    /// `SetBlackboard` writing a string into an existing entry that has no declared type (one a
+    /// script created, or an untyped port's) leaves the entry empty, as BT.CPP 4.10 does (it
+    /// parses the string with the entry's type, and an untyped entry's parser yields nothing).
+    /// `false` stores the string. Default `true` (BT.CPP).
+    pub set_blackboard_empties_untyped_entries: bool,
+}
+
+impl Default for TreeSettings {
+    fn default() -> Self {
+        TreeSettings {
+            max_wake_up_reticks: 1000,
+            set_blackboard_empties_untyped_entries: true,
+        }
+    }
 }
 
 /// Handle returned by [`Tree::add_observer`].
@@ -130,12 +165,11 @@ impl Core {
         i: usize,
         eval: impl FnOnce(&mut ScopeEnv<'_>) -> Result<T, crate::script::ScriptError>,
     ) -> Result<T, TickError> {
-        let now = self.clock.now();
         let mut env = ScopeEnv {
             store: &mut self.store,
             scope: self.slots[i].scope,
             enums: &self.enums,
-            now,
+            clock: &*self.clock,
         };
         eval(&mut env).map_err(|e| TickError::Script {
             node: self.slots[i].path.clone(),
@@ -358,6 +392,16 @@ impl TickContext<'_> {
     pub fn now(&self) -> Duration {
         self.core.clock.now()
     }
+    /// Asks for the tree to be ticked again at once (BT.CPP's `emitWakeUpSignal`): an async node
+    /// whose work just finished, or a loop yielding between cycles so a reactive parent can check
+    /// its conditions. [`Tree::tick_once`] re-ticks the root while RUNNING and woken.
+    pub fn emit_wake_up_signal(&mut self) {
+        self.core.wake_up = true;
+    }
+    /// The tree's run-time settings.
+    pub fn settings(&self) -> &TreeSettings {
+        &self.core.settings
+    }
     /// Number of the root tick in progress (1 for the first [`Tree::tick_once`]): lets a node tell
     /// whether it was also ticked on the previous tree tick.
     pub fn tree_tick(&self) -> u64 {
@@ -430,6 +474,24 @@ impl TickContext<'_> {
     pub fn set_output<T: PortValue>(&mut self, port: &str, value: T) -> Result<(), TickError> {
         match self.port_entry(port) {
             Some(id) => {
+                let e = self.core.store.entry(id);
+                // BT.CPP's `Blackboard::set`: an entry keeps the type it was declared with. The
+                // load check already refuses two different strong types on one entry, except a
+                // `std::string` entry, which BT.CPP accepts at load and refuses here.
+                if e.type_name == String::TYPE_NAME
+                    && T::TYPE_NAME != String::TYPE_NAME
+                    && crate::ports::is_strongly_typed(T::TYPE_NAME)
+                {
+                    return Err(TickError::Port {
+                        node: self.path().to_string(),
+                        port: port.to_string(),
+                        message: format!(
+                            "entry `{}` was declared std::string; a {} cannot be written into it",
+                            e.key,
+                            T::TYPE_NAME
+                        ),
+                    });
+                }
                 let now = self.now();
                 self.core.store.write(id, value, now);
                 Ok(())
@@ -462,16 +524,36 @@ impl TickContext<'_> {
 }
 
 impl Tree {
-    /// Ticks the root once; a completed root is reset to IDLE afterwards, as BT.CPP's `tickOnce`.
+    /// BT.CPP's `tickOnce`: ticks the root, then ticks it again at once while it is RUNNING and a
+    /// node emitted a wake-up signal (at most [`TreeSettings::max_wake_up_reticks`] times); a
+    /// completed root is reset to IDLE afterwards.
     pub fn tick_once(&mut self) -> Result<NodeStatus, TickError> {
+        self.tick_root(self.core.settings.max_wake_up_reticks)
+    }
+
+    /// BT.CPP's `tickExactlyOnce`: one tick of the root, whatever wake-up signal nodes emit (the
+    /// signal stays pending for the next [`Tree::tick_once`]).
+    pub fn tick_exactly_once(&mut self) -> Result<NodeStatus, TickError> {
+        self.tick_root(0)
+    }
+
+    fn tick_root(&mut self, max_reticks: u32) -> Result<NodeStatus, TickError> {
         if self.core.slots.is_empty() {
             return Err(TickError::Logic {
                 node: String::new(),
                 message: "empty tree".into(),
             });
         }
-        self.core.root_ticks += 1;
-        let status = self.core.execute_tick(0);
+        let mut reticks = 0;
+        let status = loop {
+            self.core.root_ticks += 1;
+            match self.core.execute_tick(0) {
+                Ok(NodeStatus::Running) if reticks < max_reticks && std::mem::take(&mut self.core.wake_up) => {
+                    reticks += 1;
+                }
+                other => break other,
+            }
+        };
         let status = match status {
             Ok(s) if s.is_completed() => {
                 self.core.set_status(0, NodeStatus::Idle);
@@ -486,8 +568,24 @@ impl Tree {
         status
     }
 
-    /// Ticks until the root is not RUNNING or `max_ticks` ticks were made; returns the root status
-    /// after each tick.
+    /// Takes the pending wake-up signal: a caller that waits between [`Tree::tick_once`] calls
+    /// (as BT.CPP's `tickWhileRunning` sleeps) ticks at once when this is true.
+    pub fn take_wake_up(&mut self) -> bool {
+        std::mem::take(&mut self.core.wake_up)
+    }
+
+    /// The tree's run-time settings.
+    pub fn tree_settings(&self) -> TreeSettings {
+        self.core.settings
+    }
+
+    /// Sets the tree's run-time settings.
+    pub fn set_tree_settings(&mut self, settings: TreeSettings) {
+        self.core.settings = settings;
+    }
+
+    /// [`Tree::tick_once`] until the root is not RUNNING or `max_ticks` calls were made (BT.CPP's
+    /// `tickWhileRunning` without the sleep); returns the root status after each call.
     pub fn tick_while_running(&mut self, max_ticks: usize) -> Result<Vec<NodeStatus>, TickError> {
         let mut out = Vec::new();
         for _ in 0..max_ticks {

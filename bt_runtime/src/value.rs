@@ -78,6 +78,18 @@ pub fn format_double(d: f64) -> String {
     }
 }
 
+/// A double as C++'s `std::to_string` prints it (`%f`: `3.500000`, `inf`, `nan`): how BT.CPP
+/// turns a number into a string (script concatenation, a double read through a string port).
+pub fn write_double_fixed(out: &mut impl fmt::Write, d: f64) -> fmt::Result {
+    if d.is_nan() {
+        out.write_str(if d.is_sign_negative() { "-nan" } else { "nan" })
+    } else if d.is_infinite() {
+        out.write_str(if d < 0.0 { "-inf" } else { "inf" })
+    } else {
+        write!(out, "{d:.6}")
+    }
+}
+
 /// A user type stored in [`Value::Any`]. Implemented for every [`PortValue`].
 pub trait AnyValue: Send + fmt::Debug {
     /// For downcasting.
@@ -194,6 +206,8 @@ impl PortValue for bool {
         match v {
             Value::Bool(b) => Some(*b),
             Value::Int(i) if *i == 0 || *i == 1 => Some(*i == 1),
+            // C++'s double-to-bool, as BT.CPP's `convertNumber`: non-zero is true.
+            Value::Double(d) => Some(*d != 0.0),
             Value::Str(s) => parse_bool(s).ok(),
             _ => None,
         }
@@ -211,9 +225,31 @@ fn int_from_value(v: &Value) -> Option<i64> {
         Value::Int(i) => Some(*i),
         Value::Bool(b) => Some(i64::from(*b)),
         Value::Double(d) if d.fract() == 0.0 && d.is_finite() && d.abs() < 9.0e15 => Some(*d as i64),
-        Value::Str(s) => s.trim().parse::<i64>().ok(),
+        Value::Str(s) => parse_int_prefix(s),
         _ => None,
     }
+}
+
+/// An integer as BT.CPP's `convertFromString` reads it (C++'s `from_chars`): an optional `-` and
+/// decimal digits at the start of the text, the rest ignored (`4.5` reads 4, `0x10` reads 0); no
+/// leading space or `+`; out of range is an error.
+pub fn parse_int_prefix(s: &str) -> Option<i64> {
+    let b = s.as_bytes();
+    let start = usize::from(b.first() == Some(&b'-'));
+    let digits = b[start..].iter().take_while(|c| c.is_ascii_digit()).count();
+    if digits == 0 {
+        return None;
+    }
+    s[..start + digits].parse::<i64>().ok()
+}
+
+/// A double as BT.CPP reads it (C++'s `from_chars`, whole text): no leading space, `+` or hex.
+pub fn parse_f64_strict(s: &str) -> Option<f64> {
+    let t = s.strip_prefix('-').unwrap_or(s);
+    if t.is_empty() || t.starts_with(['+', ' ', '\t', '\n']) || t.starts_with("0x") || t.starts_with("0X") {
+        return None;
+    }
+    s.parse::<f64>().ok()
 }
 
 macro_rules! int_port_value {
@@ -221,9 +257,9 @@ macro_rules! int_port_value {
         impl PortValue for $t {
             const TYPE_NAME: &'static str = $name;
             fn from_port_str(s: &str) -> Result<Self, String> {
-                s.trim()
-                    .parse::<$t>()
-                    .map_err(|e| format!("`{s}` is not a valid {}: {e}", $name))
+                parse_int_prefix(s)
+                    .and_then(|i| <$t>::try_from(i).ok())
+                    .ok_or_else(|| format!("`{s}` is not a valid {} (digits, optionally after a `-`)", $name))
             }
             fn into_value(self) -> Value {
                 Value::Int(self as i64)
@@ -253,7 +289,8 @@ fn double_from_value(v: &Value) -> Option<f64> {
     match v {
         Value::Double(d) => Some(*d),
         Value::Int(i) => Some(*i as f64),
-        Value::Str(s) => s.trim().parse::<f64>().ok(),
+        Value::Bool(b) => Some(f64::from(u8::from(*b))),
+        Value::Str(s) => parse_f64_strict(s),
         _ => None,
     }
 }
@@ -261,9 +298,7 @@ fn double_from_value(v: &Value) -> Option<f64> {
 impl PortValue for f64 {
     const TYPE_NAME: &'static str = "double";
     fn from_port_str(s: &str) -> Result<Self, String> {
-        s.trim()
-            .parse::<f64>()
-            .map_err(|e| format!("`{s}` is not a valid double: {e}"))
+        parse_f64_strict(s).ok_or_else(|| format!("`{s}` is not a valid double"))
     }
     fn into_value(self) -> Value {
         Value::Double(self)
@@ -282,9 +317,9 @@ impl PortValue for f64 {
 impl PortValue for f32 {
     const TYPE_NAME: &'static str = "float";
     fn from_port_str(s: &str) -> Result<Self, String> {
-        s.trim()
-            .parse::<f32>()
-            .map_err(|e| format!("`{s}` is not a valid float: {e}"))
+        parse_f64_strict(s)
+            .map(|d| d as f32)
+            .ok_or_else(|| format!("`{s}` is not a valid float"))
     }
     fn into_value(self) -> Value {
         Value::Double(f64::from(self))
@@ -308,9 +343,17 @@ impl PortValue for String {
     fn into_value(self) -> Value {
         Value::Str(self)
     }
+    /// BT.CPP's `cast<std::string>()`: integers (booleans too) in decimal, doubles as
+    /// `std::to_string` prints them (`%f`: `3.500000`), user types in their text form.
     fn from_value(v: &Value) -> Option<Self> {
         match v {
             Value::Empty => None,
+            Value::Bool(b) => Some(u8::from(*b).to_string()),
+            Value::Double(d) => {
+                let mut s = String::new();
+                write_double_fixed(&mut s, *d).ok()?;
+                Some(s)
+            }
             other => other.to_text(),
         }
     }
@@ -328,15 +371,23 @@ impl PortValue for NodeStatus {
         NodeStatus::parse(s)
             .ok_or_else(|| format!("`{s}` is not a NodeStatus (SUCCESS, FAILURE, RUNNING, SKIPPED, IDLE)"))
     }
-    fn into_value(self) -> Value {
-        Value::Str(self.as_str().to_string())
-    }
     fn from_value(v: &Value) -> Option<Self> {
-        match v {
-            Value::Str(s) => NodeStatus::parse(s),
-            Value::Any(a) => a.as_any().downcast_ref::<Self>().copied(),
-            _ => None,
-        }
+        // BT.CPP reads an enum from a number (its code) or a string holding a number, never
+        // from a status name stored as a string.
+        let code = match v {
+            Value::Any(a) => return a.as_any().downcast_ref::<Self>().copied(),
+            Value::Int(i) => *i,
+            Value::Str(s) => parse_int_prefix(s)?,
+            _ => return None,
+        };
+        Some(match code {
+            0 => NodeStatus::Idle,
+            1 => NodeStatus::Running,
+            2 => NodeStatus::Success,
+            3 => NodeStatus::Failure,
+            4 => NodeStatus::Skipped,
+            _ => return None,
+        })
     }
     fn to_port_string(&self) -> String {
         self.as_str().to_string()
@@ -403,6 +454,31 @@ queue_port_value!(
     String,
     "std::shared_ptr<std::deque<std::string, std::allocator<std::string> > >"
 );
+
+macro_rules! vec_port_value {
+    ($t:ty, $name:expr) => {
+        /// BT.CPP's `std::vector<T>` ports: literal items separated by `;`.
+        impl PortValue for Vec<$t> {
+            const TYPE_NAME: &'static str = $name;
+            fn from_port_str(s: &str) -> Result<Self, String> {
+                if s.trim().is_empty() {
+                    return Ok(Vec::new());
+                }
+                s.split(';').map(<$t as PortValue>::from_port_str).collect()
+            }
+            fn to_port_string(&self) -> String {
+                self.iter()
+                    .map(|v| v.to_port_string())
+                    .collect::<Vec<_>>()
+                    .join(";")
+            }
+        }
+    };
+}
+vec_port_value!(i32, "std::vector<int, std::allocator<int> >");
+vec_port_value!(f64, "std::vector<double, std::allocator<double> >");
+vec_port_value!(bool, "std::vector<bool, std::allocator<bool> >");
+vec_port_value!(String, "std::vector<std::string, std::allocator<std::string> >");
 
 /// The value of an untyped port (BT.CPP's `AnyTypeAllowed`/`BT::Any`): whatever is stored, read as a
 /// [`Value`]; literals stay strings.

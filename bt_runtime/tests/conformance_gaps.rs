@@ -31,7 +31,8 @@ fn factory(log: &Log) -> Factory {
     common::register(&mut f, &common::Shared::default());
     let l = log.clone();
     f.register_sync_action("Record", RECORD_PORTS, move |ctx| {
-        let v: Option<String> = ctx.try_input("value")?;
+        // The display form of the value (not BT.CPP's string conversion, which prints `%f`).
+        let v = ctx.input_value("value").and_then(bt_runtime::Value::to_text);
         l.lock().unwrap().push(v.unwrap_or_else(|| "<none>".into()));
         Ok(Success)
     });
@@ -474,23 +475,44 @@ fn loops_over_an_unset_entry_are_an_error() {
     }
 }
 
-/// `queue` is typed `SharedQueue<T>`, as in BT.CPP up to 4.9 (4.10 made it untyped, see the
-/// crate docs' differences): loops of different element types on one entry are a load error,
-/// located at the second loop.
+/// `queue` is untyped, as in BT.CPP 4.10 (its issue #969): loops of different element types
+/// may name one entry; the tree loads, and the loop that finds a queue of another type in the
+/// entry fails when it ticks.
 #[test]
-fn loops_of_different_types_on_one_queue_entry_are_a_located_load_error() {
+fn loops_of_different_types_on_one_queue_entry_fail_at_the_tick() {
     let xml = r#"<root BTCPP_format="4"><BehaviorTree ID="Main">
   <Sequence>
     <LoopInt queue="{q}" value="{a}"><AlwaysSuccess/></LoopInt>
     <LoopDouble queue="{q}" value="{b}"><AlwaysSuccess/></LoopDouble>
   </Sequence>
 </BehaviorTree></root>"#;
-    let err = match factory(&Log::default()).create_tree_from_text(xml, None) {
-        Ok(_) => panic!("two loops of different types sharing a queue entry loaded"),
-        Err(e) => e.to_string(),
-    };
-    assert!(err.starts_with("<string>:4:"), "{err}");
-    assert!(err.contains("`q`") && err.contains("LoopDouble"), "{err}");
+    let mut t = factory(&Log::default())
+        .create_tree_from_text(xml, None)
+        .expect("loads");
+    t.set("q", SharedQueue::new([1, 2]));
+    assert_eq!(t.tick_once().unwrap(), Running);
+    assert_eq!(t.tick_once().unwrap(), Running);
+    let err = t.tick_once().expect_err("LoopDouble over a queue of ints").to_string();
+    assert!(err.contains("LoopDouble") && err.contains("queue"), "{err}");
+    assert_eq!(t.get::<i32>("a"), Some(2));
+}
+
+/// A loop over an entry holding a `Vec<T>` (an upstream node's `std::vector<T>` output, BT.CPP
+/// issue #969) copies it once per run and pops the copy.
+#[test]
+fn loops_accept_a_vector_entry() {
+    let (mut t, log) = tree(&loop_tree("LoopInt", "{q}", "", r#"<Record value="{v}"/>"#));
+    t.set("q", vec![4, 5]);
+    let statuses: Vec<_> = (0..3).map(|_| t.tick_once().unwrap()).collect();
+    assert_eq!(statuses, [Running, Running, Success]);
+    assert_eq!(taken(&log), ["4", "5"]);
+    assert_eq!(
+        t.get::<Vec<i32>>("q"),
+        Some(vec![4, 5]),
+        "the vector itself is not popped"
+    );
+    let statuses: Vec<_> = (0..3).map(|_| t.tick_once().unwrap()).collect();
+    assert_eq!(statuses, [Running, Running, Success], "a new run copies it again");
 }
 
 /// `value` is an output port of the loop's element type: it is written as that type, and a port

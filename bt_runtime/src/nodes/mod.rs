@@ -23,6 +23,7 @@ pub fn register_builtins(f: &mut Factory) {
         if_then_else::register,
         while_do_else::register,
         switch::register,
+        try_catch::register,
         pipeline_sequence::register,
         recovery_node::register,
         round_robin::register,

@@ -1,65 +1,97 @@
-//! Evaluation of a parsed script against a [`ScriptEnv`], with BT.CPP's type-mixing rules.
+//! Evaluation of a parsed script against a [`ScriptEnv`], with BT.CPP 4.10's value model
+//! (`scripting/operators.hpp`, `Any::copyInto`), checked case by case by the differential suite.
 //!
 //! No allocation for numeric programs: values are evaluated into [`Val`], whose strings borrow
 //! string literals from the program (`Cow::Borrowed`); the AST is a flat arena walked by index;
-//! keys are passed to the environment as `&str` slices of the AST; chained comparisons iterate
-//! over a precomputed slice. Only string operations (`..`, string `+`, reading a string entry, a
-//! string result) allocate, and errors (which end the tick anyway).
+//! keys are resolved once to entry handles (see [`ScriptEnv::resolution_owner`]); chained
+//! comparisons iterate over a precomputed slice. Only string operations (`..`, string `+`,
+//! reading a string entry, a string result) allocate, and errors (which end the tick anyway).
 //!
-//! Semantics (BT.CPP 4.10 `scripting/operators.hpp`), with the deliberate differences marked *:
-//! - Booleans count as 0/1 in arithmetic and comparisons.
-//! - `+ - *` on two integers give an integer (* BT.CPP computes in double; overflow falls back
-//!   to double, so results agree); with a double they give a double. `/` always gives a double
-//!   (`5/2` is `2.5`); * dividing by zero is an error instead of `inf`.
-//! - `+` also concatenates two strings. `..` concatenates string..string, string..number and
-//!   number..string (* doubles printed shortest, `2.5`, not `2.500000`); number..number is an error.
-//! - `& | ^ ~` need integral operands (a double such as `2.0` is accepted, `5.1` is an error).
-//! - `&& ||` evaluate both sides (no short-circuit, as BT.CPP) and need 0/1 or booleans.
-//! - Comparisons chain, give booleans (* BT.CPP: 1.0/0.0); doubles are equal within
-//!   `f32::EPSILON` (absolute) as in BT.CPP; a string compared with a number is converted
-//!   (`'true'`, `'false'`, an enum name, or a number literal), else it is an error.
-//! - `c ? a : b`: `c` is a number (non-zero is true) or a string convertible as above.
+//! Semantics, as BT.CPP 4.10:
+//! - Numbers are integers (`int64`, from integer literals and integer entries) or doubles.
+//!   `true`/`false` are the doubles 1 and 0; a registered enum name reads as a double.
+//! - `+ - * /` on two numbers compute in double and give a double (`2 + 3` is `5.0`, `7 / 2` is
+//!   `3.5`, `1 / 0` is `inf`); an integer beyond 2^53 cannot take part (precision loss error).
+//! - `+` on two strings concatenates; `..` concatenates string..string, string..number and
+//!   number..string, numbers printed as C++ does (`3`, `3.500000`); anything else is an error.
+//! - `& | ^ ~` need integral operands (`2.0` is accepted, `5.1` is an error) and give a double.
+//! - `&& ||` evaluate both sides (no short-circuit) and give 1.0/0.0; an integer operand must be
+//!   0 or 1, a double operand is true when non-zero (C++'s double-to-bool).
+//! - Comparisons chain (`1 < x < 3`) and give 1.0/0.0; doubles are equal within `f32::EPSILON`
+//!   (absolute); two strings compare lexicographically; a string compared with a number is
+//!   converted (`'true'`, `'false'`, an enum name, or a number), else it is an error.
+//! - `c ? a : b`: `c` is a number (non-zero is true), or a string holding a number.
 //! - Reading a name: an enum registered under that name wins, then the blackboard; a missing key
-//!   is an error, an empty entry evaluates to `Empty`, which every operator rejects.
-//! - `:=` creates (or overwrites) an entry, `=` needs an existing one. Assigning to an entry that
-//!   holds a value keeps that value's type: an int entry accepts ints, booleans, integral doubles
-//!   and strings that convert to an integer; a double entry any number; a bool entry booleans
-//!   and 0/1; a string entry only strings (BT.CPP `Any::copyInto`).
-//! - `+= -= *= /=` need an existing, non-empty numeric entry (or `+=` on two strings) and keep
-//!   the entry's type (`x := 3; x /= 2` is an error, 1.5 does not fit an int, as in BT.CPP).
+//!   is an error, an empty entry evaluates to empty, which every operator rejects.
+//! - `:=` creates the entry (before evaluating the right side, so a failing right side leaves it
+//!   empty) or overwrites one; `=` needs an existing entry. The first value of an empty entry is
+//!   stored as it is; after that the entry keeps its kind: a number entry converts numbers
+//!   (an integer entry only takes integral values) and strings holding numbers, a string entry
+//!   takes strings, an entry whose port declared a type converts strings with that type's
+//!   parser.
+//! - `+= -= *= /=` need an existing, non-empty number (or `+=` on two strings), compute in
+//!   double and convert back to the entry's kind (`x := 3; x /= 2` fails: 1.5 is not integral).
+//!
+//! Deliberate differences (found at load time instead of at run time): see `parser.rs`.
 
 use std::borrow::Cow;
-use std::cmp::Ordering;
 
-use super::parser::{AssignOp, BinOp, CmpOp, Node, NodeId, Program, UnOp};
-use super::value::{exact_i64, write_double, Location, ScriptEnv, ScriptError, ScriptValue};
+use super::parser::{AssignOp, BinOp, CmpOp, Node, NodeId, Program, UnOp, ENUM_NAME, UNRESOLVED};
+use super::value::{exact_i64, Location, ScriptEnv, ScriptError, ScriptValue};
 
 /// A value during evaluation; strings borrow literals from the program.
 #[derive(Debug, Clone, PartialEq)]
 enum Val<'p> {
     Empty,
-    Bool(bool),
     Int(i64),
     Double(f64),
     Str(Cow<'p, str>),
 }
 
+/// Largest integer a double holds exactly (BT.CPP refuses to convert larger ones).
+const EXACT_INT: u64 = 1 << 53;
+
 impl Val<'_> {
     fn into_value(self) -> ScriptValue {
         match self {
             Val::Empty => ScriptValue::Empty,
-            Val::Bool(b) => ScriptValue::Bool(b),
             Val::Int(i) => ScriptValue::Int(i),
             Val::Double(d) => ScriptValue::Double(d),
             Val::Str(s) => ScriptValue::Str(s.into_owned()),
         }
     }
 
-    fn num(&self) -> Option<Num> {
+    fn is_number(&self) -> bool {
+        matches!(self, Val::Int(_) | Val::Double(_))
+    }
+
+    /// BT.CPP's `cast<double>()` of a number.
+    fn f(&self) -> Result<f64, String> {
         match self {
-            Val::Bool(b) => Some(Num::I(i64::from(*b))),
-            Val::Int(i) => Some(Num::I(*i)),
-            Val::Double(d) => Some(Num::F(*d)),
+            Val::Int(i) if i.unsigned_abs() > EXACT_INT => Err(format!(
+                "loss of precision when converting the large integer {i} to a double"
+            )),
+            Val::Int(i) => Ok(*i as f64),
+            Val::Double(d) => Ok(*d),
+            _ => Err("not a number".to_owned()),
+        }
+    }
+
+    /// BT.CPP's `cast<int64_t>()` of a number: doubles must be integral.
+    fn exact_int(&self) -> Option<i64> {
+        match self {
+            Val::Int(i) => Some(*i),
+            Val::Double(d) => exact_i64(*d),
+            _ => None,
+        }
+    }
+
+    /// BT.CPP's `cast<bool>()` of a number: integers 0/1, doubles C-style (non-zero is true).
+    fn truth(&self) -> Option<bool> {
+        match self {
+            Val::Int(0) => Some(false),
+            Val::Int(1) => Some(true),
+            Val::Double(d) => Some(*d != 0.0),
             _ => None,
         }
     }
@@ -67,26 +99,35 @@ impl Val<'_> {
     fn type_name(&self) -> &'static str {
         match self {
             Val::Empty => "empty",
-            Val::Bool(_) => "bool",
             Val::Int(_) => "int",
             Val::Double(_) => "double",
             Val::Str(_) => "string",
         }
     }
 
-    /// Display form, used by `..`.
+    /// BT.CPP's `cast<std::string>()`: integers in decimal, doubles as `std::to_string` (`%f`).
     fn push_to(&self, out: &mut String) {
         use std::fmt::Write;
         let _ = match self {
             Val::Empty => Ok(()),
-            Val::Bool(b) => write!(out, "{b}"),
             Val::Int(i) => write!(out, "{i}"),
-            Val::Double(d) => write_double(out, *d),
+            Val::Double(d) => crate::value::write_double_fixed(out, *d),
             Val::Str(s) => {
                 out.push_str(s);
                 Ok(())
             }
         };
+    }
+
+    fn shown(&self) -> String {
+        match self {
+            Val::Str(s) => format!("the string '{s}'"),
+            other => {
+                let mut s = String::new();
+                other.push_to(&mut s);
+                format!("{} {s}", other.type_name())
+            }
+        }
     }
 }
 
@@ -94,7 +135,8 @@ impl From<ScriptValue> for Val<'_> {
     fn from(v: ScriptValue) -> Self {
         match v {
             ScriptValue::Empty => Val::Empty,
-            ScriptValue::Bool(b) => Val::Bool(b),
+            // BT.CPP keeps booleans as integers.
+            ScriptValue::Bool(b) => Val::Int(i64::from(b)),
             ScriptValue::Int(i) => Val::Int(i),
             ScriptValue::Double(d) => Val::Double(d),
             ScriptValue::Str(s) => Val::Str(Cow::Owned(s)),
@@ -102,42 +144,8 @@ impl From<ScriptValue> for Val<'_> {
     }
 }
 
-#[derive(Debug, Clone, Copy)]
-enum Num {
-    I(i64),
-    F(f64),
-}
-
-impl std::fmt::Display for Num {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            Num::I(i) => write!(f, "{i}"),
-            Num::F(d) => write_double(f, *d),
-        }
-    }
-}
-
-impl Num {
-    fn f(self) -> f64 {
-        match self {
-            Num::I(i) => i as f64,
-            Num::F(d) => d,
-        }
-    }
-
-    fn exact_int(self) -> Option<i64> {
-        match self {
-            Num::I(i) => Some(i),
-            Num::F(d) => exact_i64(d),
-        }
-    }
-
-    fn to_val<'p>(self) -> Val<'p> {
-        match self {
-            Num::I(i) => Val::Int(i),
-            Num::F(d) => Val::Double(d),
-        }
-    }
+fn number(b: bool) -> Val<'static> {
+    Val::Double(if b { 1.0 } else { 0.0 })
 }
 
 /// BT.CPP's `StringToDouble`: `true`, `false`, an enum name, or a number.
@@ -145,8 +153,17 @@ fn string_to_number(s: &str, env: &dyn ScriptEnv) -> Option<f64> {
     match s {
         "true" => Some(1.0),
         "false" => Some(0.0),
-        _ => env.enum_value(s).map(|v| v as f64).or_else(|| s.parse::<f64>().ok()),
+        _ => env.enum_value(s).map(|v| v as f64).or_else(|| parse_f64(s)),
     }
+}
+
+/// A number as C++'s `from_chars` reads a whole string (no spaces, no `+`, no hex).
+fn parse_f64(s: &str) -> Option<f64> {
+    let t = s.strip_prefix('-').unwrap_or(s);
+    if t.starts_with(['+', ' ']) || t.is_empty() || t.starts_with("0x") || t.starts_with("0X") {
+        return None;
+    }
+    s.parse::<f64>().ok()
 }
 
 /// Equality of doubles as BT.CPP's `IsSame`: absolute tolerance `f32::EPSILON`.
@@ -165,44 +182,35 @@ fn compare_f64(op: CmpOp, a: f64, b: f64) -> bool {
     }
 }
 
-fn compare_ord<T: Ord + ?Sized>(op: CmpOp, a: &T, b: &T) -> bool {
-    let o = a.cmp(b);
+fn compare_str(op: CmpOp, a: &str, b: &str) -> bool {
     match op {
-        CmpOp::Eq => o == Ordering::Equal,
-        CmpOp::Ne => o != Ordering::Equal,
-        CmpOp::Lt => o == Ordering::Less,
-        CmpOp::Le => o != Ordering::Greater,
-        CmpOp::Gt => o == Ordering::Greater,
-        CmpOp::Ge => o != Ordering::Less,
+        CmpOp::Eq => a == b,
+        CmpOp::Ne => a != b,
+        CmpOp::Lt => a < b,
+        CmpOp::Le => a <= b,
+        CmpOp::Gt => a > b,
+        CmpOp::Ge => a >= b,
     }
 }
 
-/// `+ - * /` on two numbers.
-fn arith(op: BinOp, a: Num, b: Num) -> Result<Num, String> {
-    if let (Num::I(x), Num::I(y)) = (a, b) {
-        let exact = match op {
-            BinOp::Add => x.checked_add(y),
-            BinOp::Sub => x.checked_sub(y),
-            BinOp::Mul => x.checked_mul(y),
-            _ => None,
-        };
-        if let Some(r) = exact {
-            return Ok(Num::I(r));
-        }
+/// The kind of an entry's current value, for BT.CPP's `Any::copyInto`.
+#[derive(Clone, Copy, PartialEq)]
+enum Kind {
+    Empty,
+    Bool,
+    Int,
+    Double,
+    Str,
+}
+
+fn kind_of(v: &ScriptValue) -> Kind {
+    match v {
+        ScriptValue::Empty => Kind::Empty,
+        ScriptValue::Bool(_) => Kind::Bool,
+        ScriptValue::Int(_) => Kind::Int,
+        ScriptValue::Double(_) => Kind::Double,
+        ScriptValue::Str(_) => Kind::Str,
     }
-    let (x, y) = (a.f(), b.f());
-    Ok(Num::F(match op {
-        BinOp::Add => x + y,
-        BinOp::Sub => x - y,
-        BinOp::Mul => x * y,
-        BinOp::Div => {
-            if y == 0.0 {
-                return Err("division by zero".to_owned());
-            }
-            x / y
-        }
-        _ => return Err(format!("internal error: '{}' is not arithmetic", op.symbol())),
-    }))
 }
 
 impl Program {
@@ -213,27 +221,26 @@ impl Program {
         self.eval_val(env).map(Val::into_value)
     }
 
-    /// Run the script and interpret the result as a condition with BT.CPP's rules (see
-    /// [`ScriptValue::as_condition`]); what `ScriptCondition`, `_skipIf`, `_while`, ... use.
-    /// Does not allocate even when the result is a string literal.
+    /// Run the script and interpret the result as a condition with BT.CPP's `cast<bool>()`: an
+    /// integer 0 or 1, or a double (non-zero is true); anything else is an error. What
+    /// `ScriptCondition`, `_skipIf`, `_while`, ... use. Does not allocate.
     pub fn eval_condition(&self, env: &mut dyn ScriptEnv) -> Result<bool, ScriptError> {
         let offset = self
             .statements
             .last()
             .map_or(0, |&s| self.nodes[s as usize].offset as usize);
-        match self.eval_val(env)? {
-            Val::Bool(b) => Ok(b),
-            Val::Int(0) => Ok(false),
-            Val::Int(1) => Ok(true),
-            Val::Double(0.0) => Ok(false),
-            Val::Double(1.0) => Ok(true),
-            other => Err(other
-                .into_value()
-                .as_condition()
-                .err()
-                .unwrap_or_else(|| ScriptError::env("not a boolean"))),
+        let v = self.eval_val(env)?;
+        match v.truth() {
+            Some(b) => Ok(b),
+            None => Err(match v {
+                Val::Empty => ScriptError::env("the script result is empty, expected a boolean"),
+                other => ScriptError::env(format!(
+                    "the script result {} is not a boolean (expected true/false, 0/1 or a double)",
+                    other.shown()
+                )),
+            }
+            .located(&self.src, offset)),
         }
-        .map_err(|e: ScriptError| e.located(&self.src, offset))
     }
 
     fn eval_val(&self, env: &mut dyn ScriptEnv) -> Result<Val<'_>, ScriptError> {
@@ -264,25 +271,19 @@ impl Program {
         let spanned = &self.nodes[id as usize];
         let offset = spanned.offset;
         match &spanned.node {
-            Node::Bool(b) => Ok(Val::Bool(*b)),
+            Node::Bool(b) => Ok(number(*b)),
             Node::Int(i) => Ok(Val::Int(*i)),
             Node::Double(d) => Ok(Val::Double(*d)),
             Node::Str(s) => Ok(Val::Str(Cow::Borrowed(s))),
-            Node::Name(name) => {
-                if let Some(v) = env.enum_value(name) {
-                    return Ok(Val::Int(v));
-                }
-                match env.get(name) {
-                    Some(v) => Ok(Val::from(v)),
-                    None => Err(self.err(offset, format!("no blackboard entry named '{name}'"))),
-                }
-            }
+            Node::Name(name) => match self.read_key(id, name, env) {
+                Some(v) => Ok(v),
+                None => Err(self.err(offset, format!("no blackboard entry named '{name}'"))),
+            },
             Node::Unary { op, rhs } => self.eval_unary(*op, *rhs, offset, env),
             Node::Binary { op, lhs, rhs } => self.eval_binary(*op, *lhs, *rhs, offset, env),
             Node::Compare { first, rest } => {
                 let mut left = self.eval_node(*first, env)?;
                 let mut left_id = *first;
-                let mut result = true;
                 for &(op, right_id, op_offset) in rest.iter() {
                     let right = self.eval_node(right_id, env)?;
                     if matches!(left, Val::Empty) {
@@ -292,28 +293,27 @@ impl Program {
                         return Err(self.empty_operand("right", op.symbol(), right_id, op_offset));
                     }
                     if !self.compare(op, &left, &right, op_offset, env)? {
-                        result = false;
-                        break;
+                        return Ok(number(false));
                     }
                     left = right;
                     left_id = right_id;
                 }
-                Ok(Val::Bool(result))
+                Ok(number(true))
             }
             Node::Ternary { cond, then, otherwise } => {
                 let c = self.eval_node(*cond, env)?;
                 let truth = match &c {
                     Val::Empty => return Err(self.empty_operand("condition", "?", *cond, offset)),
-                    Val::Str(s) => match string_to_number(s, env) {
+                    Val::Str(s) => match parse_f64(s) {
                         Some(x) => x != 0.0,
                         None => {
                             return Err(self.err(
                                 offset,
-                                format!("the condition of '?' is the string '{s}', not a number or boolean"),
+                                format!("the condition of '?' is the string '{s}', not a number"),
                             ))
                         }
                     },
-                    v => v.num().is_some_and(|n| n.f() != 0.0),
+                    v => v.f().map_err(|m| self.err(offset, m))? != 0.0,
                 };
                 self.eval_node(if truth { *then } else { *otherwise }, env)
             }
@@ -322,8 +322,73 @@ impl Program {
                 key,
                 rhs,
                 op_offset,
-            } => self.eval_assign(*op, key, *rhs, offset, *op_offset, env),
+            } => self.eval_assign(id, *op, key, *rhs, offset, *op_offset, env),
         }
+    }
+
+    /// The cache cell of node `id`'s key in `env`, if `env` has stable handles.
+    fn key_cell(&self, id: NodeId, env: &dyn ScriptEnv) -> Option<&std::cell::Cell<u32>> {
+        let slot = *self.key_slot.get(id as usize)?;
+        self.cache.for_env(env)?.get(usize::from(slot))
+    }
+
+    /// Reads name `name` (node `id`): an enum, else an entry (`None`: no such entry).
+    fn read_key<'p>(&'p self, id: NodeId, name: &str, env: &dyn ScriptEnv) -> Option<Val<'p>> {
+        let cell = self.key_cell(id, env);
+        match cell.map(std::cell::Cell::get) {
+            Some(ENUM_NAME) => return env.enum_value(name).map(|v| Val::Double(v as f64)),
+            Some(h) if h != UNRESOLVED => {
+                if let Some(v) = env.get_by_handle(h) {
+                    return Some(Val::from(v));
+                }
+            }
+            _ => {}
+        }
+        if let Some(v) = env.enum_value(name) {
+            if let Some(c) = cell {
+                c.set(ENUM_NAME);
+            }
+            return Some(Val::Double(v as f64));
+        }
+        if let Some(c) = cell {
+            if let Some(h) = env.resolve_handle(name) {
+                c.set(h);
+                return env.get_by_handle(h).map(Val::from);
+            }
+        }
+        env.get(name).map(Val::from)
+    }
+
+    /// The current value of assignment target `key` (node `id`), through the cache.
+    fn current_of(&self, id: NodeId, key: &str, env: &dyn ScriptEnv) -> Option<ScriptValue> {
+        if let Some(c) = self.key_cell(id, env) {
+            let h = c.get();
+            if h != UNRESOLVED && h != ENUM_NAME {
+                if let Some(v) = env.get_by_handle(h) {
+                    return Some(v);
+                }
+            } else if let Some(h) = env.resolve_handle(key) {
+                c.set(h);
+                return env.get_by_handle(h);
+            }
+        }
+        env.get(key)
+    }
+
+    /// Stores `v` into assignment target `key` (node `id`), through the cache.
+    fn store_key(&self, id: NodeId, key: &str, v: ScriptValue, env: &mut dyn ScriptEnv) -> Result<(), ScriptError> {
+        if let Some(c) = self.key_cell(id, env) {
+            let h = c.get();
+            if h != UNRESOLVED && h != ENUM_NAME {
+                return env.set_by_handle(h, key, v);
+            }
+            env.set(key, v)?;
+            if let Some(h) = env.resolve_handle(key) {
+                c.set(h);
+            }
+            return Ok(());
+        }
+        env.set(key, v)
     }
 
     fn eval_unary<'p>(
@@ -339,24 +404,19 @@ impl Program {
             UnOp::Not => "!",
             UnOp::Complement => "~",
         };
-        let n = match &v {
+        match &v {
             Val::Empty => return Err(self.empty_operand("right", symbol, rhs, offset)),
             Val::Str(_) => return Err(self.err(offset, format!("operator '{symbol}' cannot be applied to a string"))),
-            v => v.num().unwrap_or(Num::I(0)),
-        };
+            _ => {}
+        }
+        let x = v.f().map_err(|m| self.err(offset, m))?;
         match op {
-            UnOp::Neg => Ok(match n {
-                Num::I(i) => i.checked_neg().map_or(Val::Double(-(i as f64)), Val::Int),
-                Num::F(d) => Val::Double(-d),
-            }),
-            UnOp::Not => Ok(Val::Bool(n.f() == 0.0)),
-            UnOp::Complement => match n {
-                Num::I(i) => Ok(Val::Int(!i)),
-                // BT.CPP truncates a double towards zero before complementing.
-                Num::F(d) => match exact_i64(d.trunc()) {
-                    Some(i) => Ok(Val::Int(!i)),
-                    None => Err(self.err(offset, format!("number {} out of range for operator '~'", Num::F(d)))),
-                },
+            UnOp::Neg => Ok(Val::Double(-x)),
+            UnOp::Not => Ok(number(x == 0.0)),
+            // BT.CPP truncates a double towards zero before complementing.
+            UnOp::Complement => match exact_i64(x.trunc()) {
+                Some(i) => Ok(Val::Double(!i as f64)),
+                None => Err(self.err(offset, format!("number {x} out of range for operator '~'"))),
             },
         }
     }
@@ -378,71 +438,73 @@ impl Program {
         if matches!(b, Val::Empty) {
             return Err(self.empty_operand("right", symbol, rhs, offset));
         }
-        match (a.num(), b.num()) {
-            (Some(x), Some(y)) => match op {
+        if a.is_number() && b.is_number() {
+            return match op {
                 BinOp::Add | BinOp::Sub | BinOp::Mul | BinOp::Div => {
-                    arith(op, x, y).map(Num::to_val).map_err(|m| self.err(offset, m))
+                    let (x, y) = (
+                        a.f().map_err(|m| self.err(offset, m))?,
+                        b.f().map_err(|m| self.err(offset, m))?,
+                    );
+                    Ok(Val::Double(match op {
+                        BinOp::Add => x + y,
+                        BinOp::Sub => x - y,
+                        BinOp::Mul => x * y,
+                        _ => x / y,
+                    }))
                 }
-                BinOp::BitAnd | BinOp::BitOr | BinOp::BitXor => match (x.exact_int(), y.exact_int()) {
-                    (Some(i), Some(j)) => Ok(Val::Int(match op {
+                BinOp::BitAnd | BinOp::BitOr | BinOp::BitXor => match (a.exact_int(), b.exact_int()) {
+                    (Some(i), Some(j)) => Ok(Val::Double(match op {
                         BinOp::BitAnd => i & j,
                         BinOp::BitOr => i | j,
                         _ => i ^ j,
-                    })),
+                    } as f64)),
                     _ => Err(self.err(
                         offset,
-                        format!("operator '{symbol}' needs integer operands, found {x} and {y}"),
+                        format!(
+                            "operator '{symbol}' needs integer operands, found {} and {}",
+                            a.shown(),
+                            b.shown()
+                        ),
                     )),
                 },
-                BinOp::And | BinOp::Or => {
-                    let as_bool = |n: Num| {
-                        let f = n.f();
-                        if f == 0.0 {
-                            Some(false)
-                        } else if f == 1.0 {
-                            Some(true)
-                        } else {
-                            None
-                        }
-                    };
-                    match (as_bool(x), as_bool(y)) {
-                        (Some(p), Some(q)) => Ok(Val::Bool(if op == BinOp::And { p && q } else { p || q })),
-                        _ => Err(self.err(
-                            offset,
-                            format!("operator '{symbol}' needs booleans (true/false or 0/1), found {x} and {y}"),
-                        )),
-                    }
-                }
+                BinOp::And | BinOp::Or => match (a.truth(), b.truth()) {
+                    (Some(p), Some(q)) => Ok(number(if op == BinOp::And { p && q } else { p || q })),
+                    _ => Err(self.err(
+                        offset,
+                        format!(
+                            "operator '{symbol}' needs booleans (true/false, 0/1 or a double), found {} and {}",
+                            a.shown(),
+                            b.shown()
+                        ),
+                    )),
+                },
                 BinOp::Concat => Err(self.err(
                     offset,
                     "operator '..' needs at least one string operand (both are numbers)".to_owned(),
                 )),
-            },
-            _ => {
-                let strings = matches!((&a, &b), (Val::Str(_), Val::Str(_)));
-                if op == BinOp::Concat || (op == BinOp::Add && strings) {
-                    let mut out = match a {
-                        Val::Str(s) => s.into_owned(),
-                        other => {
-                            let mut s = String::new();
-                            other.push_to(&mut s);
-                            s
-                        }
-                    };
-                    b.push_to(&mut out);
-                    Ok(Val::Str(Cow::Owned(out)))
-                } else {
-                    Err(self.err(
-                        offset,
-                        format!(
-                            "operator '{symbol}' cannot be applied to {} and {}",
-                            a.type_name(),
-                            b.type_name()
-                        ),
-                    ))
-                }
-            }
+            };
         }
+        let strings = matches!((&a, &b), (Val::Str(_), Val::Str(_)));
+        if op == BinOp::Concat || (op == BinOp::Add && strings) {
+            let mut out = match a {
+                Val::Str(s) => s.into_owned(),
+                other => {
+                    let mut s = String::new();
+                    other.push_to(&mut s);
+                    s
+                }
+            };
+            b.push_to(&mut out);
+            return Ok(Val::Str(Cow::Owned(out)));
+        }
+        Err(self.err(
+            offset,
+            format!(
+                "operator '{symbol}' cannot be applied to {} and {}",
+                a.type_name(),
+                b.type_name()
+            ),
+        ))
     }
 
     fn compare(
@@ -453,90 +515,55 @@ impl Program {
         offset: u32,
         env: &dyn ScriptEnv,
     ) -> Result<bool, ScriptError> {
-        match (a, b) {
-            (Val::Str(x), Val::Str(y)) => Ok(compare_ord(op, x.as_ref(), y.as_ref())),
-            (Val::Str(s), other) | (other, Val::Str(s)) => {
-                let Some(n) = other.num() else {
-                    return Err(self.err(offset, format!("cannot compare a string with {}", other.type_name())));
-                };
-                let Some(x) = string_to_number(s, env) else {
-                    return Err(self.err(
-                        offset,
-                        format!(
-                            "cannot compare the string '{s}' with a number (it is not a number, true/false or an enum)"
-                        ),
-                    ));
-                };
-                Ok(if matches!(a, Val::Str(_)) {
-                    compare_f64(op, x, n.f())
-                } else {
-                    compare_f64(op, n.f(), x)
-                })
-            }
-            _ => match (a.num(), b.num()) {
-                (Some(Num::I(x)), Some(Num::I(y))) => Ok(compare_ord(op, &x, &y)),
-                (Some(x), Some(y)) => Ok(compare_f64(op, x.f(), y.f())),
-                _ => Err(self.err(
+        let num = |v: &Val<'_>| v.f().map_err(|m| self.err(offset, m));
+        let from_str = |s: &str| {
+            string_to_number(s, env).ok_or_else(|| {
+                self.err(
                     offset,
                     format!(
-                        "cannot compare {} with {} using '{}'",
-                        a.type_name(),
-                        b.type_name(),
-                        op.symbol()
+                        "cannot compare the string '{s}' with a number (it is not a number, true/false or an enum)"
                     ),
-                )),
-            },
+                )
+            })
+        };
+        match (a, b) {
+            (Val::Str(x), Val::Str(y)) => Ok(compare_str(op, x, y)),
+            (Val::Str(s), n) => Ok(compare_f64(op, from_str(s)?, num(n)?)),
+            (n, Val::Str(s)) => Ok(compare_f64(op, num(n)?, from_str(s)?)),
+            (x, y) => Ok(compare_f64(op, num(x)?, num(y)?)),
         }
     }
 
-    /// Convert `v` to the type of the entry's current value `current` (BT.CPP `Any::copyInto`).
-    fn convert_like(
-        &self,
-        key: &str,
-        current: &ScriptValue,
-        v: Val<'_>,
-        offset: u32,
-        env: &dyn ScriptEnv,
-    ) -> Result<ScriptValue, ScriptError> {
+    /// BT.CPP's `Any::copyInto(dst)`: `v` converted to the kind of the entry's current value.
+    fn copy_into(&self, key: &str, current: &ScriptValue, v: Val<'_>, offset: u32) -> Result<ScriptValue, ScriptError> {
         let refuse = |v: &Val<'_>| {
-            let shown = match v {
-                Val::Str(s) => format!("the string '{s}'"),
-                other => format!("{} {}", other.type_name(), other.clone().into_value()),
-            };
             self.err(
                 offset,
                 format!(
-                    "cannot assign {shown} to entry '{key}', which holds a {}",
+                    "cannot assign {} to entry '{key}', which holds a {}",
+                    v.shown(),
                     current.type_name()
                 ),
             )
         };
-        let num = match &v {
-            Val::Str(s) => match current {
-                ScriptValue::Str(_) | ScriptValue::Empty => return Ok(v.into_value()),
-                _ => match string_to_number(s, env) {
-                    Some(x) => Num::F(x),
-                    None => return Err(refuse(&v)),
-                },
+        match (kind_of(current), &v) {
+            (Kind::Empty, _) => Ok(v.into_value()),
+            (Kind::Str, Val::Str(_)) => Ok(v.into_value()),
+            (Kind::Int, Val::Int(_)) | (Kind::Double, Val::Double(_)) => Ok(v.into_value()),
+            (Kind::Int, Val::Double(_)) => v.exact_int().map(ScriptValue::Int).ok_or_else(|| refuse(&v)),
+            (Kind::Bool, Val::Int(_) | Val::Double(_)) => match v.exact_int() {
+                Some(i) => Ok(ScriptValue::Bool(i != 0)),
+                None => Err(refuse(&v)),
             },
-            Val::Empty => return Ok(ScriptValue::Empty),
-            other => other.num().unwrap_or(Num::I(0)),
-        };
-        match current {
-            ScriptValue::Empty => Ok(v.into_value()),
-            ScriptValue::Str(_) => Err(refuse(&v)),
-            ScriptValue::Double(_) => Ok(ScriptValue::Double(num.f())),
-            ScriptValue::Int(_) => num.exact_int().map(ScriptValue::Int).ok_or_else(|| refuse(&v)),
-            ScriptValue::Bool(_) => match num.exact_int() {
-                Some(0) => Ok(ScriptValue::Bool(false)),
-                Some(1) => Ok(ScriptValue::Bool(true)),
-                _ => Err(refuse(&v)),
-            },
+            (Kind::Double, Val::Int(_)) => v.f().map(ScriptValue::Double).map_err(|m| self.err(offset, m)),
+            _ => Err(refuse(&v)),
         }
     }
 
+    #[allow(clippy::too_many_arguments)]
     fn eval_assign<'p>(
         &'p self,
+        id: NodeId,
         op: AssignOp,
         key: &str,
         rhs: NodeId,
@@ -545,26 +572,61 @@ impl Program {
         env: &mut dyn ScriptEnv,
     ) -> Result<Val<'p>, ScriptError> {
         let symbol = op.symbol();
-        let current = env.get(key);
         let stored = match op {
             AssignOp::Create | AssignOp::Existing => {
-                if current.is_none() && op == AssignOp::Existing {
-                    return Err(self.err(
-                        offset,
-                        format!("the blackboard entry '{key}' does not exist yet; use ':=' to create it"),
-                    ));
+                if self.current_of(id, key, env).is_none() {
+                    if op == AssignOp::Existing {
+                        return Err(self.err(
+                            offset,
+                            format!("the blackboard entry '{key}' does not exist yet; use ':=' to create it"),
+                        ));
+                    }
+                    // BT.CPP creates the (empty) entry before evaluating the right side.
+                    self.store_key(id, key, ScriptValue::Empty, env)
+                        .map_err(|e| e.located(&self.src, offset as usize))?;
                 }
                 let v = self.eval_node(rhs, env)?;
                 if matches!(v, Val::Empty) {
                     return Err(self.empty_operand("right", symbol, rhs, op_offset));
                 }
-                match &current {
-                    None | Some(ScriptValue::Empty) => v.into_value(),
-                    Some(cur) => self.convert_like(key, cur, v, op_offset, env)?,
+                let current = self.current_of(id, key, env).unwrap_or_default();
+                let typed = env.entry_is_typed(key);
+                match (&current, &v) {
+                    (ScriptValue::Empty, _) if !typed => v.into_value(),
+                    (cur, Val::Str(s)) if !matches!(cur, ScriptValue::Str(_)) => match env.store_converted(key, s) {
+                        Some(r) => {
+                            r.map_err(|e| e.located(&self.src, offset as usize))?;
+                            return Ok(self.current_of(id, key, env).map(Val::from).unwrap_or(Val::Empty));
+                        }
+                        None if matches!(cur, ScriptValue::Int(_) | ScriptValue::Double(_) | ScriptValue::Bool(_)) => {
+                            match string_to_number(s, env) {
+                                Some(x) => ScriptValue::Double(x),
+                                None => {
+                                    return Err(self.err(
+                                        op_offset,
+                                        format!(
+                                            "cannot assign the string '{s}' to entry '{key}', which holds a number"
+                                        ),
+                                    ))
+                                }
+                            }
+                        }
+                        None if matches!(cur, ScriptValue::Empty) => v.into_value(),
+                        None => {
+                            return Err(self.err(
+                                op_offset,
+                                format!(
+                                    "cannot assign the string '{s}' to entry '{key}', which holds a {}",
+                                    cur.type_name()
+                                ),
+                            ))
+                        }
+                    },
+                    _ => self.copy_into(key, &current, v, op_offset)?,
                 }
             }
             AssignOp::Add | AssignOp::Sub | AssignOp::Mul | AssignOp::Div => {
-                let cur = match current {
+                let cur = match self.current_of(id, key, env) {
                     None => {
                         return Err(self.err(
                             offset,
@@ -580,41 +642,47 @@ impl Program {
                     Some(cur) => cur,
                 };
                 let v = self.eval_node(rhs, env)?;
-                let bin = match op {
-                    AssignOp::Add => BinOp::Add,
-                    AssignOp::Sub => BinOp::Sub,
-                    AssignOp::Mul => BinOp::Mul,
-                    _ => BinOp::Div,
-                };
-                match (&cur, &v) {
-                    (_, Val::Empty) => return Err(self.empty_operand("right", symbol, rhs, op_offset)),
-                    (ScriptValue::Str(s), Val::Str(t)) if op == AssignOp::Add => {
-                        let mut out = String::with_capacity(s.len() + t.len());
-                        out.push_str(s);
+                let left = Val::from(cur.clone());
+                let temp = match &v {
+                    Val::Empty => return Err(self.empty_operand("right", symbol, rhs, op_offset)),
+                    Val::Int(_) | Val::Double(_) => {
+                        if !left.is_number() {
+                            return Err(self.err(
+                                op_offset,
+                                format!(
+                                    "operator '{symbol}' cannot combine entry '{key}' ({}) with a number",
+                                    cur.type_name()
+                                ),
+                            ));
+                        }
+                        let (x, y) = (
+                            left.f().map_err(|m| self.err(op_offset, m))?,
+                            v.f().map_err(|m| self.err(op_offset, m))?,
+                        );
+                        Val::Double(match op {
+                            AssignOp::Add => x + y,
+                            AssignOp::Sub => x - y,
+                            AssignOp::Mul => x * y,
+                            _ => x / y,
+                        })
+                    }
+                    Val::Str(t) => {
+                        if op != AssignOp::Add {
+                            return Err(
+                                self.err(op_offset, format!("operator '{symbol}' is not supported for strings"))
+                            );
+                        }
+                        let mut out = String::new();
+                        left.push_to(&mut out);
                         out.push_str(t);
-                        ScriptValue::Str(out)
+                        Val::Str(Cow::Owned(out))
                     }
-                    (_, Val::Str(_)) | (ScriptValue::Str(_), _) => {
-                        return Err(self.err(
-                            op_offset,
-                            format!(
-                                "operator '{symbol}' cannot combine entry '{key}' ({}) with {}",
-                                cur.type_name(),
-                                v.type_name()
-                            ),
-                        ))
-                    }
-                    _ => {
-                        let x = Val::from(cur.clone()).num().unwrap_or(Num::I(0));
-                        let y = v.num().unwrap_or(Num::I(0));
-                        let r = arith(bin, x, y).map_err(|m| self.err(op_offset, m))?;
-                        self.convert_like(key, &cur, r.to_val(), op_offset, env)?
-                    }
-                }
+                };
+                self.copy_into(key, &cur, temp, op_offset)?
             }
         };
         let result = Val::from(stored.clone());
-        env.set(key, stored)
+        self.store_key(id, key, stored, env)
             .map_err(|e| e.located(&self.src, offset as usize))?;
         Ok(result)
     }

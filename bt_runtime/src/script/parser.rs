@@ -148,11 +148,70 @@ pub(crate) struct Spanned {
 
 /// A parsed script: a flat arena of nodes plus the statements to run in order.
 /// Parsing allocates; evaluating a numeric program does not.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone)]
 pub struct Program {
     pub(crate) src: Box<str>,
     pub(crate) nodes: Vec<Spanned>,
     pub(crate) statements: Vec<NodeId>,
+    /// For every node: the index of its key among the program's distinct keys (`Name`,
+    /// `Assign`), else `u16::MAX`.
+    pub(crate) key_slot: Vec<u16>,
+    /// Handles of the keys in the environment that last evaluated the program.
+    pub(crate) cache: KeyCache,
+}
+
+impl PartialEq for Program {
+    fn eq(&self, other: &Self) -> bool {
+        self.src == other.src && self.nodes == other.nodes && self.statements == other.statements
+    }
+}
+
+/// What a key of a program resolved to in an environment (see
+/// [`super::ScriptEnv::resolution_owner`]): unresolved, an enum name, or an entry handle.
+pub(crate) const UNRESOLVED: u32 = u32::MAX;
+/// The key is a registered enum name (enums shadow keys).
+pub(crate) const ENUM_NAME: u32 = u32::MAX - 1;
+
+/// Per-program cache of key handles, valid for one environment identity (`owner`).
+#[derive(Debug, Clone, Default)]
+pub(crate) struct KeyCache {
+    pub(crate) owner: std::cell::Cell<u64>,
+    pub(crate) handles: Box<[std::cell::Cell<u32>]>,
+}
+
+impl KeyCache {
+    /// The cache for `env`, reset when it was filled by another environment; `None` when the
+    /// environment has no stable handles.
+    pub(crate) fn for_env(&self, env: &dyn super::ScriptEnv) -> Option<&[std::cell::Cell<u32>]> {
+        let owner = env.resolution_owner()?;
+        if self.owner.get() != owner {
+            for h in self.handles.iter() {
+                h.set(UNRESOLVED);
+            }
+            self.owner.set(owner);
+        }
+        Some(&self.handles)
+    }
+}
+
+/// Numbers the distinct keys of `nodes` (names read and keys assigned).
+fn key_slots(nodes: &[Spanned]) -> (Vec<u16>, usize) {
+    let mut keys: Vec<&str> = Vec::new();
+    let slots = nodes
+        .iter()
+        .map(|n| {
+            let key = match &n.node {
+                Node::Name(k) | Node::Assign { key: k, .. } => &**k,
+                _ => return u16::MAX,
+            };
+            let i = keys.iter().position(|k| *k == key).unwrap_or_else(|| {
+                keys.push(key);
+                keys.len() - 1
+            });
+            u16::try_from(i).unwrap_or(u16::MAX)
+        })
+        .collect();
+    (slots, keys.len())
 }
 
 impl Program {
@@ -558,10 +617,16 @@ impl<'s> Parser<'s> {
                 self.advance();
             }
         }
+        let (key_slot, keys) = key_slots(&self.nodes);
         Ok(Program {
             src: self.src.into(),
             nodes: self.nodes,
             statements,
+            key_slot,
+            cache: KeyCache {
+                owner: std::cell::Cell::new(0),
+                handles: (0..keys).map(|_| std::cell::Cell::new(UNRESOLVED)).collect(),
+            },
         })
     }
 

@@ -177,6 +177,40 @@ pub trait ScriptEnv {
     /// The integer value of a user-registered enum name (`RED`), if any. Enums shadow keys when
     /// read, as in BT.CPP.
     fn enum_value(&self, name: &str) -> Option<i64>;
+
+    /// Whether entry `key` has a type declared by a port (BT.CPP's entry `info`, not
+    /// `AnyTypeAllowed`): the first value written by a script then goes through
+    /// [`ScriptEnv::store_converted`] when it is a string.
+    fn entry_is_typed(&self, _key: &str) -> bool {
+        false
+    }
+    /// Stores the string `s` into entry `key` converted by the parser of the entry's declared
+    /// type (BT.CPP's `entry_info->converter()`); `None` when the entry has no such parser.
+    fn store_converted(&mut self, _key: &str, _s: &str) -> Option<Result<(), ScriptError>> {
+        None
+    }
+
+    /// An identity of this environment's name resolution: two environments with the same
+    /// identity map every key to the same entry handle, forever, and have the same enums. A
+    /// program caches the handles of its keys per identity, so a tick reads and writes entries by
+    /// index instead of looking names up. `None` (the default): no caching.
+    fn resolution_owner(&self) -> Option<u64> {
+        None
+    }
+    /// The stable handle of existing entry `key` (only called when
+    /// [`ScriptEnv::resolution_owner`] is `Some`).
+    fn resolve_handle(&self, _key: &str) -> Option<u32> {
+        None
+    }
+    /// The value of the entry behind `handle` (from [`ScriptEnv::resolve_handle`]); `None` when
+    /// the entry was removed since.
+    fn get_by_handle(&self, _handle: u32) -> Option<ScriptValue> {
+        None
+    }
+    /// [`ScriptEnv::set`] on the entry behind `handle`; `key` is its name, for messages.
+    fn set_by_handle(&mut self, _handle: u32, key: &str, v: ScriptValue) -> Result<(), ScriptError> {
+        self.set(key, v)
+    }
 }
 
 /// A position in a script: byte offset plus 1-based line and column (column counted in characters).

@@ -2,17 +2,16 @@
 //! walk without builders): each `{key}` port creates or reuses an entry in its scope, following
 //! SubTree remapping, and two strongly typed ports sharing an entry must agree on its type.
 
-use std::collections::{BTreeMap, HashMap};
+use std::collections::HashMap;
 use std::sync::Arc;
 
 use crate::blackboard::{BlackboardStore, EntryId, ScopeId};
 use crate::error::{Diagnostic, LoadError};
 use crate::factory::{BuildInfo, Factory};
-use crate::model::NodeModel;
 use crate::ports::{blackboard_key, is_strongly_typed};
 use crate::status::{NodeKind, NodeStatus};
 use crate::tree::{Core, PortBinding, PortSource, Slot, Tree, POST_NAMES, PRE_NAMES};
-use crate::value::Value;
+use crate::value::{PortValue, Value};
 use crate::xml::check::{element_id, is_port_name};
 use crate::xml::dom::Element;
 use crate::xml::loader::Project;
@@ -61,7 +60,7 @@ struct Origin {
 
 struct Walker<'a> {
     project: &'a Project,
-    models: &'a BTreeMap<String, NodeModel>,
+    models: crate::model::Models<'a>,
     factory: Option<&'a Factory>,
     store: BlackboardStore,
     slots: Vec<Slot>,
@@ -343,10 +342,31 @@ impl Walker<'_> {
                     .insert(port.clone(), key.to_string());
             }
         }
-        for (port, value, _) in &remaps {
+        for (port, value, attr_offset) in &remaps {
             if blackboard_key(value).is_none() {
                 let eid = self.store.create_local(new_scope, port);
-                self.store.write_value(eid, &infer_literal(value), now);
+                let literal = infer_literal(value);
+                // BT.CPP 4.7+ types the entry of a number literal (`int`, `double`), so a port of
+                // another strong type on it is a load error.
+                let typed: Option<(&str, crate::ports::ParseFn)> = match literal {
+                    Value::Int(_) => Some((i32::TYPE_NAME, crate::value::parse_as::<i32>)),
+                    Value::Double(_) => Some((f64::TYPE_NAME, crate::value::parse_as::<f64>)),
+                    _ => None,
+                };
+                if let Some((ty, parse)) = typed {
+                    let e = self.store.entry_mut(eid);
+                    e.type_name = ty.to_string();
+                    e.parse = Some(parse);
+                    self.origins.insert(
+                        eid,
+                        Origin {
+                            file: el.file,
+                            offset: *attr_offset,
+                            node: format!("the literal `{port}=\"{value}\"` of SubTree `{id}`"),
+                        },
+                    );
+                }
+                self.store.write_value(eid, &literal, now);
             }
         }
         let attributes = Self::attributes(el);
@@ -386,7 +406,7 @@ impl Walker<'_> {
 
 fn run_walk<'a>(
     project: &'a Project,
-    models: &'a BTreeMap<String, NodeModel>,
+    models: crate::model::Models<'a>,
     factory: Option<&'a Factory>,
     tree_id: &str,
 ) -> Walker<'a> {
@@ -411,7 +431,7 @@ fn run_walk<'a>(
 }
 
 /// The blackboard type check of tree `tree_id`.
-pub(crate) fn type_check(project: &Project, models: &BTreeMap<String, NodeModel>, tree_id: &str) -> Vec<Diagnostic> {
+pub(crate) fn type_check(project: &Project, models: crate::model::Models<'_>, tree_id: &str) -> Vec<Diagnostic> {
     run_walk(project, models, None, tree_id).diags
 }
 
@@ -441,15 +461,17 @@ pub(crate) fn instantiate(factory: &Factory, project: &Project, tree_id: Option<
             errors: vec![project.error(0, 0, format!("no BehaviorTree `{id}`{}", hint.unwrap_or_default()))],
         });
     }
-    let models = factory.model_map();
-    if !project.checked_roots.contains(&id) {
-        let mut errors = crate::xml::check::check_all(project, &models, Some(&id));
+    let models = factory.models_view();
+    // A project from `Factory::load_*` was checked statically already; the walk below is the
+    // type check (its errors are the same).
+    if !project.checked_roots.contains(&id) && !project.statically_checked {
+        let mut errors = crate::xml::check::check_all(project, models, Some(&id), false);
         errors.retain(|d| d.severity == crate::error::Severity::Error);
         if !errors.is_empty() {
             return Err(LoadError { errors });
         }
     }
-    let w = run_walk(project, &models, Some(factory), &id);
+    let w = run_walk(project, models, Some(factory), &id);
     if !w.diags.is_empty() {
         return Err(LoadError { errors: w.diags });
     }
@@ -461,7 +483,7 @@ pub(crate) fn instantiate(factory: &Factory, project: &Project, tree_id: Option<
     let mut used: Vec<&str> = w.slots.iter().map(|s| s.id.as_str()).collect();
     used.sort_unstable();
     used.dedup();
-    let used_models = used.iter().filter_map(|id| models.get(*id).cloned()).collect();
+    let used_models = used.iter().filter_map(|id| models.get(id).cloned()).collect();
     Ok(Tree {
         models: used_models,
         core: Core {
@@ -472,6 +494,8 @@ pub(crate) fn instantiate(factory: &Factory, project: &Project, tree_id: Option<
             observers: Vec::new(),
             executed: 0,
             root_ticks: 0,
+            wake_up: false,
+            settings: factory.tree_settings,
         },
         main_tree_id: id,
     })

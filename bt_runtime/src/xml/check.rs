@@ -2,10 +2,7 @@
 //! reported with its position (unknown IDs with the closest known name, ports, children counts,
 //! literals, scripts, missing or recursive SubTrees), then the blackboard type check.
 
-use std::collections::BTreeMap;
-
 use crate::error::Diagnostic;
-use crate::model::NodeModel;
 use crate::ports::{blackboard_key, PortDirection};
 use crate::tree::{POST_NAMES, PRE_NAMES};
 use crate::xml::dom::{Attr, Element};
@@ -68,7 +65,7 @@ pub(crate) fn element_id(el: &Element) -> Option<&str> {
 
 struct Checker<'a> {
     project: &'a Project,
-    models: &'a BTreeMap<String, NodeModel>,
+    models: crate::model::Models<'a>,
     model_names: Vec<&'a str>,
     tree_names: Vec<&'a str>,
     out: Vec<Diagnostic>,
@@ -316,13 +313,18 @@ fn check_recursion(project: &Project, out: &mut Vec<Diagnostic>) {
     }
 }
 
-/// Runs every static check plus the blackboard type check (the latter only when the static
-/// checks passed). `tree_id`: the tree to type-check (default: main tree, or every root tree).
-pub fn check_all(project: &Project, models: &BTreeMap<String, NodeModel>, tree_id: Option<&str>) -> Vec<Diagnostic> {
+/// Runs every static check plus, when `type_check`, the blackboard type check (only when the
+/// static checks passed; instantiation does the same walk and reports the same errors). `tree_id`: the tree to type-check (default: main tree, or every root tree).
+pub(crate) fn check_all(
+    project: &Project,
+    models: crate::model::Models<'_>,
+    tree_id: Option<&str>,
+    type_check: bool,
+) -> Vec<Diagnostic> {
     let mut c = Checker {
         project,
         models,
-        model_names: models.keys().map(String::as_str).collect(),
+        model_names: models.names(),
         tree_names: project.trees.iter().map(|t| t.id.as_str()).collect(),
         out: Vec::new(),
     };
@@ -366,7 +368,7 @@ pub fn check_all(project: &Project, models: &BTreeMap<String, NodeModel>, tree_i
     }
     let mut out = c.out;
     check_recursion(project, &mut out);
-    if out.is_empty() {
+    if out.is_empty() && type_check {
         for root in crate::xml::build::roots_to_check(project, tree_id) {
             out.extend(crate::xml::build::type_check(project, models, &root));
         }

@@ -4,8 +4,26 @@
 use quick_xml::events::{BytesStart, Event};
 use quick_xml::Reader;
 
-/// Deepest element nesting accepted (deeper documents are rejected, not overflowed).
+/// Deepest element nesting accepted by default (deeper documents are rejected, not overflowed).
 pub const MAX_DEPTH: usize = 256;
+
+/// Structural limits checked while parsing (see [`crate::xml::loader::LoaderSettings`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Limits {
+    /// Most attributes of one element.
+    pub max_attributes: usize,
+    /// Deepest element nesting.
+    pub max_depth: usize,
+}
+
+impl Default for Limits {
+    fn default() -> Self {
+        Limits {
+            max_attributes: 256,
+            max_depth: MAX_DEPTH,
+        }
+    }
+}
 
 /// One attribute.
 #[derive(Debug, Clone, PartialEq)]
@@ -125,8 +143,25 @@ fn find_attr_offset(text: &str, from: usize, limit: usize, name: &str) -> Option
     None
 }
 
-fn make_element(text: &str, file: usize, start: usize, end: usize, e: &BytesStart<'_>) -> Result<Element, XmlError> {
+fn make_element(
+    text: &str,
+    file: usize,
+    start: usize,
+    end: usize,
+    e: &BytesStart<'_>,
+    limits: &Limits,
+) -> Result<Element, XmlError> {
     let name = String::from_utf8_lossy(e.name().as_ref()).into_owned();
+    // Count first without quick-xml's duplicate check, which is quadratic in the attributes.
+    if e.attributes().with_checks(false).nth(limits.max_attributes).is_some() {
+        return Err(XmlError {
+            offset: start,
+            message: format!(
+                "<{name}> has more than {} attributes (LoaderSettings::max_attributes)",
+                limits.max_attributes
+            ),
+        });
+    }
     let mut attrs = Vec::new();
     let mut cursor = start + 1 + name.len();
     for a in e.attributes().with_checks(true) {
@@ -171,8 +206,13 @@ fn make_element(text: &str, file: usize, start: usize, end: usize, e: &BytesStar
     })
 }
 
-/// Parses `text` (file index `file`) into its root element.
+/// Parses `text` (file index `file`) into its root element, with the default [`Limits`].
 pub fn parse(text: &str, file: usize) -> Result<Element, XmlError> {
+    parse_with(text, file, &Limits::default())
+}
+
+/// Parses `text` (file index `file`) into its root element within `limits`.
+pub fn parse_with(text: &str, file: usize, limits: &Limits) -> Result<Element, XmlError> {
     let mut reader = Reader::from_str(text);
     reader.config_mut().check_end_names = true;
     let mut stack: Vec<Element> = Vec::new();
@@ -197,17 +237,20 @@ pub fn parse(text: &str, file: usize) -> Result<Element, XmlError> {
         match ev {
             Event::Start(e) | Event::Empty(e) => {
                 let is_empty = after > 1 && text.as_bytes().get(after - 2) == Some(&b'/');
-                let el = make_element(text, file, start, after, &e)?;
+                if stack.len() >= limits.max_depth {
+                    return Err(XmlError {
+                        offset: start,
+                        message: format!(
+                            "elements nested deeper than {} levels (LoaderSettings::max_depth)",
+                            limits.max_depth
+                        ),
+                    });
+                }
+                let el = make_element(text, file, start, after, &e, limits)?;
                 if root.is_some() && stack.is_empty() {
                     return Err(XmlError {
                         offset: start,
                         message: "more than one root element".into(),
-                    });
-                }
-                if stack.len() >= MAX_DEPTH {
-                    return Err(XmlError {
-                        offset: start,
-                        message: format!("elements nested deeper than {MAX_DEPTH}"),
                     });
                 }
                 if is_empty {

@@ -3,12 +3,72 @@
 //! aliases (loaded with a warning).
 
 use std::collections::HashSet;
+use std::io::Read;
 use std::path::{Path, PathBuf};
+
+use thiserror::Error;
 
 use crate::error::{Diagnostic, Severity};
 use crate::model::NodeModel;
 use crate::status::NodeKind;
 use crate::xml::dom::{self, Element, SourceFile};
+
+/// Bounds on what the loader reads, so a hostile or mistaken input (a FIFO, `/dev/zero`, a 50 MB
+/// file, 100,000 attributes, 100,000 nested elements) is refused at once with a located error
+/// naming the limit, instead of blocking or exhausting memory. One struct for files, text and
+/// `<include>`d files alike.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct LoaderSettings {
+    /// Largest tree file (and largest XML text) read, in bytes. Only regular files are read: a
+    /// FIFO, a device or a directory is refused before it is opened. Allowed: 1 ..= 1 GiB.
+    pub max_file_bytes: u64,
+    /// Most attributes of one element. Allowed: 1 ..= 65,536.
+    pub max_attributes: usize,
+    /// Deepest element nesting of one file. Allowed: 2 ..= 4,096 (the checker recurses per level).
+    pub max_depth: usize,
+    /// Most files read for one load, the main file and every `<include>`. Allowed: 1 ..= 65,536.
+    pub max_files: usize,
+}
+
+impl Default for LoaderSettings {
+    fn default() -> Self {
+        LoaderSettings {
+            max_file_bytes: 8 * 1024 * 1024,
+            max_attributes: 256,
+            max_depth: crate::xml::dom::MAX_DEPTH,
+            max_files: 256,
+        }
+    }
+}
+
+/// A [`LoaderSettings`] field out of its allowed range.
+#[derive(Debug, Clone, PartialEq, Eq, Error)]
+#[error("loader setting `{key}` = {value} is out of range (allowed: {allowed})")]
+pub struct SettingsError {
+    /// The field.
+    pub key: &'static str,
+    /// Its value.
+    pub value: u64,
+    /// The allowed range.
+    pub allowed: &'static str,
+}
+
+impl LoaderSettings {
+    /// Checks every field against its documented range.
+    pub fn validate(&self) -> Result<(), SettingsError> {
+        let check = |key, value: u64, lo: u64, hi: u64, allowed| {
+            if (lo..=hi).contains(&value) {
+                Ok(())
+            } else {
+                Err(SettingsError { key, value, allowed })
+            }
+        };
+        check("max_file_bytes", self.max_file_bytes, 1, 1 << 30, "1 ..= 1073741824")?;
+        check("max_attributes", self.max_attributes as u64, 1, 65_536, "1 ..= 65536")?;
+        check("max_depth", self.max_depth as u64, 2, 4096, "2 ..= 4096")?;
+        check("max_files", self.max_files as u64, 1, 65_536, "1 ..= 65536")
+    }
+}
 
 /// One `<BehaviorTree>`.
 #[derive(Debug, Clone)]
@@ -35,6 +95,11 @@ pub struct Project {
     /// Trees already fully checked (type check included) by [`crate::Factory::load_file`] /
     /// `load_str`, so `create_tree` does not check them twice.
     pub checked_roots: Vec<String>,
+    /// The limits this project was read with.
+    pub settings: LoaderSettings,
+    /// Every static check passed (set by [`crate::Factory::load_file`] / `load_str`): building
+    /// a tree of it only needs the type check, which the build walk does itself.
+    pub statically_checked: bool,
 }
 
 /// v3 element names and their v4 equivalents (BT.CPP's migration guide / Nav2 Humble trees).
@@ -47,17 +112,48 @@ const V3_ALIASES: &[(&str, &str)] = &[
 ];
 
 impl Project {
-    /// Loads `path` and its includes. Problems are in [`Project::diagnostics`].
+    /// Loads `path` and its includes with the default [`LoaderSettings`]. Problems are in
+    /// [`Project::diagnostics`].
     pub fn load_file(path: &Path) -> Project {
-        let mut p = Project::default();
+        Self::load_file_with(path, &LoaderSettings::default())
+    }
+
+    /// Loads `path` and its includes within `settings`.
+    pub fn load_file_with(path: &Path, settings: &LoaderSettings) -> Project {
+        let mut p = Project {
+            settings: *settings,
+            ..Project::default()
+        };
         let mut seen = HashSet::new();
         p.add_file(path, &mut seen, true, None);
         p
     }
 
-    /// Loads XML text.
+    /// Loads XML text with the default [`LoaderSettings`].
     pub fn load_str(text: &str, display: &str) -> Project {
-        let mut p = Project::default();
+        Self::load_str_with(text, display, &LoaderSettings::default())
+    }
+
+    /// Loads XML text within `settings`.
+    pub fn load_str_with(text: &str, display: &str, settings: &LoaderSettings) -> Project {
+        let mut p = Project {
+            settings: *settings,
+            ..Project::default()
+        };
+        if text.len() as u64 > settings.max_file_bytes {
+            p.diagnostics.push(Diagnostic {
+                file: display.to_string(),
+                line: 1,
+                column: 1,
+                message: format!(
+                    "the XML text is {} bytes, more than the {}-byte limit (LoaderSettings::max_file_bytes)",
+                    text.len(),
+                    settings.max_file_bytes
+                ),
+                severity: Severity::Error,
+            });
+            return p;
+        }
         let mut seen = HashSet::new();
         let base = std::env::current_dir().ok();
         p.add_text(text.to_string(), display.to_string(), None, base, &mut seen, true);
@@ -125,10 +221,53 @@ impl Project {
         format!("{}:{}:{}", d.file, d.line, d.column)
     }
 
+    /// Reads a tree file within the limits: regular files only (checked before opening, so a FIFO
+    /// cannot block), at most `max_file_bytes` (checked on the size and again while reading).
+    fn read_bounded(&self, path: &Path) -> Result<String, String> {
+        let limit = self.settings.max_file_bytes;
+        let meta = std::fs::metadata(path).map_err(|e| format!("cannot read file: {e}"))?;
+        if !meta.is_file() {
+            let what = if meta.is_dir() {
+                "a directory"
+            } else {
+                "not a regular file (a FIFO, socket or device)"
+            };
+            return Err(format!(
+                "cannot read file: it is {what}; tree files must be regular files"
+            ));
+        }
+        let too_big = |n: u64| {
+            format!("the file is {n} bytes, more than the {limit}-byte limit (LoaderSettings::max_file_bytes)")
+        };
+        if meta.len() > limit {
+            return Err(too_big(meta.len()));
+        }
+        let file = std::fs::File::open(path).map_err(|e| format!("cannot read file: {e}"))?;
+        let mut bytes = Vec::with_capacity(usize::try_from(meta.len()).unwrap_or(0));
+        file.take(limit + 1)
+            .read_to_end(&mut bytes)
+            .map_err(|e| format!("cannot read file: {e}"))?;
+        if bytes.len() as u64 > limit {
+            return Err(too_big(bytes.len() as u64));
+        }
+        String::from_utf8(bytes).map_err(|e| format!("cannot read file: it is not UTF-8 text ({e})"))
+    }
+
     fn add_file(&mut self, path: &Path, seen: &mut HashSet<PathBuf>, first: bool, from: Option<(usize, usize)>) {
         let display = path.display().to_string();
+        if self.files.len() >= self.settings.max_files {
+            let msg = format!(
+                "cannot include `{display}`: more than {} files in one load (LoaderSettings::max_files)",
+                self.settings.max_files
+            );
+            if let Some((f, o)) = from {
+                let d = self.error(f, o, msg);
+                self.diagnostics.push(d);
+            }
+            return;
+        }
         let canonical = path.canonicalize().unwrap_or_else(|_| path.to_path_buf());
-        match std::fs::read_to_string(path) {
+        match self.read_bounded(path) {
             Ok(text) => {
                 let base = canonical.parent().map(Path::to_path_buf);
                 if !seen.insert(canonical.clone()) {
@@ -147,7 +286,7 @@ impl Project {
                         file: display,
                         line: 1,
                         column: 1,
-                        message: format!("cannot read file: {e}"),
+                        message: e,
                         severity: Severity::Error,
                     },
                 };
@@ -167,7 +306,11 @@ impl Project {
     ) {
         let file = self.files.len();
         self.files.push(SourceFile::new(display, path, text));
-        let parsed = dom::parse(&self.files[file].text, file);
+        let limits = dom::Limits {
+            max_attributes: self.settings.max_attributes,
+            max_depth: self.settings.max_depth,
+        };
+        let parsed = dom::parse_with(&self.files[file].text, file, &limits);
         let mut root = match parsed {
             Ok(r) => r,
             Err(e) => {

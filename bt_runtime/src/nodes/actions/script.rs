@@ -12,15 +12,21 @@ pub const PORTS: &[PortSpec] = &[input_port::<String>("code")
     .required()
     .describe("Piece of code that can be parsed")];
 
-/// A script read from a port, parsed once and re-parsed only when the port's text changes.
+/// A script read from a port, parsed once: a literal `code` is never read again, a `code`
+/// taken from a blackboard entry is re-parsed when the entry's text changes.
 #[derive(Debug, Default)]
 pub struct CachedScript {
     program: Option<Program>,
+    literal: bool,
 }
 
 impl CachedScript {
     /// The program in input `port`.
     pub fn get(&mut self, ctx: &TickContext<'_>, port: &str) -> Result<&Program, TickError> {
+        if self.literal && self.program.is_some() {
+            return self.program.as_ref().ok_or_else(|| ctx.error("no script"));
+        }
+        self.literal = ctx.port_entry(port).is_none();
         let text: std::borrow::Cow<'_, str> = match ctx.input_value(port) {
             Some(Value::Str(s)) => std::borrow::Cow::Borrowed(s.as_str()),
             Some(v) if !v.is_empty() => std::borrow::Cow::Owned(v.to_text().unwrap_or_default()),

@@ -12,6 +12,7 @@ pub mod round_robin;
 pub mod sequence;
 pub mod sequence_with_memory;
 pub mod switch;
+pub mod try_catch;
 pub mod while_do_else;
 
 /// What an in-order walk (Sequence, Fallback and their reactive forms) returns after its last

@@ -18,13 +18,21 @@ impl TreeNode for SequenceWithMemory {
         }
         ctx.set_running();
         while self.current < n {
+            let prev = ctx.child_status(self.current);
             match ctx.tick_child(self.current)? {
                 NodeStatus::Running => return Ok(NodeStatus::Running),
                 NodeStatus::Failure => {
                     ctx.halt_children_from(self.current);
                     return Ok(NodeStatus::Failure);
                 }
-                NodeStatus::Success => self.current += 1,
+                NodeStatus::Success => {
+                    self.current += 1;
+                    // BT.CPP 4 yields between children that completed in one tick.
+                    if prev == NodeStatus::Idle && self.current < n {
+                        ctx.emit_wake_up_signal();
+                        return Ok(NodeStatus::Running);
+                    }
+                }
                 NodeStatus::Skipped => {
                     self.current += 1;
                     self.skipped += 1;

@@ -1,15 +1,25 @@
-//! `LoopInt`, `LoopDouble`, `LoopString`, `LoopBool`: pop values from the queue `queue` (a
-//! blackboard [`SharedQueue`] or a literal `1;2;3`) into `value` and tick the child once per value;
-//! FAILURE stops the loop; an empty queue returns `if_empty` (default SUCCESS).
+//! `LoopInt`, `LoopDouble`, `LoopString`, `LoopBool`: pop values from the queue `queue` into
+//! `value` and tick the child once per value; FAILURE stops the loop; an empty queue returns
+//! `if_empty` (default SUCCESS). As in BT.CPP 4.10, `queue` is an untyped port: a literal
+//! `1;2;3`, or an entry holding a [`SharedQueue`] (popped in place, shared with whoever wrote
+//! it), a `Vec<T>` (copied once a run, BT.CPP issue #969) or a string (parsed once a run, issue
+//! #1065); an entry holding anything else is an error when the loop ticks.
+//!
+//! Usage in XML:
+//! ```xml
+//! <LoopDouble queue="0.5;1.0;2.0" value="{speed}">
+//!   <SetSpeed speed="{speed}"/>
+//! </LoopDouble>
+//! ```
 
-use crate::ports::{inout_port, input_port, output_port, PortSpec};
+use crate::ports::{input_port, output_port, PortDirection, PortSpec};
 use crate::value::{PortValue, SharedQueue, Value};
 use crate::{Factory, NodeKind, NodeStatus, TickContext, TickError, TreeNode};
 
 macro_rules! loop_ports {
     ($t:ty) => {
         &[
-            inout_port::<SharedQueue<$t>>("queue").required(),
+            PortSpec::untyped_with_literals::<SharedQueue<$t>>(PortDirection::InOut, "queue").required(),
             input_port::<NodeStatus>("if_empty")
                 .default_value("SUCCESS")
                 .describe("Status to return if queue is empty: SUCCESS, FAILURE, SKIPPED"),
@@ -46,6 +56,7 @@ impl<T> Default for LoopQueue<T> {
 impl<T: PortValue> TreeNode for LoopQueue<T>
 where
     SharedQueue<T>: PortValue,
+    Vec<T>: PortValue,
 {
     fn tick(&mut self, ctx: &mut TickContext<'_>) -> Result<NodeStatus, TickError> {
         let mut popped = false;
@@ -75,9 +86,15 @@ where
                 match ctx.input_value("queue") {
                     Some(v @ Value::Any(_)) => match SharedQueue::<T>::from_value(v) {
                         Some(q) => self.current = Some(q),
-                        None => {
-                            return Err(ctx.error("port `queue`: the entry does not hold a queue of this loop's type"))
-                        }
+                        None if self.current.is_some() => {}
+                        None => match Vec::<T>::from_value(v) {
+                            Some(items) => self.current = Some(SharedQueue::new(items)),
+                            None => {
+                                return Err(ctx.error(
+                                    "port `queue` must hold a SharedQueue<T> or std::vector<T> of this loop's type, or a string",
+                                ))
+                            }
+                        },
                     },
                     Some(Value::Str(s)) => {
                         if self.current.is_none() {

@@ -1,5 +1,13 @@
-//! `Repeat`: ticks a succeeding child up to `num_cycles` times within one tick (-1: forever);
-//! the child's FAILURE is FAILURE; RUNNING pauses the loop.
+//! `Repeat`: ticks a succeeding child up to `num_cycles` times (-1: forever); the child's FAILURE
+//! is FAILURE; RUNNING pauses the loop. Between two cycles of a child that completed in one tick
+//! it yields RUNNING with a wake-up signal, as BT.CPP 4: [`crate::Tree::tick_once`] ticks again
+//! at once (so a reactive parent re-checks its conditions) and an endless loop runs across
+//! ticks, never inside one.
+//!
+//! Usage in XML:
+//! ```xml
+//! <Repeat num_cycles="3"><Script code="n += 1"/></Repeat>
+//! ```
 
 use crate::ports::{input_port, PortSpec};
 use crate::{Factory, NodeKind, NodeStatus, TickContext, TickError, TreeNode};
@@ -21,11 +29,16 @@ impl TreeNode for Repeat {
         let mut do_loop = self.count < n || n == -1;
         ctx.set_running();
         while do_loop {
+            let prev = ctx.child_status(0);
             match ctx.tick_child(0)? {
                 NodeStatus::Success => {
                     self.count += 1;
                     do_loop = self.count < n || n == -1;
                     ctx.halt_child(0);
+                    if prev == NodeStatus::Idle && do_loop {
+                        ctx.emit_wake_up_signal();
+                        return Ok(NodeStatus::Running);
+                    }
                 }
                 NodeStatus::Failure => {
                     self.count = 0;

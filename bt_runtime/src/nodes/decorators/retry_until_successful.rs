@@ -1,5 +1,12 @@
-//! `RetryUntilSuccessful`: re-ticks a failing child up to `num_attempts` times within one tick
-//! (-1: forever); the child's SUCCESS is SUCCESS.
+//! `RetryUntilSuccessful`: re-ticks a failing child up to `num_attempts` times (-1: forever); the
+//! child's SUCCESS is SUCCESS. Between two attempts of a child that failed in one tick it yields
+//! RUNNING with a wake-up signal, as BT.CPP 4 (see `Repeat`), so an endless retry runs across
+//! ticks, never inside one.
+//!
+//! Usage in XML:
+//! ```xml
+//! <RetryUntilSuccessful num_attempts="3"><Action/></RetryUntilSuccessful>
+//! ```
 
 use crate::ports::{input_port, PortSpec};
 use crate::{Factory, NodeKind, NodeStatus, TickContext, TickError, TreeNode};
@@ -21,6 +28,7 @@ impl TreeNode for RetryUntilSuccessful {
         let mut do_loop = self.tries < max || max == -1;
         ctx.set_running();
         while do_loop {
+            let prev = ctx.child_status(0);
             match ctx.tick_child(0)? {
                 NodeStatus::Success => {
                     self.tries = 0;
@@ -32,6 +40,10 @@ impl TreeNode for RetryUntilSuccessful {
                     max = ctx.get_input("num_attempts")?;
                     do_loop = self.tries < max || max == -1;
                     ctx.halt_child(0);
+                    if prev == NodeStatus::Idle && do_loop {
+                        ctx.emit_wake_up_signal();
+                        return Ok(NodeStatus::Running);
+                    }
                 }
                 NodeStatus::Running => return Ok(NodeStatus::Running),
                 NodeStatus::Skipped => {

@@ -1,0 +1,5 @@
+<root BTCPP_format="4" main_tree_to_execute="Main">
+  <BehaviorTree ID="Main">
+    <Sequence><TestAction name="a" results="R,S"/><TestAction name="b" results="S"/></Sequence>
+  </BehaviorTree>
+</root>

@@ -1,0 +1,5 @@
+<root BTCPP_format="4" main_tree_to_execute="Main">
+  <BehaviorTree ID="Main">
+    <Sequence><CopyInt in="3" out="{i}"/><CopyString in="{i}" out="{x}"/></Sequence>
+  </BehaviorTree>
+</root>

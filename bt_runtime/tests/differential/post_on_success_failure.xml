@@ -1,0 +1,5 @@
+<root BTCPP_format="4" main_tree_to_execute="Main">
+  <BehaviorTree ID="Main">
+    <Sequence><AlwaysSuccess _onSuccess="s := 1" _onFailure="f := 1"/><ForceSuccess><AlwaysFailure _onSuccess="s2 := 1" _onFailure="f2 := 1"/></ForceSuccess></Sequence>
+  </BehaviorTree>
+</root>

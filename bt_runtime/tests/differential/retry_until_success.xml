@@ -1,0 +1,5 @@
+<root BTCPP_format="4" main_tree_to_execute="Main">
+  <BehaviorTree ID="Main">
+    <RetryUntilSuccessful num_attempts="3"><TestAction name="a" results="F,F,S"/></RetryUntilSuccessful>
+  </BehaviorTree>
+</root>

@@ -1,0 +1,5 @@
+<root BTCPP_format="4" main_tree_to_execute="Main">
+  <BehaviorTree ID="Main">
+    <Sequence><SetBlackboard value="7" output_key="s"/><ScriptCondition code="s == 7"/></Sequence>
+  </BehaviorTree>
+</root>

@@ -1,0 +1,5 @@
+<root BTCPP_format="4" main_tree_to_execute="Main">
+  <BehaviorTree ID="Main">
+    <SequenceWithMemory><TestAction name="a" results="S"/><TestAction name="b" results="R"/></SequenceWithMemory>
+  </BehaviorTree>
+</root>

@@ -1,0 +1,6 @@
+<root BTCPP_format="4" main_tree_to_execute="Main">
+  <BehaviorTree ID="Main">
+    <Sequence><Script code="a := 3"/><SubTree ID="Sub"/></Sequence>
+  </BehaviorTree>
+  <BehaviorTree ID="Sub"><Sequence><CopyInt in="{a}" out="{b}"/><Script code="c := 1"/></Sequence></BehaviorTree>
+</root>
