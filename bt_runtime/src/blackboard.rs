@@ -26,7 +26,7 @@ pub struct Entry {
     pub parse: Option<ParseFn>,
     /// Incremented on every write (BT.CPP's `sequence_id`, used by `WasEntryUpdated`).
     pub sequence_id: u64,
-    /// Clock time of the last write.
+    /// Clock time of the last write (for writes made while ticking: the start of that tick).
     pub stamp: Duration,
     /// Scope that owns the entry.
     pub scope: ScopeId,
@@ -288,8 +288,8 @@ pub fn value_to_script(v: &Value) -> ScriptValue {
     }
 }
 
-/// The script environment of one node: its scope, the user enums and the clock (read only when
-/// a script writes, for the entry's stamp).
+/// The script environment of one node: its scope, the user enums and the time stamped on
+/// writes (the tick's start: the clock is not read per evaluation).
 pub struct ScopeEnv<'a> {
     /// The tree's blackboards.
     pub store: &'a mut BlackboardStore,
@@ -298,7 +298,7 @@ pub struct ScopeEnv<'a> {
     /// Registered enums.
     pub enums: &'a HashMap<String, i64>,
     /// Stamps writes.
-    pub clock: &'a dyn crate::clock::Clock,
+    pub now: Duration,
 }
 
 impl ScopeEnv<'_> {
@@ -325,7 +325,7 @@ impl ScopeEnv<'_> {
             (slot, value) => *slot = value,
         }
         e.sequence_id += 1;
-        e.stamp = self.clock.now();
+        e.stamp = self.now;
         e.unset = false;
         Ok(())
     }
@@ -365,7 +365,7 @@ impl ScriptEnv for ScopeEnv<'_> {
         let parse = e.parse.filter(|_| is_strongly_typed(&e.type_name))?;
         Some(match parse(s) {
             Ok(v) => {
-                let now = self.clock.now();
+                let now = self.now;
                 self.store.write_value(id, &v, now);
                 Ok(())
             }

@@ -86,6 +86,9 @@ pub(crate) struct Core {
     pub wake_up: bool,
     /// Run-time settings.
     pub settings: TreeSettings,
+    /// Clock time at the start of the current root tick: the stamp of blackboard writes made
+    /// during it (one clock read per tick instead of one per write).
+    pub tick_time: Duration,
 }
 
 /// Run-time settings of a [`Tree`]: the tick loop's limit and the BT.CPP behaviours that can be
@@ -169,7 +172,7 @@ impl Core {
             store: &mut self.store,
             scope: self.slots[i].scope,
             enums: &self.enums,
-            clock: &*self.clock,
+            now: self.tick_time,
         };
         eval(&mut env).map_err(|e| TickError::Script {
             node: self.slots[i].path.clone(),
@@ -492,7 +495,7 @@ impl TickContext<'_> {
                         ),
                     });
                 }
-                let now = self.now();
+                let now = self.core.tick_time;
                 self.core.store.write(id, value, now);
                 Ok(())
             }
@@ -547,6 +550,7 @@ impl Tree {
         let mut reticks = 0;
         let status = loop {
             self.core.root_ticks += 1;
+            self.core.tick_time = self.core.clock.now();
             match self.core.execute_tick(0) {
                 Ok(NodeStatus::Running) if reticks < max_reticks && std::mem::take(&mut self.core.wake_up) => {
                     reticks += 1;

@@ -590,9 +590,8 @@ impl Program {
                     return Err(self.empty_operand("right", symbol, rhs, op_offset));
                 }
                 let current = self.current_of(id, key, env).unwrap_or_default();
-                let typed = env.entry_is_typed(key);
                 match (&current, &v) {
-                    (ScriptValue::Empty, _) if !typed => v.into_value(),
+                    (ScriptValue::Empty, _) if !env.entry_is_typed(key) => v.into_value(),
                     (cur, Val::Str(s)) if !matches!(cur, ScriptValue::Str(_)) => match env.store_converted(key, s) {
                         Some(r) => {
                             r.map_err(|e| e.located(&self.src, offset as usize))?;

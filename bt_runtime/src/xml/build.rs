@@ -495,6 +495,7 @@ pub(crate) fn instantiate(factory: &Factory, project: &Project, tree_id: Option<
             executed: 0,
             root_ticks: 0,
             wake_up: false,
+            tick_time: std::time::Duration::ZERO,
             settings: factory.tree_settings,
         },
         main_tree_id: id,
