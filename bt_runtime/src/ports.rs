@@ -128,6 +128,21 @@ impl PortSpec {
             required: false,
         }
     }
+    /// An untyped port (no blackboard type check, like BT.CPP's `AnyTypeAllowed`) whose literals
+    /// are still parsed, and checked at load, as `T` (the loops' `queue`).
+    pub const fn untyped_with_literals<T: PortValue>(direction: PortDirection, name: &'static str) -> Self {
+        PortSpec {
+            name,
+            direction,
+            ty: PortType {
+                name: "",
+                parse: Some(parse_as::<T>),
+            },
+            default: None,
+            description: "",
+            required: false,
+        }
+    }
     /// Sets the default.
     pub const fn default_value(mut self, default: &'static str) -> Self {
         self.default = Some(default);
