@@ -1,25 +1,99 @@
-//! Global route planning around obstacle circles: the shortest path in a visibility graph over
-//! the circles inflated by the robot's footprint and a margin. The NMPC alone stalls in local
-//! minima such as the corridor's inner corner; a route through intermediate poses gets past them
-//! (the paper's future work).
+//! Global route planning around obstacle circles: the shortest path around the *union* of the
+//! circles inflated by the robot's footprint and a margin. The NMPC alone stalls in local minima
+//! such as the corridor's inner corner; a route through intermediate poses gets past them (the
+//! paper's future work).
+//!
+//! # What the planner sees
+//!
+//! Each circle `[x, y, r]` becomes a keep-out disc of radius `r + robot_radius_m + margin_m`.
+//! Laser scans arrive as chains and clusters of small circles (obstacle_layer's cover of the scan
+//! points): discs that overlap, or whose gap is narrower than `merge_gap_m`, are one shape; a
+//! narrow gap is closed, so no route slips between two circles of one wall. Discs lying inside
+//! the others drop out (`route/shapes.rs`).
+//!
+//! # The route
+//!
+//! The exact shortest path around the discs is made of common tangents (disc to disc, start to
+//! disc, disc to goal) and arcs along the discs; it is found by A* over this tangent graph
+//! (touching points computed per disc when the search first reaches it, visibility tested when a
+//! tangent is popped). The arcs are returned as chords of a disc grown by `arc_tolerance_m`, so
+//! **every segment of the returned polyline keeps at least `r + robot_radius_m + margin_m` from
+//! every circle's centre**, between the vertices too — except at the ends: a start (or goal)
+//! inside a margin band is joined by one straight piece to the nearest point outside every
+//! keep-out disc, a piece that never comes closer to any circle than the start already is (so a
+//! robot skimming an obstacle is led back out to the full keep-out, not along its current
+//! distance). Only when no straight piece leaves (a pocket) are the discs shrunk to pass just
+//! outside the start instead. A start up to `start_tolerance_m` inside the footprint keep-out
+//! `r + robot_radius_m` (a robot stopped a hair inside after a cancel) is accepted the same way;
+//! deeper is [`RouteError::StartOccupied`] with the depth. A goal inside the footprint keep-out is
+//! [`RouteError::GoalOccupied`].
+//!
+//! # Bounds
+//!
+//! Every request is bounded before the work starts: at most `max_circles` circles, a goal at most
+//! `max_goal_distance_m` from the start, at most `max_poses` poses (checked on the route's length
+//! before any pose is made), and `time_budget_s` of wall time (checked while merging and
+//! searching). Memory is O(`max_circles`^2) in the worst case (the touching points of every disc
+//! pair, ~64 bytes each), O(circles + route) typically. Out of bounds is a typed error naming the
+//! bound, with its Nav2 ComputePathToPose code ([`RouteError::code`]).
+//!
+//! # Example
+//!
+//! ```
+//! use nmpc_controller::route::{plan_route, RouteSettings};
+//! let s = RouteSettings::default();
+//! // a wall of scan circles between start and goal
+//! let wall: Vec<[f64; 3]> = (0..8).map(|k| [1.0, -1.4 + 0.4 * k as f64, 0.2]).collect();
+//! let route = plan_route([0.0, 0.0], [2.0, 0.0], &wall, &s).unwrap();
+//! assert!(route.length_m > 2.0);
+//! let poses = route.poses(0.0, 0.0, &s).unwrap();
+//! assert_eq!(poses.first().map(|p| [p[0], p[1]]), Some([0.0, 0.0]));
+//! ```
 
-use std::cmp::Ordering;
-use std::collections::BinaryHeap;
+mod escape;
+mod geometry;
+mod grid;
+mod search;
+mod shapes;
+
+use escape::Exit;
+use geometry::{dist, on_circle, P2};
+use search::{shortest_route, Piece, SearchFailure};
+use shapes::{Disc, Shapes};
+use std::time::{Duration, Instant};
 use thiserror::Error;
 
-/// Settings of the route planner.
+/// Settings of the route planner (lengths in m, times in s).
 #[derive(Debug, Clone, PartialEq)]
 pub struct RouteSettings {
-    /// Footprint radius of the robot (m): a waypoint or edge closer than this to an obstacle's
-    /// surface collides.
+    /// Footprint radius of the robot (m): a route point closer than this to an obstacle's surface
+    /// collides. Allowed: finite, >= 0.
     pub robot_radius_m: f64,
     /// Extra distance kept from every obstacle on top of the footprint (m), so the route leaves
-    /// the NMPC room to manoeuvre.
+    /// the NMPC room to manoeuvre. Allowed: finite, >= 0.
     pub margin_m: f64,
-    /// Candidate waypoints per inflated circle (>= 6); more gives a shorter route at a higher cost.
-    pub samples_per_circle: usize,
-    /// Upper bound on candidate waypoints, so a crowded map cannot make planning unbounded.
-    pub max_vertices: usize,
+    /// Keep-out discs whose gap is narrower than this are one obstacle: no route between them
+    /// (m). Allowed: finite, >= 0.
+    pub merge_gap_m: f64,
+    /// The start may lie this far inside the footprint keep-out `radius + robot_radius_m` of a
+    /// circle before it is START_OCCUPIED (m); the route then leaves without getting closer.
+    /// Allowed: finite, >= 0.
+    pub start_tolerance_m: f64,
+    /// Arcs are returned as chords; the discs are grown by this much so the chords keep the
+    /// keep-out (m). Smaller: more waypoints. Allowed: finite, > 0.
+    pub arc_tolerance_m: f64,
+    /// Spacing of the poses of [`Route::poses`] (m). Allowed: finite, > 0.
+    pub spacing_m: f64,
+    /// A goal farther than this from the start is refused before any work (GOAL_OUTSIDE_MAP)
+    /// (m). Allowed: finite, > 0.
+    pub max_goal_distance_m: f64,
+    /// More circles than this are refused before any work. Allowed: >= 1.
+    pub max_circles: usize,
+    /// A route needing more poses (at `spacing_m`) than this is refused before they are made.
+    /// Allowed: >= 2.
+    pub max_poses: usize,
+    /// Wall-time budget of one request (s): TIMEOUT beyond it. Allowed: finite, > 0.
+    pub time_budget_s: f64,
 }
 
 impl Default for RouteSettings {
@@ -27,8 +101,14 @@ impl Default for RouteSettings {
         Self {
             robot_radius_m: 0.2,
             margin_m: 0.1,
-            samples_per_circle: 16,
-            max_vertices: 4000,
+            merge_gap_m: 0.05,
+            start_tolerance_m: 0.02,
+            arc_tolerance_m: 0.002,
+            spacing_m: 0.1,
+            max_goal_distance_m: 1000.0,
+            max_circles: 500,
+            max_poses: 100_000,
+            time_budget_s: 1.0,
         }
     }
 }
@@ -48,112 +128,207 @@ pub struct RouteSettingsError {
 impl RouteSettings {
     /// Checks every field's range.
     pub fn validate(&self) -> Result<(), RouteSettingsError> {
-        let nonneg = |field, value: f64| {
-            if value.is_finite() && value >= 0.0 {
+        let check = |field, value: f64, ok: bool, allowed| {
+            if value.is_finite() && ok {
                 Ok(())
             } else {
-                Err(RouteSettingsError {
-                    field,
-                    value,
-                    allowed: "finite, >= 0",
-                })
+                Err(RouteSettingsError { field, value, allowed })
             }
         };
-        nonneg("robot_radius_m", self.robot_radius_m)?;
-        nonneg("margin_m", self.margin_m)?;
-        if self.samples_per_circle < 6 {
-            return Err(RouteSettingsError {
-                field: "samples_per_circle",
-                value: self.samples_per_circle as f64,
-                allowed: ">= 6",
-            });
-        }
-        if self.max_vertices < 2 {
-            return Err(RouteSettingsError {
-                field: "max_vertices",
-                value: self.max_vertices as f64,
-                allowed: ">= 2",
-            });
-        }
+        const NONNEG: &str = "finite, >= 0";
+        const POS: &str = "finite, > 0";
+        check(
+            "robot_radius_m",
+            self.robot_radius_m,
+            self.robot_radius_m >= 0.0,
+            NONNEG,
+        )?;
+        check("margin_m", self.margin_m, self.margin_m >= 0.0, NONNEG)?;
+        check("merge_gap_m", self.merge_gap_m, self.merge_gap_m >= 0.0, NONNEG)?;
+        check(
+            "start_tolerance_m",
+            self.start_tolerance_m,
+            self.start_tolerance_m >= 0.0,
+            NONNEG,
+        )?;
+        check("arc_tolerance_m", self.arc_tolerance_m, self.arc_tolerance_m > 0.0, POS)?;
+        check("spacing_m", self.spacing_m, self.spacing_m > 0.0, POS)?;
+        check(
+            "max_goal_distance_m",
+            self.max_goal_distance_m,
+            self.max_goal_distance_m > 0.0,
+            POS,
+        )?;
+        check("time_budget_s", self.time_budget_s, self.time_budget_s > 0.0, POS)?;
+        check("max_circles", self.max_circles as f64, self.max_circles >= 1, ">= 1")?;
+        check("max_poses", self.max_poses as f64, self.max_poses >= 2, ">= 2")?;
         Ok(())
     }
 }
 
-/// Why no route was found.
+/// Why no route was returned. [`RouteError::code`] gives the Nav2 ComputePathToPose code.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum RouteError {
-    /// A setting is out of range.
+    /// A setting is out of range (UNKNOWN = 200).
     #[error(transparent)]
     Settings(#[from] RouteSettingsError),
-    /// A coordinate or radius is NaN or infinite.
+    /// A coordinate or radius is NaN, infinite or negative (UNKNOWN = 200).
     #[error("invalid input: {0}")]
-    InvalidInput(&'static str),
-    /// The start overlaps an obstacle (footprint intersects it).
-    #[error("start overlaps obstacle {0}")]
-    StartOccupied(usize),
-    /// The goal overlaps an obstacle (footprint intersects it).
-    #[error("goal overlaps obstacle {0}")]
-    GoalOccupied(usize),
-    /// Start and goal are not connected around the obstacles.
-    #[error("no collision-free route from start to goal")]
-    NoRoute,
+    InvalidInput(String),
+    /// More circles than `max_circles` (UNKNOWN = 200).
+    #[error("{count} obstacle circles exceed the route planner's max_circles = {max}")]
+    TooManyCircles {
+        /// Circles given.
+        count: usize,
+        /// The bound.
+        max: usize,
+    },
+    /// The goal is farther than `max_goal_distance_m` from the start (GOAL_OUTSIDE_MAP = 204).
+    #[error("the goal is {distance_m:.6e} m from the start, beyond max_goal_distance_m = {max_m} m")]
+    GoalTooFar {
+        /// Start-goal distance (m).
+        distance_m: f64,
+        /// The bound (m).
+        max_m: f64,
+    },
+    /// The start lies deeper than `start_tolerance_m` inside the footprint keep-out of a circle
+    /// (START_OCCUPIED = 205).
+    #[error(
+        "the start is {depth_m:.4} m inside the keep-out of obstacle {index} {circle:?} \
+         (radius + robot radius; tolerance {tolerance_m} m)"
+    )]
+    StartOccupied {
+        /// Index of the circle (the deepest one).
+        index: usize,
+        /// The circle `[x, y, r]`.
+        circle: [f64; 3],
+        /// How far inside `r + robot_radius_m` the start is (m).
+        depth_m: f64,
+        /// The tolerance that was exceeded (m).
+        tolerance_m: f64,
+    },
+    /// The goal lies inside the footprint keep-out of a circle (GOAL_OCCUPIED = 206).
+    #[error("the goal is {depth_m:.4} m inside the keep-out of obstacle {index} {circle:?} (radius + robot radius)")]
+    GoalOccupied {
+        /// Index of the circle (the deepest one).
+        index: usize,
+        /// The circle `[x, y, r]`.
+        circle: [f64; 3],
+        /// How far inside `r + robot_radius_m` the goal is (m).
+        depth_m: f64,
+    },
+    /// The wall-time budget ran out (TIMEOUT = 207).
+    #[error("route planning took longer than time_budget_s = {budget_s} s ({circles} circles)")]
+    Timeout {
+        /// The budget (s).
+        budget_s: f64,
+        /// Circles of the request.
+        circles: usize,
+    },
+    /// The route needs more poses than `max_poses` (NO_VALID_PATH = 208).
+    #[error("the route is {length_m:.1} m long: {needed} poses at {spacing_m} m exceed max_poses = {max}")]
+    TooManyPoses {
+        /// Route length (m).
+        length_m: f64,
+        /// Poses it would need (at least).
+        needed: usize,
+        /// The spacing (m).
+        spacing_m: f64,
+        /// The bound.
+        max: usize,
+    },
+    /// Start and goal are not connected around the obstacles (NO_VALID_PATH = 208).
+    #[error("no collision-free route from start to goal around {circles} circles ({shapes} merged obstacles)")]
+    NoRoute {
+        /// Circles of the request.
+        circles: usize,
+        /// Merged obstacles they form.
+        shapes: usize,
+    },
+}
+
+impl RouteError {
+    /// The Nav2 ComputePathToPose `error_code` (nav2_msgs/action/ComputePathToPose constants).
+    pub fn code(&self) -> u16 {
+        match self {
+            Self::Settings(_) | Self::InvalidInput(_) | Self::TooManyCircles { .. } => 200,
+            Self::GoalTooFar { .. } => 204,
+            Self::StartOccupied { .. } => 205,
+            Self::GoalOccupied { .. } => 206,
+            Self::Timeout { .. } => 207,
+            Self::TooManyPoses { .. } | Self::NoRoute { .. } => 208,
+        }
+    }
+}
+
+/// Counters of one request (for logs and benchmarks).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct RouteStats {
+    /// Circles given.
+    pub circles: usize,
+    /// Keep-out discs on the boundary of the union (not inside the others).
+    pub boundary_discs: usize,
+    /// Merged obstacles (connected groups of discs).
+    pub shapes: usize,
+    /// Narrow gaps closed.
+    pub bridges: usize,
+    /// Discs whose touching points the search computed.
+    pub discs_reached: usize,
+    /// Graph nodes closed by A*.
+    pub expanded: usize,
+    /// Segments tested for visibility.
+    pub visibility_tests: usize,
 }
 
 /// A collision-free polyline from start to goal.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Route {
-    /// Points from the start (first) to the goal (last), world frame (m).
+    /// Points from the start (first) to the goal (last), world frame (m); arcs as chords.
     pub waypoints: Vec<[f64; 2]>,
     /// Length of the polyline (m).
     pub length_m: f64,
+    /// Counters of the request.
+    pub stats: RouteStats,
 }
 
-#[derive(Clone, Copy)]
-struct Inflated {
-    cx: f64,
-    cy: f64,
-    /// Footprint + margin + obstacle radius (m).
-    keep_m: f64,
+/// Distance from point `p` to the segment `a`-`b` (m).
+pub fn segment_distance(a: [f64; 2], b: [f64; 2], p: [f64; 2]) -> f64 {
+    geometry::seg_dist2(a, b, p).sqrt()
 }
 
-/// Squared distance from point `p` to segment `a`-`b`.
-fn seg_dist2(a: [f64; 2], b: [f64; 2], p: [f64; 2]) -> f64 {
-    let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
-    let len2 = dx * dx + dy * dy;
-    let t = if len2 > 0.0 {
-        (((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / len2).clamp(0.0, 1.0)
-    } else {
-        0.0
-    };
-    let (qx, qy) = (a[0] + t * dx - p[0], a[1] + t * dy - p[1]);
-    qx * qx + qy * qy
-}
-
-fn dist(a: [f64; 2], b: [f64; 2]) -> f64 {
-    (a[0] - b[0]).hypot(a[1] - b[1])
-}
-
-#[derive(PartialEq)]
-struct Open {
-    f: f64,
-    v: usize,
-}
-impl Eq for Open {}
-impl PartialOrd for Open {
-    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
-        Some(self.cmp(other))
+/// Largest angle of one chord on a disc of radius `rho` so that it sags at most `tol`.
+fn chord_angle(rho: f64, tol: f64) -> f64 {
+    let max = std::f64::consts::FRAC_PI_4;
+    if rho <= tol {
+        return max;
     }
-}
-impl Ord for Open {
-    fn cmp(&self, other: &Self) -> Ordering {
-        other.f.total_cmp(&self.f)
-    }
+    (2.0 * (1.0 - tol / rho).acos()).clamp(1e-6, max)
 }
 
-/// Plans the shortest route from `start` to `goal` that keeps `robot_radius_m + margin_m` from
-/// every circle `[x, y, radius]` (m). Circles whose margin band (but not the footprint itself)
-/// holds the start or the goal are ignored on the edges leaving the start or reaching the goal,
-/// so a robot parked close to a wall can still leave it.
+fn check_input(start: P2, goal: P2, circles: &[[f64; 3]]) -> Result<(), RouteError> {
+    for (name, p) in [("start", start), ("goal", goal)] {
+        if let Some(k) = p.iter().position(|v| !v.is_finite()) {
+            return Err(RouteError::InvalidInput(format!(
+                "{name}[{k}] = {} is not finite",
+                p[k]
+            )));
+        }
+    }
+    for (i, c) in circles.iter().enumerate() {
+        if !c.iter().all(|v| v.is_finite()) {
+            return Err(RouteError::InvalidInput(format!("obstacle {i} {c:?} is not finite")));
+        }
+        if c[2] < 0.0 {
+            return Err(RouteError::InvalidInput(format!(
+                "obstacle {i} {c:?} has a negative radius"
+            )));
+        }
+    }
+    Ok(())
+}
+
+/// Plans the shortest route from `start` to `goal` around the circles `[x, y, radius]` (m)
+/// within the bounds of `settings` (see the module docs for what the route keeps).
 pub fn plan_route(
     start: [f64; 2],
     goal: [f64; 2],
@@ -161,210 +336,236 @@ pub fn plan_route(
     settings: &RouteSettings,
 ) -> Result<Route, RouteError> {
     settings.validate()?;
-    if !start.iter().chain(goal.iter()).all(|v| v.is_finite()) {
-        return Err(RouteError::InvalidInput("start or goal is not finite"));
+    if circles.len() > settings.max_circles {
+        return Err(RouteError::TooManyCircles {
+            count: circles.len(),
+            max: settings.max_circles,
+        });
     }
-    if !circles.iter().flatten().all(|v| v.is_finite()) || circles.iter().any(|c| c[2] < 0.0) {
-        return Err(RouteError::InvalidInput(
-            "an obstacle circle is not finite or has a negative radius",
-        ));
+    check_input(start, goal, circles)?;
+    let span = dist(start, goal);
+    if span > settings.max_goal_distance_m {
+        return Err(RouteError::GoalTooFar {
+            distance_m: span,
+            max_m: settings.max_goal_distance_m,
+        });
     }
-    let inflated: Vec<Inflated> = circles
-        .iter()
-        .map(|c| Inflated {
-            cx: c[0],
-            cy: c[1],
-            keep_m: c[2] + settings.robot_radius_m + settings.margin_m,
-        })
-        .collect();
-    let hard = |p: [f64; 2], c: &[f64; 3]| dist(p, [c[0], c[1]]) < c[2] + settings.robot_radius_m;
-    if let Some(i) = circles.iter().position(|c| hard(start, c)) {
-        return Err(RouteError::StartOccupied(i));
+    if span / settings.spacing_m > settings.max_poses as f64 {
+        return Err(RouteError::TooManyPoses {
+            length_m: span,
+            needed: (span / settings.spacing_m).ceil() as usize,
+            spacing_m: settings.spacing_m,
+            max: settings.max_poses,
+        });
     }
-    if let Some(i) = circles.iter().position(|c| hard(goal, c)) {
-        return Err(RouteError::GoalOccupied(i));
-    }
-    let inside = |p: [f64; 2], c: &Inflated| dist(p, [c.cx, c.cy]) < c.keep_m;
-    let start_in: Vec<bool> = inflated.iter().map(|c| inside(start, c)).collect();
-    let goal_in: Vec<bool> = inflated.iter().map(|c| inside(goal, c)).collect();
-
-    // Vertex 0 is the start, 1 the goal, then samples on each inflated circle. The samples sit
-    // on a circle of radius keep / cos(pi / n), so the chord between neighbours stays outside.
-    let n = settings.samples_per_circle;
-    let grow = 1.0 / (std::f64::consts::PI / n as f64).cos() * (1.0 + 1e-6);
-    let mut verts = vec![start, goal];
-    'circles: for c in &inflated {
-        for k in 0..n {
-            let a = 2.0 * std::f64::consts::PI * k as f64 / n as f64;
-            let p = [c.cx + c.keep_m * grow * a.cos(), c.cy + c.keep_m * grow * a.sin()];
-            if inflated.iter().any(|o| inside(p, o)) {
-                continue;
-            }
-            if verts.len() >= settings.max_vertices {
-                break 'circles;
-            }
-            verts.push(p);
-        }
-    }
-
-    let visible = |i: usize, j: usize| -> bool {
-        let (a, b) = (verts[i], verts[j]);
-        inflated.iter().enumerate().all(|(k, c)| {
-            let exempt = ((i == 0 || j == 0) && start_in[k]) || ((i == 1 || j == 1) && goal_in[k]);
-            exempt || seg_dist2(a, b, [c.cx, c.cy]) >= c.keep_m * c.keep_m * (1.0 - 1e-9)
-        })
+    let deadline = Instant::now() + Duration::from_secs_f64(settings.time_budget_s);
+    let timeout = || RouteError::Timeout {
+        budget_s: settings.time_budget_s,
+        circles: circles.len(),
     };
 
-    // A* over the implicit complete graph, edges checked for visibility when relaxed.
-    let mut g = vec![f64::INFINITY; verts.len()];
-    let mut parent = vec![usize::MAX; verts.len()];
-    let mut closed = vec![false; verts.len()];
-    let mut open = BinaryHeap::new();
-    g[0] = 0.0;
-    open.push(Open {
-        f: dist(start, goal),
-        v: 0,
+    // Footprint checks at the ends, deepest circle named.
+    let rr = settings.robot_radius_m;
+    let depth = |p: P2, c: &[f64; 3]| c[2] + rr - dist(p, [c[0], c[1]]);
+    let deepest = |p: P2| {
+        circles
+            .iter()
+            .enumerate()
+            .map(|(i, c)| (i, depth(p, c)))
+            .max_by(|a, b| a.1.total_cmp(&b.1))
+    };
+    if let Some((index, d)) = deepest(start) {
+        if d > settings.start_tolerance_m {
+            return Err(RouteError::StartOccupied {
+                index,
+                circle: circles[index],
+                depth_m: d,
+                tolerance_m: settings.start_tolerance_m,
+            });
+        }
+    }
+    if let Some((index, d)) = deepest(goal) {
+        if d > 0.0 {
+            return Err(RouteError::GoalOccupied {
+                index,
+                circle: circles[index],
+                depth_m: d,
+            });
+        }
+    }
+
+    // Planning discs: keep-out grown by the arc tolerance. An end inside some (in their margin
+    // band) is joined to the nearest point outside them by a straight piece; when no straight
+    // piece leaves, the discs holding it are shrunk to pass just outside it.
+    const END_GAP_M: f64 = 1e-6;
+    let mut discs: Vec<Disc> = circles
+        .iter()
+        .map(|c| Disc {
+            c: [c[0], c[1]],
+            rho: c[2] + rr + settings.margin_m + settings.arc_tolerance_m,
+        })
+        .collect();
+    let ends = [start, goal].map(|p| (p, escape::exit_point(p, &discs)));
+    for (p, exit) in ends {
+        if exit == Exit::Trapped {
+            for d in &mut discs {
+                d.rho = d.rho.min(dist(p, d.c) - END_GAP_M);
+            }
+        }
+    }
+    discs.retain(|d| d.rho > 0.0);
+    let inner = ends.map(|(p, exit)| match exit {
+        Exit::At(e) => e,
+        _ => p,
     });
-    while let Some(Open { v, .. }) = open.pop() {
-        if closed[v] {
-            continue;
-        }
-        closed[v] = true;
-        if v == 1 {
-            break;
-        }
-        for w in 1..verts.len() {
-            if closed[w] {
-                continue;
+    let mut shapes = Shapes::build(discs, settings.merge_gap_m, deadline).map_err(|_| timeout())?;
+    let mut stats = RouteStats {
+        circles: circles.len(),
+        boundary_discs: shapes.arcs.iter().filter(|a| !a.covered()).count(),
+        shapes: shapes.shapes,
+        bridges: shapes.bridges.len(),
+        ..RouteStats::default()
+    };
+    let found = shortest_route(&mut shapes, inner[0], inner[1], deadline).map_err(|e| match e {
+        SearchFailure::DeadlinePassed => timeout(),
+        SearchFailure::Disconnected => RouteError::NoRoute {
+            circles: circles.len(),
+            shapes: shapes.shapes,
+        },
+    })?;
+    stats.discs_reached = found.stats.discs_reached;
+    stats.expanded = found.stats.expanded;
+    stats.visibility_tests = found.stats.visibility_tests;
+    let too_long = |needed: usize| RouteError::TooManyPoses {
+        length_m: found.length_m,
+        needed,
+        spacing_m: settings.spacing_m,
+        max: settings.max_poses,
+    };
+    if found.length_m / settings.spacing_m > settings.max_poses as f64 {
+        return Err(too_long((found.length_m / settings.spacing_m).ceil() as usize));
+    }
+
+    // The polyline: count first (bounded by max_poses), then fill.
+    let arc_steps = |i: usize, from: f64, to: f64, ccw: bool| {
+        let sweep = if ccw {
+            (to - from).rem_euclid(std::f64::consts::TAU)
+        } else {
+            (from - to).rem_euclid(std::f64::consts::TAU)
+        };
+        let step = chord_angle(shapes.discs[i].rho, settings.arc_tolerance_m);
+        (sweep, (sweep / step).ceil().max(1.0) as usize)
+    };
+    let count = 3 + found
+        .pieces
+        .iter()
+        .map(|p| match *p {
+            Piece::Line(_) => 1,
+            Piece::Arc(i, a, b, ccw) => arc_steps(i, a, b, ccw).1,
+        })
+        .sum::<usize>();
+    if count > settings.max_poses {
+        return Err(too_long(count));
+    }
+    let mut waypoints = Vec::with_capacity(count);
+    waypoints.push(start);
+    waypoints.push(inner[0]);
+    for p in &found.pieces {
+        match *p {
+            Piece::Line(q) => waypoints.push(q),
+            Piece::Arc(i, a, b, ccw) => {
+                let (sweep, n) = arc_steps(i, a, b, ccw);
+                let d = shapes.discs[i];
+                let sign = if ccw { 1.0 } else { -1.0 };
+                for k in 1..n {
+                    waypoints.push(on_circle(d.c, d.rho, a + sign * sweep * k as f64 / n as f64));
+                }
+                waypoints.push(on_circle(d.c, d.rho, b));
             }
-            let cand = g[v] + dist(verts[v], verts[w]);
-            if cand < g[w] && visible(v, w) {
-                g[w] = cand;
-                parent[w] = v;
-                open.push(Open {
-                    f: cand + dist(verts[w], goal),
-                    v: w,
-                });
+        }
+    }
+    waypoints.push(goal);
+    // Drop repeated points (a tangent leaving where the previous one arrived), keep both ends.
+    let mut kept: Vec<[f64; 2]> = Vec::with_capacity(waypoints.len());
+    for p in waypoints {
+        if !kept.last().is_some_and(|q| dist(*q, p) < 1e-12) {
+            kept.push(p);
+        }
+    }
+    match kept.len() {
+        1 => kept.push(goal),
+        _ => {
+            if let Some(l) = kept.last_mut() {
+                *l = goal;
             }
         }
     }
-    if !g[1].is_finite() {
-        return Err(RouteError::NoRoute);
-    }
-    let mut waypoints = vec![goal];
-    let mut v = 1;
-    while v != 0 {
-        v = parent[v];
-        waypoints.push(verts[v]);
-    }
-    waypoints.reverse();
+    let length_m = kept.windows(2).map(|w| dist(w[0], w[1])).sum();
     Ok(Route {
-        waypoints,
-        length_m: g[1],
+        waypoints: kept,
+        length_m,
+        stats,
     })
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    fn clear_of(route: &Route, circles: &[[f64; 3]], keep: f64) -> bool {
-        route.waypoints.windows(2).all(|w| {
-            circles
-                .iter()
-                .all(|c| seg_dist2(w[0], w[1], [c[0], c[1]]).sqrt() >= c[2] + keep - 1e-6)
-        })
-    }
-
-    #[test]
-    fn free_space_is_a_straight_line() {
-        let r = plan_route([0.0, 0.0], [3.0, 4.0], &[], &RouteSettings::default()).expect("route");
-        assert_eq!(r.waypoints, vec![[0.0, 0.0], [3.0, 4.0]]);
-        assert!((r.length_m - 5.0).abs() < 1e-12);
-    }
-
-    #[test]
-    fn goes_around_a_circle_and_keeps_the_margin() {
-        let s = RouteSettings::default();
-        let circles = [[1.0, 0.0, 0.5]];
-        let r = plan_route([-1.0, 0.0], [3.0, 0.0], &circles, &s).expect("route");
-        assert!(r.waypoints.len() > 2);
-        assert!(clear_of(&r, &circles, s.robot_radius_m + s.margin_m));
-        // Not much longer than the true shortest path around the inflated circle.
-        let keep: f64 = 0.5 + 0.3;
-        let d: f64 = 2.0;
-        let tangent = (d * d - keep * keep).sqrt();
-        let arc = keep * (std::f64::consts::PI - 2.0 * (keep / d).acos());
-        let optimum = 2.0 * tangent + arc;
-        assert!(
-            r.length_m >= optimum - 1e-9 && r.length_m < optimum * 1.03,
-            "{} vs {}",
-            r.length_m,
-            optimum
-        );
-    }
-
-    #[test]
-    fn enclosed_goal_has_no_route() {
-        let ring: Vec<[f64; 3]> = (0..24)
-            .map(|k| {
-                let a = k as f64 * std::f64::consts::PI / 12.0;
-                [2.0 * a.cos(), 2.0 * a.sin(), 0.3]
-            })
-            .collect();
-        let err = plan_route([5.0, 0.0], [0.0, 0.0], &ring, &RouteSettings::default()).expect_err("enclosed");
-        assert_eq!(err, RouteError::NoRoute);
-    }
-
-    #[test]
-    fn occupied_ends_are_named() {
-        let circles = [[0.0, 0.0, 1.0]];
-        let s = RouteSettings::default();
-        assert_eq!(
-            plan_route([0.5, 0.0], [5.0, 0.0], &circles, &s),
-            Err(RouteError::StartOccupied(0))
-        );
-        assert_eq!(
-            plan_route([5.0, 0.0], [1.1, 0.0], &circles, &s),
-            Err(RouteError::GoalOccupied(0))
-        );
-        assert!(matches!(
-            plan_route([f64::NAN, 0.0], [5.0, 0.0], &circles, &s),
-            Err(RouteError::InvalidInput(_))
-        ));
-    }
-
-    #[test]
-    fn corridor_route_clears_every_circle() {
-        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios/paper_corridor.yaml");
-        let sc = params::scenario::Scenario::load(&path).expect("corridor scenario");
-        let circles = sc.all_circles();
-        let s = RouteSettings {
-            robot_radius_m: sc.robot.radius,
-            ..RouteSettings::default()
+impl Route {
+    /// Poses `[x, y, yaw]` every `settings.spacing_m` (at most) along the polyline, from the
+    /// start (first, yaw `yaw_start_rad`) to the goal (last, yaw `yaw_goal_rad`), the yaw going
+    /// linearly with the arc length the short way. At most `settings.max_poses`, checked before
+    /// any is made.
+    pub fn poses(
+        &self,
+        yaw_start_rad: f64,
+        yaw_goal_rad: f64,
+        settings: &RouteSettings,
+    ) -> Result<Vec<[f64; 3]>, RouteError> {
+        settings.validate()?;
+        for (name, v) in [("start yaw", yaw_start_rad), ("goal yaw", yaw_goal_rad)] {
+            if !v.is_finite() {
+                return Err(RouteError::InvalidInput(format!("{name} = {v} is not finite")));
+            }
+        }
+        let spacing = settings.spacing_m;
+        let pieces = |seg: f64| (seg / spacing).ceil().max(1.0);
+        let needed_f: f64 = 1.0 + self.waypoints.windows(2).map(|w| pieces(dist(w[0], w[1]))).sum::<f64>();
+        if needed_f > settings.max_poses as f64 {
+            return Err(RouteError::TooManyPoses {
+                length_m: self.length_m,
+                needed: needed_f as usize,
+                spacing_m: spacing,
+                max: settings.max_poses,
+            });
+        }
+        let dyaw = crate::wrap_angle(yaw_goal_rad - yaw_start_rad);
+        let total = self.length_m;
+        let yaw_at = |s: f64| {
+            if total > 0.0 {
+                crate::wrap_angle(yaw_start_rad + dyaw * (s / total).min(1.0))
+            } else {
+                yaw_goal_rad
+            }
         };
-        let start = [sc.start[0], sc.start[1]];
-        let goal = [sc.goal[0], sc.goal[1]];
-        let r = plan_route(start, goal, &circles, &s).expect("corridor has a route");
-        assert_eq!(r.waypoints.first(), Some(&start));
-        assert_eq!(r.waypoints.last(), Some(&goal));
-        // The straight line crosses obstacles, so the route must bend around them.
-        assert!(r.waypoints.len() > 2);
-        assert!(
-            clear_of(&r, &circles, s.robot_radius_m + s.margin_m),
-            "{:?}",
-            r.waypoints
-        );
-        let polyline: f64 = r.waypoints.windows(2).map(|w| dist(w[0], w[1])).sum();
-        assert!((polyline - r.length_m).abs() < 1e-9);
-    }
-
-    #[test]
-    fn start_in_the_margin_band_can_leave() {
-        let circles = [[0.0, 0.0, 1.0]];
-        let s = RouteSettings::default();
-        // 1.25 from the centre: outside footprint contact (1.2) but inside the margin (1.3).
-        let r = plan_route([1.25, 0.0], [4.0, 0.0], &circles, &s).expect("route");
-        assert_eq!(r.waypoints.first(), Some(&[1.25, 0.0]));
+        let mut out = Vec::with_capacity(needed_f as usize);
+        let mut along = 0.0;
+        for w in self.waypoints.windows(2) {
+            let seg = dist(w[0], w[1]);
+            let n = pieces(seg) as usize;
+            for k in 0..n {
+                let f = k as f64 / n as f64;
+                out.push([
+                    w[0][0] + f * (w[1][0] - w[0][0]),
+                    w[0][1] + f * (w[1][1] - w[0][1]),
+                    yaw_at(along + f * seg),
+                ]);
+            }
+            along += seg;
+        }
+        if let Some(last) = self.waypoints.last() {
+            out.push([last[0], last[1], yaw_goal_rad]);
+        }
+        Ok(out)
     }
 }
+
+#[cfg(test)]
+mod tests;

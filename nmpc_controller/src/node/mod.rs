@@ -17,8 +17,9 @@
 //! ODOM_STALE (9203), SOLVER_FAILED (9204), TF_ERROR (9205), INVALID_GOAL (9206), or UNKNOWN
 //! (9200, "preempted by a new goal"); CANCELED on cancel. ComputePathToPose uses Nav2's codes:
 //! UNKNOWN 200 (NaN input), INVALID_PLANNER 201, TF_ERROR 202 (foreign frame, no odometry yet),
-//! START_OCCUPIED 205, GOAL_OCCUPIED 206, TIMEOUT 207, NO_VALID_PATH 208. Parameters: see
-//! [`NmpcNodeParams`].
+//! GOAL_OUTSIDE_MAP 204 (`route`: goal beyond its `max_goal_distance_m`), START_OCCUPIED 205,
+//! GOAL_OCCUPIED 206, TIMEOUT 207, NO_VALID_PATH 208 (also `route` beyond `max_poses`); the
+//! route's bounds: [`crate::route::RouteSettings`]. Parameters: see [`NmpcNodeParams`].
 
 pub mod config;
 pub mod controller;

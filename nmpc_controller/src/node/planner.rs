@@ -103,6 +103,9 @@ pub enum PlanError {
     /// UNKNOWN = 200: NaN/inf in the request, or anything else.
     #[error("{0}")]
     Unknown(String),
+    /// The route planner's error, with its own code ([`RouteError::code`]).
+    #[error(transparent)]
+    Route(#[from] RouteError),
 }
 
 impl PlanError {
@@ -116,6 +119,7 @@ impl PlanError {
             Self::GoalOccupied(..) => 206,
             Self::Timeout(_) => 207,
             Self::NoValidPath(_) => 208,
+            Self::Route(e) => e.code(),
         }
     }
 }
@@ -162,11 +166,14 @@ pub fn plan_path(
         )));
     }
     let rr = controller.robot_radius_m();
-    if let Some(i) = overlapping_circle([start[0], start[1]], circles, rr) {
-        return Err(PlanError::StartOccupied(i, circles[i]));
-    }
-    if let Some(i) = overlapping_circle([goal[0], goal[1]], circles, rr) {
-        return Err(PlanError::GoalOccupied(i, circles[i]));
+    // The route planner checks the ends itself (with a start tolerance, the depth named).
+    if planner != Planner::Route {
+        if let Some(i) = overlapping_circle([start[0], start[1]], circles, rr) {
+            return Err(PlanError::StartOccupied(i, circles[i]));
+        }
+        if let Some(i) = overlapping_circle([goal[0], goal[1]], circles, rr) {
+            return Err(PlanError::GoalOccupied(i, circles[i]));
+        }
     }
     let check = |poses: &[[f64; 3]]| -> Result<(), PlanError> {
         match polyline_collision(poses, circles, rr, settings.collision_tolerance_m) {
@@ -182,23 +189,13 @@ pub fn plan_path(
             let rs = RouteSettings {
                 robot_radius_m: rr,
                 margin_m: settings.route_margin_m,
+                spacing_m: settings.route_spacing_m,
+                time_budget_s: settings.time_budget_s,
                 ..RouteSettings::default()
             };
-            let route = plan_route([start[0], start[1]], [goal[0], goal[1]], circles, &rs).map_err(|e| match e {
-                RouteError::StartOccupied(i) => PlanError::StartOccupied(i, circles[i]),
-                RouteError::GoalOccupied(i) => PlanError::GoalOccupied(i, circles[i]),
-                RouteError::NoRoute => PlanError::NoValidPath("start and goal are not connected".into()),
-                other => PlanError::Unknown(other.to_string()),
-            })?;
-            let poses = densify(
-                &route.waypoints,
-                route.length_m,
-                start[2],
-                goal[2],
-                settings.route_spacing_m,
-            );
+            let route = plan_route([start[0], start[1]], [goal[0], goal[1]], circles, &rs)?;
             Ok(Plan {
-                poses,
+                poses: route.poses(start[2], goal[2], &rs)?,
                 reaches_goal: true,
                 solves: 0,
                 solve_times_s: Vec::new(),
@@ -288,43 +285,6 @@ pub fn plan_path(
 fn within(p: &[f64; 3], goal: &[f64; 3], s: &PlanSettings) -> bool {
     let e = pose_error(p, goal);
     e[0].hypot(e[1]) <= s.xy_tolerance_m && e[2].abs() <= s.yaw_tolerance_rad
-}
-
-/// Poses every `spacing_m` along the polyline, the yaw going linearly (the short way) from
-/// `yaw0` to `yaw1` with the arc length.
-fn densify(points: &[[f64; 2]], length_m: f64, yaw0: f64, yaw1: f64, spacing_m: f64) -> Vec<[f64; 3]> {
-    let dyaw = wrap_angle(yaw1 - yaw0);
-    let yaw_at = |s: f64| {
-        if length_m > 0.0 {
-            wrap_angle(yaw0 + dyaw * (s / length_m).min(1.0))
-        } else {
-            yaw1
-        }
-    };
-    let spacing = if spacing_m.is_finite() && spacing_m > 0.0 {
-        spacing_m
-    } else {
-        0.1
-    };
-    let mut out = Vec::new();
-    let mut along = 0.0;
-    for w in points.windows(2) {
-        let seg = (w[1][0] - w[0][0]).hypot(w[1][1] - w[0][1]);
-        let n = (seg / spacing).ceil().max(1.0) as usize;
-        for k in 0..n {
-            let f = k as f64 / n as f64;
-            out.push([
-                w[0][0] + f * (w[1][0] - w[0][0]),
-                w[0][1] + f * (w[1][1] - w[0][1]),
-                yaw_at(along + f * seg),
-            ]);
-        }
-        along += seg;
-    }
-    if let Some(last) = points.last() {
-        out.push([last[0], last[1], yaw1]);
-    }
-    out
 }
 
 #[cfg(test)]
