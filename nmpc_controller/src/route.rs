@@ -28,6 +28,14 @@
 //! deeper is [`RouteError::StartOccupied`] with the depth. A goal inside the footprint keep-out is
 //! [`RouteError::GoalOccupied`].
 //!
+//! # Re-planning
+//!
+//! From the start the lasers see part of the world; the route is re-planned as more is seen.
+//! Two parts make that settle instead of dither: [`ObstacleMemory`] keeps the circles seen over
+//! the last seconds (the live obstacle layer forgets what leaves `d_max` or what the robot's own
+//! approach hides), and [`replan_route`] keeps the previous route while it stays clear and no
+//! markedly shorter one appears.
+//!
 //! # Bounds
 //!
 //! Every request is bounded before the work starts: at most `max_circles` circles, a goal at most
@@ -53,11 +61,14 @@
 mod escape;
 mod geometry;
 mod grid;
+mod memory;
 mod search;
 mod shapes;
 
+pub use memory::{MemorySettings, ObstacleMemory};
+
 use escape::Exit;
-use geometry::{dist, on_circle, P2};
+use geometry::{dist, on_circle, sub, P2};
 use search::{shortest_route, Piece, SearchFailure};
 use shapes::{Disc, Shapes};
 use std::time::{Duration, Instant};
@@ -94,6 +105,12 @@ pub struct RouteSettings {
     pub max_poses: usize,
     /// Wall-time budget of one request (s): TIMEOUT beyond it. Allowed: finite, > 0.
     pub time_budget_s: f64,
+    /// [`replan_route`]: the previous route is kept unless the new one is shorter by more than
+    /// this fraction of it. Allowed: [0, 1).
+    pub replan_hysteresis: f64,
+    /// [`replan_route`]: the previous route is dropped when the start is farther than this from
+    /// it (m). Allowed: finite, >= 0.
+    pub replan_max_offset_m: f64,
 }
 
 impl Default for RouteSettings {
@@ -109,6 +126,8 @@ impl Default for RouteSettings {
             max_circles: 500,
             max_poses: 100_000,
             time_budget_s: 1.0,
+            replan_hysteresis: 0.1,
+            replan_max_offset_m: 0.2,
         }
     }
 }
@@ -160,6 +179,18 @@ impl RouteSettings {
             POS,
         )?;
         check("time_budget_s", self.time_budget_s, self.time_budget_s > 0.0, POS)?;
+        check(
+            "replan_hysteresis",
+            self.replan_hysteresis,
+            (0.0..1.0).contains(&self.replan_hysteresis),
+            "[0, 1)",
+        )?;
+        check(
+            "replan_max_offset_m",
+            self.replan_max_offset_m,
+            self.replan_max_offset_m >= 0.0,
+            NONNEG,
+        )?;
         check("max_circles", self.max_circles as f64, self.max_circles >= 1, ">= 1")?;
         check("max_poses", self.max_poses as f64, self.max_poses >= 2, ">= 2")?;
         Ok(())
@@ -508,7 +539,86 @@ pub fn plan_route(
     })
 }
 
+/// Re-plans from `start` with the previous route to the same goal: plans afresh (as
+/// [`plan_route`]) but keeps [`Route::rest_from`] the start of `previous` while it is
+/// [`Route::clear_of`] the circles by the footprint plus half the margin (the other half absorbs
+/// the centimetres by which re-clustered scan circles move) and the fresh route is not shorter
+/// by more than `replan_hysteresis` of it. Obstacles seen from a new place are clustered anew:
+/// without hysteresis two near-equal ways round an obstacle take turns and the robot dithers
+/// between them. Errors are the fresh plan's.
+pub fn replan_route(
+    previous: Option<&Route>,
+    start: [f64; 2],
+    goal: [f64; 2],
+    circles: &[[f64; 3]],
+    settings: &RouteSettings,
+) -> Result<Route, RouteError> {
+    let fresh = plan_route(start, goal, circles, settings)?;
+    let rest = previous
+        .filter(|p| p.waypoints.last() == Some(&goal))
+        .and_then(|p| p.rest_from(start, settings));
+    Ok(match rest {
+        Some(rest)
+            if fresh.length_m >= rest.length_m * (1.0 - settings.replan_hysteresis)
+                && rest.clear_of(circles, settings.robot_radius_m + settings.margin_m / 2.0) =>
+        {
+            Route {
+                stats: fresh.stats,
+                ..rest
+            }
+        }
+        _ => fresh,
+    })
+}
+
 impl Route {
+    /// What is left of the route from `start`: a straight piece to the route's point nearest
+    /// `start`, then the rest; `None` when that point is farther than
+    /// `settings.replan_max_offset_m`.
+    pub fn rest_from(&self, start: [f64; 2], settings: &RouteSettings) -> Option<Route> {
+        let (mut best, mut at) = (f64::INFINITY, (0, [0.0; 2]));
+        for (k, w) in self.waypoints.windows(2).enumerate() {
+            let (d, t) = (sub(w[1], w[0]), sub(start, w[0]));
+            let len2 = d[0] * d[0] + d[1] * d[1];
+            let f = if len2 > 0.0 {
+                ((t[0] * d[0] + t[1] * d[1]) / len2).clamp(0.0, 1.0)
+            } else {
+                0.0
+            };
+            let q = [w[0][0] + f * d[0], w[0][1] + f * d[1]];
+            if dist(q, start) < best {
+                (best, at) = (dist(q, start), (k, q));
+            }
+        }
+        if best.is_nan() || best > settings.replan_max_offset_m {
+            return None;
+        }
+        let mut waypoints = Vec::with_capacity(self.waypoints.len() - at.0 + 1);
+        waypoints.push(start);
+        for p in std::iter::once(at.1).chain(self.waypoints[at.0 + 1..].iter().copied()) {
+            if waypoints.last().is_some_and(|q| dist(*q, p) > 1e-12) {
+                waypoints.push(p);
+            }
+        }
+        if waypoints.len() < 2 {
+            waypoints.push(start);
+        }
+        Some(Route {
+            length_m: waypoints.windows(2).map(|w| dist(w[0], w[1])).sum(),
+            waypoints,
+            stats: self.stats,
+        })
+    }
+
+    /// Whether every segment keeps at least `radius + keep_m` from every circle `[x, y, radius]`.
+    pub fn clear_of(&self, circles: &[[f64; 3]], keep_m: f64) -> bool {
+        self.waypoints.windows(2).all(|w| {
+            circles
+                .iter()
+                .all(|c| geometry::seg_dist2(w[0], w[1], [c[0], c[1]]) >= (c[2] + keep_m) * (c[2] + keep_m))
+        })
+    }
+
     /// Poses `[x, y, yaw]` every `settings.spacing_m` (at most) along the polyline, from the
     /// start (first, yaw `yaw_start_rad`) to the goal (last, yaw `yaw_goal_rad`), the yaw going
     /// linearly with the arc length the short way. At most `settings.max_poses`, checked before

@@ -252,3 +252,31 @@ fn bounds_are_checked_before_the_work() {
     let e = plan_route([0.0, 0.0], [1.0, 0.0], &[], &bad).expect_err("settings");
     assert!(e.to_string().contains("spacing_m"), "{e}");
 }
+
+#[test]
+fn replanning_keeps_the_previous_route_unless_it_is_blocked() {
+    let s = RouteSettings::default();
+    let (start, goal) = ([0.0, 0.0], [4.0, 0.0]);
+    // A disc straight ahead: both ways round are equally long; the planner picks one.
+    let first = plan_route(start, goal, &[[2.0, 0.0, 0.5]], &s).expect("route");
+    let side = first.waypoints[1][1].signum();
+    // Seen again 3 cm towards that side (a re-clustered scan circle): the other way is now
+    // shorter, but the previous route still clears it by the footprint and half the margin.
+    let moved = [[2.0, 0.03 * side, 0.5]];
+    let fresh = plan_route(start, goal, &moved, &s).expect("route");
+    assert_eq!(fresh.waypoints[1][1].signum(), -side);
+    let kept = replan_route(Some(&first), start, goal, &moved, &s).expect("route");
+    assert_eq!(kept.waypoints, first.waypoints);
+    // Grown onto the previous route: re-planned.
+    let grown = [[2.0, 0.0, 0.9]];
+    let r = replan_route(Some(&first), start, goal, &grown, &s).expect("route");
+    assert_eq!(r, plan_route(start, goal, &grown, &s).expect("route"));
+    // Half-way along, the rest of the previous route is kept from where the robot is.
+    let mid = first.waypoints[first.waypoints.len() / 2];
+    let r = replan_route(Some(&first), mid, goal, &moved, &s).expect("route");
+    assert_eq!(r.waypoints[0], mid);
+    assert!(r.length_m < first.length_m * 0.7);
+    // A route to another goal is not reused.
+    let r = replan_route(Some(&first), start, [4.0, 1.5], &moved, &s).expect("route");
+    assert_eq!(r, plan_route(start, [4.0, 1.5], &moved, &s).expect("route"));
+}
