@@ -210,7 +210,9 @@ fn run_refuses_unbounded_tree_files_at_once() {
         assert!(out.contains("not a regular file"), "{path}: {out}");
         let include = write(
             "include_dev.xml",
-            &format!(r#"<root BTCPP_format="4"><include path="{path}"/><BehaviorTree ID="M"><AlwaysSuccess/></BehaviorTree></root>"#),
+            &format!(
+                r#"<root BTCPP_format="4"><include path="{path}"/><BehaviorTree ID="M"><AlwaysSuccess/></BehaviorTree></root>"#
+            ),
         );
         let (code, out, _) = omninav(&["bt", "check", include.to_str().unwrap()]);
         assert_eq!(code, 1, "{out}");
@@ -226,7 +228,10 @@ fn run_refuses_unbounded_tree_files_at_once() {
     std::fs::write(&big, text).unwrap();
     let (code, out, _) = omninav(&["bt", "run", big.to_str().unwrap()]);
     assert_eq!(code, 1, "{out}");
-    assert!(out.contains("8388608-byte limit (LoaderSettings::max_file_bytes)"), "{out}");
+    assert!(
+        out.contains("8388608-byte limit (LoaderSettings::max_file_bytes)"),
+        "{out}"
+    );
 }
 
 /// 100,000 attributes on one element, 100,000 nested elements: rejected fast, located, naming
