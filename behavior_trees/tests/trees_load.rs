@@ -12,6 +12,8 @@ const TREES: &[&str] = &[
     "navigate_paper.xml",
     "navigate_w_global_route.xml",
     "navigate_through_poses_paper.xml",
+    "navigate_to_pose_nav2_style.xml",
+    "navigate_through_poses_nav2_style.xml",
 ];
 
 #[test]
@@ -38,7 +40,9 @@ fn a_misspelt_node_is_reported_with_file_line_and_column() {
 }
 
 /// Without servers every ComputePathToPose fails: the task is tried 1 + 3 times, the global
-/// recovery runs once and the task again 1 + 3 times, then the tree fails. Recoveries counted.
+/// recovery runs once and the task again 1 + 3 times, then the tree fails. The global recovery's
+/// actions are counted (GlobalRecoveryAction, ClearEntireCostmap); the pauses between retries
+/// are the tree's own Sleep, not recovery actions.
 #[test]
 fn paper_tree_retries_then_fails_when_nothing_answers() {
     for t in &TREES[..2] {
@@ -68,9 +72,69 @@ fn paper_tree_retries_then_fails_when_nothing_answers() {
             .count();
         assert_eq!(plans, 8, "{t}: 2 x (1 + 3) planning attempts");
         let recoveries: i32 = tree.get("number_recoveries").unwrap_or(0);
-        assert!(
-            recoveries >= 7,
-            "{t}: 6 contextual + 1 global recoveries at least, got {recoveries}"
+        assert_eq!(
+            recoveries, 2,
+            "{t}: GlobalRecoveryAction and ClearEntireCostmap once each"
         );
     }
+}
+
+/// Our Nav2-style tree without servers (no ROS link: every leaf fails at once): the planning
+/// failure (UNKNOWN 200, one a planner recovery can help with) runs the contextual clear, which
+/// fails too; then every general recovery is tried in turn (RoundRobin), all fail, and the tree
+/// fails. Each recovery action counts itself, as in Nav2.
+#[test]
+fn nav2_style_tree_tries_every_recovery_then_fails_when_nothing_answers() {
+    let cx = NavContext::offline();
+    let mut f = factory(&cx);
+    let clock = ManualClock::new();
+    f.set_clock(Arc::new(clock.clone()));
+    let mut tree = f
+        .create_tree_from_file(trees_dir().join("navigate_to_pose_nav2_style.xml"), None)
+        .unwrap();
+    tree.set(
+        "goal",
+        PosePort(PoseStamped::from_xy_yaw("odom", Default::default(), 1.0, 0.0, 0.0)),
+    );
+    tree.set("number_recoveries", 0i32);
+    let rec = bt_runtime::TransitionRecorder::new();
+    let log = rec.transitions.clone();
+    tree.add_observer(Box::new(rec));
+    assert_eq!(tree.tick_once().unwrap(), NodeStatus::Failure);
+    let failed: Vec<String> = log
+        .lock()
+        .unwrap()
+        .iter()
+        .filter(|tr| tr.new == NodeStatus::Failure)
+        .map(|tr| tr.path.rsplit('/').next().unwrap_or("").to_string())
+        .filter(|n| {
+            [
+                "ComputePathToPose",
+                "ClearObstacles",
+                "Spin",
+                "Wait",
+                "BackUp",
+                "FollowPath",
+            ]
+            .iter()
+            .any(|k| n.starts_with(k))
+        })
+        .collect();
+    let names: Vec<&str> = failed.iter().map(|n| n.split("::").next().unwrap_or("")).collect();
+    assert_eq!(
+        names,
+        [
+            "ComputePathToPose",
+            "ClearObstacles-Planning",
+            "ClearObstacles-General",
+            "Spin",
+            "Wait",
+            "BackUp"
+        ]
+    );
+    assert_eq!(
+        tree.get::<i32>("number_recoveries"),
+        Some(5),
+        "the clears, Spin, Wait and BackUp"
+    );
 }

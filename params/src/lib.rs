@@ -20,6 +20,7 @@
 #![warn(missing_docs)]
 
 pub mod args;
+pub mod input;
 pub mod names;
 pub mod scenario;
 pub mod typed;

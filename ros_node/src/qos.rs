@@ -3,7 +3,7 @@
 
 use ros2_client::action::{ActionClientQosPolicies, ActionServerQosPolicies};
 use ros2_client::qos::{Durability, History, Reliability, WhenFull};
-use ros2_client::QosProfile;
+pub use ros2_client::QosProfile;
 
 /// Best effort, volatile, keep last 5 (rclcpp `SensorDataQoS`): scans.
 pub fn sensor_data() -> QosProfile {
