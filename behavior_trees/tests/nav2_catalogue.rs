@@ -2,6 +2,8 @@
 //! manual clock, robot poses and velocities written into the navigator's state, a planar TF
 //! tree) against Nav2's documented behaviour, and every node's ports against Nav2 Kilted's.
 
+#![allow(clippy::unwrap_used, reason = "test helpers: a failed unwrap is a failed test")]
+
 use std::collections::{BTreeMap, BTreeSet};
 use std::sync::{Arc, Mutex};
 

@@ -3,6 +3,8 @@
 //! domains 160..171): the Kilted goal each leaf sends from its ports, the result codes it writes,
 //! the timeout codes without a server, FollowPath's re-send rules, topic-driven selection.
 
+#![allow(clippy::unwrap_used, reason = "test helpers: a failed unwrap is a failed test")]
+
 mod common;
 
 use std::time::Duration;

@@ -6,6 +6,8 @@
 //! error must happen at the same step). `DIFF_FILTER=<substring>` runs some cases only;
 //! `DIFF_VERBOSE=1` prints every mismatch in full.
 
+#![allow(clippy::unwrap_used, reason = "test helpers: a failed unwrap is a failed test")]
+
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::sync::{Arc, Mutex};

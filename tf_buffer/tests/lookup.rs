@@ -2,6 +2,8 @@
 //! "latest" as tf2 means it, `transform_tolerance`, every typed error with what it names, the
 //! refusals of `set_transform`, frame-name handling and the debug dumps.
 
+#![allow(clippy::unwrap_used, reason = "test helpers: a failed unwrap is a failed test")]
+
 use std::f64::consts::FRAC_PI_2;
 use tf_buffer::nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
 use tf_buffer::{

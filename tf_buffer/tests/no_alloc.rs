@@ -4,7 +4,10 @@
 //! messages name frames).
 
 #[path = "../benches/lookup.rs"]
-#[allow(dead_code)]
+#[allow(
+    dead_code,
+    reason = "the shared counting allocator has helpers this test does not use"
+)]
 mod lookup_bench;
 
 /// The thread-local counting allocator of bt_runtime's no-allocation tests (one definition).

@@ -3,6 +3,8 @@
 //! interpolation hits its samples and moves at constant speed in between; the insertion order
 //! of samples does not matter.
 
+#![allow(clippy::unwrap_used, reason = "test helpers: a failed unwrap is a failed test")]
+
 use proptest::prelude::*;
 use tf_buffer::nalgebra::{Isometry3, Translation3, UnitQuaternion};
 use tf_buffer::{planar, yaw_rad, TfBuffer, Time};

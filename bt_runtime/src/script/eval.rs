@@ -560,7 +560,10 @@ impl Program {
         }
     }
 
-    #[allow(clippy::too_many_arguments)]
+    #[allow(
+        clippy::too_many_arguments,
+        reason = "one evaluation step needs the whole evaluator state; a struct would only rename it"
+    )]
     fn eval_assign<'p>(
         &'p self,
         id: NodeId,

@@ -3,7 +3,10 @@
 //! the sampled visibility graph the planner replaced (as a baseline), and the laser pipeline
 //! (mecanum_base's simulator ray-casting, obstacle_layer's core clustering) with a re-planning
 //! walk along the route.
-#![allow(dead_code)]
+#![allow(
+    dead_code,
+    reason = "shared by the route tests and the route bench; each uses a part"
+)]
 
 use mecanum_base::sim_core::{self, LaserSettings, SimCore, SimSettings, World};
 use nmpc_controller::route::{
@@ -405,7 +408,10 @@ impl Walk {
 /// when what is left of the route no longer keeps the footprint plus half the margin from what
 /// is remembered. The yaw stays the start's (the two lasers see all round).
 /// A failed re-plan keeps the previous route; the walk gives up after `max_steps`.
-#[allow(clippy::too_many_arguments)]
+#[allow(
+    clippy::too_many_arguments,
+    reason = "a scenario builder taking every world dimension explicitly"
+)]
 pub fn replanning_walk(
     view: &mut LaserView,
     start: [f64; 3],
