@@ -35,6 +35,7 @@ pub mod action_server;
 pub mod clock;
 pub mod cmd_vel;
 pub mod domain;
+pub mod eintr_guard;
 pub mod graph;
 pub mod node;
 pub mod param_client;
@@ -43,11 +44,13 @@ pub mod param_value;
 pub mod qos;
 mod readiness;
 pub mod reply;
+pub mod rtps_repair;
 pub mod runtime;
 pub mod service;
 pub mod shutdown;
 #[cfg(feature = "testing")]
 pub mod testing;
+pub mod tf;
 
 pub use action_client::{ActionError, GoalClient};
 pub use action_server::{ActionServer, GoalEnd, GoalHandle, ServerEvent};
@@ -59,6 +62,7 @@ pub use param_client::ParamClient;
 pub use runtime::{init_tracing, with_timeout, ActionClientOf, NodeConfig, NodeRuntime, RuntimeError};
 pub use service::{RequestId, ServiceClient, ServiceServer};
 pub use shutdown::Shutdown;
+pub use tf::{TfHandle, TfListener};
 
 /// ros2-client's types the nodes hold or read (endpoints, message info, action answers).
 pub use ros2_client::action::CancelGoalResponse;

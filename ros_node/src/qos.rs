@@ -57,11 +57,13 @@ pub fn services() -> QosProfile {
     reliable(10)
 }
 
-/// Service responses of our servers: reliable, transient local, keep last 10. A response written
-/// before the client's reply reader is matched (the client only waits for its own side) is then
-/// still delivered when the match completes; clients ignore responses to other requests.
+/// Service responses of our servers: reliable, volatile, keep last 10 (rmw's service default).
+/// Not transient local: a history that outlives the request replays every kept reply to every
+/// new client, and one reply a reader cannot take is then NACKed by each of them forever (what
+/// deafened our servers behind rustdds's malformed fragments, see [`crate::rtps_repair`]). A
+/// reply written before the client's reader matched is covered by the client's resend.
 pub fn service_responses() -> QosProfile {
-    reliable(10).durability(Durability::TransientLocal)
+    reliable(10)
 }
 
 /// Action status topic: reliable, transient local, keep last 1.

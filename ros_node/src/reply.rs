@@ -1,8 +1,8 @@
 //! The one way a node answers a request: every service reply, goal response, cancel response
 //! and action result of every omninav node is written by `send_reply`. It never waits for the
 //! requester (a write that cannot go out is logged and dropped; the requester's timeout and
-//! resend cover it), so no server loop can block on a reply, and a fix to how large replies
-//! reach Fast DDS peers (issue 9, item 2) goes here once.
+//! resend cover it), so no server loop can block on a reply. (Replies larger than a datagram
+//! reach Fast DDS peers through [`crate::rtps_repair`], below every writer.)
 
 use ros2_client::service::RmwRequestId;
 use ros2_client::{Message, Server};

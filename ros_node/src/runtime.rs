@@ -332,6 +332,9 @@ impl NodeRuntime {
     /// Parameters: defaults of `P`, then the config's overrides; unknown keys and bad values are errors.
     pub fn new<P: NodeParams>(config: NodeConfig) -> Result<(NodeRuntime, Params<P>), RuntimeError> {
         let handle = tokio::runtime::Handle::try_current().map_err(|_| RuntimeError::NoTokioRuntime)?;
+        // The two repairs of rustdds 0.15.1 every participant needs (see their modules).
+        crate::rtps_repair::ensure_linked();
+        crate::eintr_guard::ensure_linked();
         let names = NameResolver::new(&config.name, &config.namespace, config.remaps.clone())?;
         let overrides = config.collect_overrides()?;
         let params = Params::<P>::with_overrides(&overrides)?;

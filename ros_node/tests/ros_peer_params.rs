@@ -1,6 +1,7 @@
 //! Interop with a stock ROS 2 peer (rclpy 9 on Fast DDS, `../shared/ros-peer/param.py`): it lists,
 //! gets and sets the parameters of one of our nodes; a set out of range is refused with the reason
-//! and the node keeps its value. Skipped (with a printed reason) only when the peer is absent
+//! and the node keeps its value; replies far larger than a datagram (a `ros2 param dump` of
+//! 100 KB) arrive, and the service answers the next request. Skipped (with a printed reason) only when the peer is absent
 //! and OMNINAV_REQUIRE_PEER is not set (see `ros_node::testing`); CI sets it.
 
 use params::{NodeParams, ParamError, ParamSpec, ParamValue};
@@ -163,4 +164,47 @@ async fn rclpy_lists_gets_and_sets_our_parameters() {
     let (code, out, _) = run(vec!["set", "/peer_demo", "use_sim_time", "true"]).await;
     assert_eq!((code, out.trim()), (0, "Set parameter successful"));
     assert!(rt.clock().is_sim());
+}
+
+/// Issue 9 item 2: replies larger than one datagram reached Fast DDS malformed (rustdds 0.15.1's
+/// DATA_FRAG with inline QoS), were lost, and the reliable reader's NACKs deafened the service
+/// for good. A 100 KB `get_parameters` reply is fragmented on any interface (a UDP datagram
+/// holds at most 64 KB), so this dump goes through `ros_node::rtps_repair`; the `get` after it
+/// shows the service still answers.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_100_kb_reply_reaches_rclpy_and_the_service_keeps_answering() {
+    let domain = 14;
+    let Some(peer) = Peer::find(domain) else { return };
+    let joints: Vec<String> = (0..8000).map(|i| format!("joint_{i:05}")).collect();
+    let cfg = NodeConfig::new("peer_big", domain).param("joints", ParamValue::StringArray(joints.clone()));
+    let (_rt, params) = NodeRuntime::new::<Demo>(cfg).unwrap();
+    assert_eq!(params.get().joints.len(), 8000);
+    let repaired_before = ros_node::rtps_repair::repaired_datagrams();
+    let peer = std::sync::Arc::new(peer);
+    let run = |args: Vec<&'static str>| {
+        let peer = peer.clone();
+        async move { tokio::task::spawn_blocking(move || peer.param(&args)).await.unwrap() }
+    };
+
+    let (code, out, err) = run(vec!["dump", "/peer_big"]).await;
+    assert_eq!(code, 0, "dump failed: {err}");
+    let dumped: serde_yaml_ng::Value = serde_yaml_ng::from_str(&out).expect("dump is YAML");
+    let got: Vec<String> = dumped["/peer_big"]["ros__parameters"]["joints"]
+        .as_sequence()
+        .expect("joints in the dump")
+        .iter()
+        .map(|v| v.as_str().unwrap_or_default().to_string())
+        .collect();
+    assert_eq!(got, joints, "every one of the 8000 names arrived, in order");
+    assert!(
+        ros_node::rtps_repair::repaired_datagrams() > repaired_before,
+        "the reply went out in repaired DATA_FRAGs"
+    );
+
+    let (code, out, _) = run(vec!["get", "/peer_big", "gain"]).await;
+    assert_eq!(
+        (code, out.trim()),
+        (0, "Double value is: 1.0"),
+        "the service answers after the large reply"
+    );
 }
