@@ -101,8 +101,9 @@ mod qp;
 pub mod settings;
 
 pub use controller::{Nmpc, SolveError, StepResult, StepStatus};
+pub use mecanum_base::point_segment_distance;
 pub use model::{dynamics, plant_step, stage_cost, state_error, terminal_cost, wrap_angle};
-pub use obstacles::{segment_distance, Circle, Obstacles};
+pub use obstacles::{Circle, Obstacles};
 pub use path_reference::{HorizonReference, PathReference, PathReferenceError};
 pub use settings::{Integrator, NmpcSettings, SettingsError, SqpMode};
 #[cfg(feature = "node")]

@@ -82,19 +82,6 @@ impl Obstacles {
     }
 }
 
-/// Distance from `p` to the segment `a`-`b` (m): the closest approach of a base driving
-/// straight from `a` to `b` to an obstacle centre `p`.
-pub fn segment_distance(a: [f64; 2], b: [f64; 2], p: [f64; 2]) -> f64 {
-    let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
-    let len2 = dx * dx + dy * dy;
-    let t = if len2 > 0.0 {
-        (((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / len2).clamp(0.0, 1.0)
-    } else {
-        0.0
-    };
-    (a[0] + t * dx - p[0]).hypot(a[1] + t * dy - p[1])
-}
-
 /// One keep-out disc: the base centre must satisfy `|p - centre| >= min_dist`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct KeepOut {

@@ -322,11 +322,6 @@ pub struct Route {
     pub stats: RouteStats,
 }
 
-/// Distance from point `p` to the segment `a`-`b` (m).
-pub fn segment_distance(a: [f64; 2], b: [f64; 2], p: [f64; 2]) -> f64 {
-    geometry::seg_dist2(a, b, p).sqrt()
-}
-
 /// Largest angle of one chord on a disc of radius `rho` so that it sags at most `tol`.
 fn chord_angle(rho: f64, tol: f64) -> f64 {
     let max = std::f64::consts::FRAC_PI_4;

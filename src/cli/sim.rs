@@ -22,7 +22,7 @@ use anyhow::Context;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use mecanum_base::MecanumGeometry;
 use nmpc_controller::{
-    plant_step, segment_distance, stage_cost, HorizonReference, Nmpc, NmpcSettings, Obstacles, PathReference,
+    plant_step, point_segment_distance, stage_cost, HorizonReference, Nmpc, NmpcSettings, Obstacles, PathReference,
     SolveError, StepStatus,
 };
 use params::scenario::Scenario;
@@ -268,7 +268,9 @@ pub fn simulate(
         if let Some(c) = circles
             .iter()
             .map(|c| {
-                segment_distance([state[0], state[1]], [next[0], next[1]], [c[0], c[1]]) - scenario.robot.radius - c[2]
+                point_segment_distance([c[0], c[1]], [state[0], state[1]], [next[0], next[1]])
+                    - scenario.robot.radius
+                    - c[2]
             })
             .min_by(f64::total_cmp)
         {

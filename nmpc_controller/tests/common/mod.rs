@@ -3,7 +3,7 @@
 
 use mecanum_base::MecanumGeometry;
 use nmpc_controller::{
-    plant_step, segment_distance, state_error, HorizonReference, Nmpc, NmpcSettings, Obstacles, PathReference,
+    plant_step, point_segment_distance, state_error, HorizonReference, Nmpc, NmpcSettings, Obstacles, PathReference,
     StepStatus,
 };
 use params::scenario::Scenario;
@@ -42,7 +42,9 @@ pub fn closed_loop_along(s: &Scenario, settings: NmpcSettings, route: Option<&Pa
             .circles
             .iter()
             .map(|c| {
-                segment_distance([a[0], a[1]], [b[0], b[1]], [c.x_m, c.y_m]) - c.radius_m - settings.robot_radius_m
+                point_segment_distance([c.x_m, c.y_m], [a[0], a[1]], [b[0], b[1]])
+                    - c.radius_m
+                    - settings.robot_radius_m
             })
             .fold(f64::INFINITY, f64::min)
     };

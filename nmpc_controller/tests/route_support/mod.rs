@@ -9,9 +9,9 @@
 )]
 
 use mecanum_base::sim_core::{self, LaserSettings, SimCore, SimSettings, World};
+use nmpc_controller::point_segment_distance;
 use nmpc_controller::route::{
-    plan_route, replan_route, segment_distance as seg_dist, MemorySettings, ObstacleMemory, Route, RouteError,
-    RouteSettings,
+    plan_route, replan_route, MemorySettings, ObstacleMemory, Route, RouteError, RouteSettings,
 };
 use obstacle_layer::{LayerSettings, ObstacleLayer, ScanView};
 use std::cmp::Ordering;
@@ -35,10 +35,10 @@ pub fn seg_seg_dist(a: P2, b: P2, c: P2, d: P2) -> f64 {
     if crosses {
         return 0.0;
     }
-    seg_dist(a, b, c)
-        .min(seg_dist(a, b, d))
-        .min(seg_dist(c, d, a))
-        .min(seg_dist(c, d, b))
+    point_segment_distance(c, a, b)
+        .min(point_segment_distance(d, a, b))
+        .min(point_segment_distance(a, c, d))
+        .min(point_segment_distance(b, c, d))
 }
 
 /// The true obstacles: circles `[x, y, r]` and wall segments `[x0, y0, x1, y1]` (m).
@@ -64,7 +64,7 @@ impl TrueWorld {
         let c = self
             .circles
             .iter()
-            .map(|c| seg_dist(a, b, [c[0], c[1]]) - c[2])
+            .map(|c| point_segment_distance([c[0], c[1]], a, b) - c[2])
             .fold(f64::INFINITY, f64::min);
         let w = self
             .walls
@@ -238,7 +238,7 @@ pub fn sampled_route(start: P2, goal: P2, discs: &[(P2, f64)], samples: usize) -
             }
         }
     }
-    let free = |a: P2, b: P2| discs.iter().all(|&(c, k)| seg_dist(a, b, c) >= k);
+    let free = |a: P2, b: P2| discs.iter().all(|&(c, k)| point_segment_distance(c, a, b) >= k);
     let mut g = vec![f64::INFINITY; v.len()];
     let mut closed = vec![false; v.len()];
     let mut heap = BinaryHeap::new();
