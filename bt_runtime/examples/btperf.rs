@@ -13,7 +13,11 @@
 //!
 //! `bench/bt_compare.sh` runs this and the C++ harness alternately and prints the ratios.
 //!
-//! usage: `btperf [--allocs] <proc-index> <tree.xml>...`
+//! usage: `btperf [--allocs] [--loads N] [--ticks N] [--reps N] <proc-index> <tree.xml>...`
+//!
+//! `--loads/--ticks/--reps` shrink the protocol (timed loads, ticks per repetition, repetitions)
+//! for instruction counting under `valgrind --tool=callgrind` (`bench/bt_callgrind.sh`); the
+//! ratios of `bench/bt_compare.sh` use the defaults.
 
 use std::time::Instant;
 
@@ -50,10 +54,14 @@ fn thread_cpu_ns() -> u64 {
 }
 
 const WARMUP_LOADS: usize = 3;
-const LOADS: usize = 50;
 const WARMUP_TICKS: usize = 1000;
-const REPS: usize = 20;
-const TICKS: usize = 10_000;
+
+/// Counts of the protocol (the defaults are the C++ harness's).
+struct Counts {
+    loads: usize,
+    reps: usize,
+    ticks: usize,
+}
 
 fn list<T: std::fmt::Display>(v: &[T]) -> String {
     let items: Vec<String> = v.iter().map(|x| x.to_string()).collect();
@@ -66,8 +74,26 @@ fn main() -> anyhow::Result<()> {
     if count {
         args.remove(0);
     }
+    let mut n = Counts {
+        loads: 50,
+        reps: 20,
+        ticks: 10_000,
+    };
+    while let Some(flag) = args.first().filter(|a| a.starts_with("--")).cloned() {
+        let value: usize = match args.get(1).map(|v| v.parse()) {
+            Some(Ok(v)) => v,
+            _ => anyhow::bail!("{flag} needs a number"),
+        };
+        match flag.as_str() {
+            "--loads" => n.loads = value,
+            "--ticks" => n.ticks = value,
+            "--reps" => n.reps = value,
+            _ => anyhow::bail!("unknown option {flag}"),
+        }
+        args.drain(..2);
+    }
     if args.len() < 2 {
-        anyhow::bail!("usage: btperf [--allocs] <proc-index> <tree.xml>...");
+        anyhow::bail!("usage: btperf [--allocs] [--loads N] [--ticks N] [--reps N] <proc-index> <tree.xml>...");
     }
     let proc_index: u32 = args[0].parse()?;
     let mut inputs = Vec::new();
@@ -94,7 +120,7 @@ fn main() -> anyhow::Result<()> {
             drop(f.create_tree_from_text(xml, None)?);
         }
         let (mut ns, mut cpu, mut la) = (Vec::new(), Vec::new(), Vec::new());
-        for _ in 0..LOADS {
+        for _ in 0..n.loads {
             let f = Factory::new();
             let (mut t0, mut t1, mut c0, mut c1) = (Instant::now(), Instant::now(), 0, 0);
             let mut t = None;
@@ -153,7 +179,7 @@ fn main() -> anyhow::Result<()> {
     let mut rep_ns = vec![Vec::new(); trees.len()];
     let mut rep_cpu = vec![Vec::new(); trees.len()];
     let mut rep_allocs = vec![Vec::new(); trees.len()];
-    for _ in 0..REPS {
+    for _ in 0..n.reps {
         for (k, t) in trees.iter_mut().enumerate() {
             let mut failures = 0;
             let (mut t0, mut t1, mut c0, mut c1) = (Instant::now(), Instant::now(), 0, 0);
@@ -161,7 +187,7 @@ fn main() -> anyhow::Result<()> {
             let a = counting_alloc::allocations_during(|| {
                 c0 = thread_cpu_ns();
                 t0 = Instant::now();
-                for _ in 0..TICKS {
+                for _ in 0..n.ticks {
                     match t.tick_once() {
                         Ok(NodeStatus::Success) => {}
                         Ok(_) => {
@@ -179,9 +205,9 @@ fn main() -> anyhow::Result<()> {
             });
             result?;
             bad[k] += failures;
-            rep_ns[k].push((t1 - t0).as_nanos() as f64 / TICKS as f64);
-            rep_cpu[k].push((c1 - c0) as f64 / TICKS as f64);
-            rep_allocs[k].push(a as f64 / TICKS as f64);
+            rep_ns[k].push((t1 - t0).as_nanos() as f64 / n.ticks as f64);
+            rep_cpu[k].push((c1 - c0) as f64 / n.ticks as f64);
+            rep_allocs[k].push(a as f64 / n.ticks as f64);
         }
     }
     for (k, (name, _)) in inputs.iter().enumerate() {
@@ -192,7 +218,7 @@ fn main() -> anyhow::Result<()> {
             emit(name, "tick_cpu_ns", list(&rep_cpu[k]));
         }
         emit(name, "non_success_ticks", bad[k].to_string());
-        emit(name, "total_ticks", (WARMUP_TICKS + REPS * TICKS).to_string());
+        emit(name, "total_ticks", (WARMUP_TICKS + n.reps * n.ticks).to_string());
     }
     Ok(())
 }
