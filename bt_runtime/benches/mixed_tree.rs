@@ -1,7 +1,7 @@
 //! A deterministic generator of large mixed trees (shared by the tick bench and the
 //! zero-allocation test) and the `Pulse` test action they use.
 
-#![allow(dead_code)]
+#![allow(dead_code, reason = "included by several targets, each using part of it")]
 
 use bt_runtime::ports::{input_port, PortSpec};
 use bt_runtime::{Factory, NodeStatus, StatefulAction, TickContext, TickError};

@@ -1,7 +1,7 @@
 //! Test nodes shared by the integration tests: `TestAction` / `TestCondition` play a scripted
 //! list of statuses and count their ticks and halts.
 
-#![allow(dead_code)]
+#![allow(dead_code, reason = "each test binary uses part of the shared helpers")]
 
 use std::collections::HashMap;
 use std::sync::{Arc, Mutex};
