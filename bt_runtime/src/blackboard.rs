@@ -5,7 +5,7 @@ use std::collections::HashMap;
 use std::time::Duration;
 
 use crate::ports::{is_strongly_typed, ParseFn};
-use crate::script::{ScriptEnv, ScriptError, ScriptValue};
+use crate::script::{FastEnv, ScriptEnv, ScriptError, ScriptValue, Stored};
 use crate::value::{PortValue, Value};
 
 /// Index of a blackboard scope in a tree (0 is the root tree's blackboard).
@@ -277,6 +277,7 @@ impl BlackboardStore {
 }
 
 /// Converts a stored value for a script.
+#[inline]
 pub fn value_to_script(v: &Value) -> ScriptValue {
     match v {
         Value::Empty => ScriptValue::Empty,
@@ -303,6 +304,7 @@ pub struct ScopeEnv<'a> {
 
 impl ScopeEnv<'_> {
     /// Stores a value the evaluator already converted (BT.CPP's rules live in `script/eval.rs`).
+    #[inline]
     fn write_entry(&mut self, id: EntryId, v: ScriptValue) -> Result<(), ScriptError> {
         if matches!(v, ScriptValue::Empty) {
             // `:=` creating the entry before its right side is evaluated: no write yet.
@@ -346,6 +348,7 @@ impl ScriptEnv for ScopeEnv<'_> {
         self.write_entry(id, v)
     }
 
+    #[inline]
     fn enum_value(&self, name: &str) -> Option<i64> {
         if self.enums.is_empty() {
             return None;
@@ -376,6 +379,7 @@ impl ScriptEnv for ScopeEnv<'_> {
         })
     }
 
+    #[inline]
     fn resolution_owner(&self) -> Option<u64> {
         // Scopes are fewer than 2^16 (a tree has at most 65,534 nodes).
         Some((self.store.uid << 16) | self.scope as u64)
@@ -387,6 +391,7 @@ impl ScriptEnv for ScopeEnv<'_> {
             .and_then(|id| u32::try_from(id).ok())
     }
 
+    #[inline]
     fn get_by_handle(&self, handle: u32) -> Option<ScriptValue> {
         self.store
             .entries
@@ -395,11 +400,45 @@ impl ScriptEnv for ScopeEnv<'_> {
             .map(|e| value_to_script(&e.value))
     }
 
+    #[inline]
     fn set_by_handle(&mut self, handle: u32, key: &str, v: ScriptValue) -> Result<(), ScriptError> {
         if (handle as usize) < self.store.entries.len() {
             self.write_entry(handle as usize, v)
         } else {
             self.set(key, v)
+        }
+    }
+}
+
+impl FastEnv for ScopeEnv<'_> {
+    #[inline]
+    fn stored(&self, handle: u32) -> Option<Stored> {
+        let e = self.store.entries.get(handle as usize)?;
+        if e.unset {
+            return None;
+        }
+        match e.value {
+            Value::Empty => Some(Stored::Empty),
+            Value::Bool(b) => Some(Stored::Bool(b)),
+            Value::Int(i) => Some(Stored::Int(i)),
+            Value::Double(d) => Some(Stored::Double(d)),
+            Value::Str(_) | Value::Any(_) => None,
+        }
+    }
+
+    #[inline]
+    fn write_stored(&mut self, handle: u32, v: Stored) {
+        let now = self.now;
+        if let Some(e) = self.store.entries.get_mut(handle as usize) {
+            e.value = match v {
+                Stored::Empty => Value::Empty,
+                Stored::Bool(b) => Value::Bool(b),
+                Stored::Int(i) => Value::Int(i),
+                Stored::Double(d) => Value::Double(d),
+            };
+            e.sequence_id += 1;
+            e.stamp = now;
+            e.unset = false;
         }
     }
 }

@@ -50,28 +50,77 @@ pub(crate) const PRE_NAMES: [&str; 4] = ["_failureIf", "_successIf", "_skipIf", 
 /// Index of a post-condition script in [`Slot::post`].
 pub(crate) const POST_NAMES: [&str; 4] = ["_onHalted", "_onFailure", "_onSuccess", "_post"];
 
-/// One node of the arena.
+/// [`Slot::flags`]: a synchronous action or condition (RUNNING is an error).
+pub(crate) const SYNC_LEAF: u8 = 1;
+/// [`Slot::flags`]: a decorator or SubTree (its completed child is reset after its tick).
+pub(crate) const RESETS_CHILD: u8 = 2;
+/// [`Slot::flags`]: has pre-condition scripts ([`Conditions::pre`]).
+pub(crate) const HAS_PRE: u8 = 4;
+/// [`Slot::flags`]: has post-condition scripts ([`Conditions::post`]).
+pub(crate) const HAS_POST: u8 = 8;
+
+/// One node of the arena: the part a tick reads and writes, kept small so a tick walks
+/// compact memory (names, ports and XML are in [`SlotInfo`]).
 pub(crate) struct Slot {
+    pub behavior: Option<Box<dyn TreeNode>>,
+    /// The node's scripts, when it has `_skipIf`, `_post`, ... attributes.
+    pub conditions: Option<Box<Conditions>>,
+    /// Its children are `Core::children[first_child..first_child + child_count]`.
+    pub first_child: u32,
+    pub child_count: u32,
+    pub scope: u32,
+    pub status: NodeStatus,
+    /// [`SYNC_LEAF`], [`RESETS_CHILD`], [`HAS_PRE`], [`HAS_POST`].
+    pub flags: u8,
+}
+
+impl Slot {
+    /// An IDLE node without children yet (`Core::children` is filled once the tree is built).
+    pub(crate) fn new(
+        behavior: Option<Box<dyn TreeNode>>,
+        conditions: Option<Box<Conditions>>,
+        scope: ScopeId,
+        flags: u8,
+    ) -> Self {
+        Slot {
+            behavior,
+            conditions,
+            first_child: 0,
+            child_count: 0,
+            scope: scope as u32,
+            status: NodeStatus::Idle,
+            flags,
+        }
+    }
+}
+
+/// The pre- and post-condition scripts of a node, in BT.CPP's order ([`PRE_NAMES`],
+/// [`POST_NAMES`]).
+#[derive(Default)]
+pub(crate) struct Conditions {
+    pub pre: [Option<Program>; 4],
+    pub post: [Option<Program>; 4],
+}
+
+/// What the loggers, ports and error messages know of a node (not touched by a plain tick).
+pub(crate) struct SlotInfo {
     pub uid: u16,
     pub name: String,
     pub id: String,
     pub path: String,
     pub kind: NodeKind,
     pub parent: Option<usize>,
-    pub children: Vec<usize>,
-    pub status: NodeStatus,
-    pub scope: ScopeId,
     pub ports: Vec<PortBinding>,
-    pub pre: [Option<Program>; 4],
-    pub post: [Option<Program>; 4],
-    pub behavior: Option<Box<dyn TreeNode>>,
-    pub sync_leaf: bool,
     pub subtree_id: Option<String>,
     pub attributes: Vec<(String, String)>,
 }
 
 pub(crate) struct Core {
     pub slots: Vec<Slot>,
+    /// [`SlotInfo`] of each slot (same index).
+    pub info: Vec<SlotInfo>,
+    /// The child lists of all slots, one after the other.
+    pub children: Vec<u32>,
     pub store: BlackboardStore,
     pub clock: Arc<dyn Clock>,
     pub enums: Arc<std::collections::HashMap<String, i64>>,
@@ -143,23 +192,40 @@ impl std::fmt::Debug for Tree {
 }
 
 impl Core {
+    #[cold]
+    #[inline(never)]
     fn notify(&mut self, i: usize, prev: NodeStatus, new: NodeStatus) {
-        if self.observers.is_empty() {
-            return;
-        }
         let ts = self.clock.now();
-        let s = &self.slots[i];
+        let s = &self.info[i];
         for o in self.observers.iter_mut().flatten() {
             o.on_transition(ts, s.uid, &s.path, prev, new);
         }
     }
 
+    #[inline]
     pub(crate) fn set_status(&mut self, i: usize, new: NodeStatus) {
-        let prev = self.slots[i].status;
+        let slot = &mut self.slots[i];
+        let prev = slot.status;
         if prev != new {
-            self.slots[i].status = new;
-            self.notify(i, prev, new);
+            slot.status = new;
+            if !self.observers.is_empty() {
+                self.notify(i, prev, new);
+            }
         }
+    }
+
+    /// Child `k` of node `i`.
+    #[inline]
+    pub(crate) fn child(&self, i: usize, k: usize) -> usize {
+        self.children_of(i)[k] as usize
+    }
+
+    /// The children of node `i`.
+    #[inline]
+    pub(crate) fn children_of(&self, i: usize) -> &[u32] {
+        let s = &self.slots[i];
+        let first = s.first_child as usize;
+        &self.children[first..first + s.child_count as usize]
     }
 
     /// Evaluates a script of node `i` in the node's blackboard scope; errors name the node.
@@ -170,26 +236,29 @@ impl Core {
     ) -> Result<T, TickError> {
         let mut env = ScopeEnv {
             store: &mut self.store,
-            scope: self.slots[i].scope,
+            scope: self.slots[i].scope as ScopeId,
             enums: &self.enums,
             now: self.tick_time,
         };
-        eval(&mut env).map_err(|e| TickError::Script {
-            node: self.slots[i].path.clone(),
-            message: e.to_string(),
-        })
+        match eval(&mut env) {
+            Ok(v) => Ok(v),
+            Err(e) => Err(TickError::Script {
+                node: self.info[i].path.clone(),
+                message: e.to_string(),
+            }),
+        }
     }
 
     fn run_script(&mut self, i: usize, program: &Program) -> Result<ScriptValue, TickError> {
-        self.eval_in_scope(i, |env| program.eval(env))
+        self.eval_in_scope(i, |env| program.run(env))
     }
 
     fn run_condition(&mut self, i: usize, program: &Program) -> Result<bool, TickError> {
-        self.eval_in_scope(i, |env| program.eval_condition(env))
+        self.eval_in_scope(i, |env| program.run_condition(env))
     }
 
-    /// Runs pre/post script `k` of node `i` (taken out and put back to satisfy the borrow checker
-    /// without cloning).
+    /// Runs pre/post script `k` of node `i` (the node's conditions are taken out and put back
+    /// to satisfy the borrow checker without cloning).
     fn with_script<R>(
         &mut self,
         i: usize,
@@ -197,23 +266,24 @@ impl Core {
         k: usize,
         f: impl FnOnce(&mut Core, &Program) -> R,
     ) -> Option<R> {
-        let taken = if post {
-            self.slots[i].post[k].take()
-        } else {
-            self.slots[i].pre[k].take()
-        }?;
-        let r = f(self, &taken);
-        if post {
-            self.slots[i].post[k] = Some(taken);
-        } else {
-            self.slots[i].pre[k] = Some(taken);
-        }
-        Some(r)
+        let conditions = self.slots[i].conditions.take()?;
+        let program = if post { &conditions.post[k] } else { &conditions.pre[k] };
+        let r = program.as_ref().map(|p| f(self, p));
+        self.slots[i].conditions = Some(conditions);
+        r
     }
 
+    fn has_script(&self, i: usize, post: bool, k: usize) -> bool {
+        self.slots[i]
+            .conditions
+            .as_ref()
+            .is_some_and(|c| if post { c.post[k].is_some() } else { c.pre[k].is_some() })
+    }
+
+    #[inline(never)]
     fn check_preconditions(&mut self, i: usize) -> Result<Option<NodeStatus>, TickError> {
         for k in 0..4 {
-            if self.slots[i].pre[k].is_none() {
+            if !self.has_script(i, false, k) {
                 continue;
             }
             let status = self.slots[i].status;
@@ -244,6 +314,7 @@ impl Core {
         Ok(None)
     }
 
+    #[inline(never)]
     fn check_postconditions(&mut self, i: usize, status: NodeStatus) -> Result<(), TickError> {
         let k = match status {
             NodeStatus::Success => Some(2),
@@ -257,47 +328,52 @@ impl Core {
         Ok(())
     }
 
+    #[cold]
+    #[inline(never)]
+    fn logic_error(&self, i: usize, message: &str) -> TickError {
+        TickError::Logic {
+            node: self.info[i].path.clone(),
+            message: message.into(),
+        }
+    }
+
     /// BT.CPP's `TreeNode::executeTick` (+ `DecoratorNode::executeTick`).
     pub(crate) fn execute_tick(&mut self, i: usize) -> Result<NodeStatus, TickError> {
         self.executed += 1;
-        let new = match self.check_preconditions(i)? {
+        let flags = self.slots[i].flags;
+        let pre = if flags & HAS_PRE != 0 {
+            self.check_preconditions(i)?
+        } else {
+            None
+        };
+        let new = match pre {
             Some(s) => s,
             None => {
                 let Some(mut behavior) = self.slots[i].behavior.take() else {
-                    return Err(TickError::Logic {
-                        node: self.slots[i].path.clone(),
-                        message: "ticked while already being ticked".into(),
-                    });
+                    return Err(self.logic_error(i, "ticked while already being ticked"));
                 };
                 let r = behavior.tick(&mut TickContext { core: self, node: i });
                 self.slots[i].behavior = Some(behavior);
                 let s = r?;
                 if s == NodeStatus::Idle {
-                    return Err(TickError::Logic {
-                        node: self.slots[i].path.clone(),
-                        message: "tick() returned IDLE".into(),
-                    });
+                    return Err(self.logic_error(i, "tick() returned IDLE"));
                 }
-                if s == NodeStatus::Running && self.slots[i].sync_leaf {
-                    return Err(TickError::Logic {
-                        node: self.slots[i].path.clone(),
-                        message: "a synchronous action or condition must never return RUNNING".into(),
-                    });
+                if s == NodeStatus::Running && flags & SYNC_LEAF != 0 {
+                    return Err(self.logic_error(i, "a synchronous action or condition must never return RUNNING"));
                 }
                 s
             }
         };
-        if new.is_completed() {
+        if flags & HAS_POST != 0 && new.is_completed() {
             self.check_postconditions(i, new)?;
         }
         if new != NodeStatus::Skipped {
             self.set_status(i, new);
         }
-        if matches!(self.slots[i].kind, NodeKind::Decorator | NodeKind::SubTree) {
-            if let Some(&c) = self.slots[i].children.first() {
-                if self.slots[c].status.is_completed() {
-                    self.set_status(c, NodeStatus::Idle);
-                }
+        if flags & RESETS_CHILD != 0 && self.slots[i].child_count > 0 {
+            let c = self.child(i, 0);
+            if self.slots[c].status.is_completed() {
+                self.set_status(c, NodeStatus::Idle);
             }
         }
         Ok(new)
@@ -309,16 +385,19 @@ impl Core {
             behavior.halt(&mut TickContext { core: self, node: i });
             self.slots[i].behavior = Some(behavior);
         }
-        for k in 0..self.slots[i].children.len() {
-            let c = self.slots[i].children[k];
+        for k in 0..self.slots[i].child_count as usize {
+            let c = self.child(i, k);
             self.reset_child(c);
         }
         self.set_status(i, NodeStatus::Idle);
         // BT.CPP lets a throwing _onHalted escape halt(); here its error is dropped.
-        let _ = self.with_script(i, true, 0, |c, p| c.run_script(i, p));
+        if self.slots[i].flags & HAS_POST != 0 {
+            let _ = self.with_script(i, true, 0, |c, p| c.run_script(i, p));
+        }
     }
 
     /// BT.CPP's `haltChild`: halt if RUNNING, then reset to IDLE.
+    #[inline]
     pub(crate) fn reset_child(&mut self, c: usize) {
         if self.slots[c].status == NodeStatus::Running {
             self.halt_node(c);
@@ -334,49 +413,56 @@ pub struct TickContext<'a> {
 }
 
 impl TickContext<'_> {
-    fn slot(&self) -> &Slot {
-        &self.core.slots[self.node]
+    fn info(&self) -> &SlotInfo {
+        &self.core.info[self.node]
     }
 
     /// The node's current status (its status before this tick, until it changes it).
+    #[inline]
     pub fn status(&self) -> NodeStatus {
-        self.slot().status
+        self.core.slots[self.node].status
     }
     /// BT.CPP's `setStatus(RUNNING)` at the start of a control node's tick (observers see it).
+    #[inline]
     pub fn set_running(&mut self) {
         self.core.set_status(self.node, NodeStatus::Running);
     }
     /// Instance name.
     pub fn name(&self) -> &str {
-        &self.slot().name
+        &self.info().name
     }
     /// Full path (`Main/Sub/MyAction::7`).
     pub fn path(&self) -> &str {
-        &self.slot().path
+        &self.info().path
     }
     /// Registration ID.
     pub fn registration_id(&self) -> &str {
-        &self.slot().id
+        &self.info().id
     }
     /// Number of children.
+    #[inline]
     pub fn child_count(&self) -> usize {
-        self.slot().children.len()
+        self.core.slots[self.node].child_count as usize
     }
     /// Ticks child `k` (BT.CPP's `executeTick`).
+    #[inline]
     pub fn tick_child(&mut self, k: usize) -> Result<NodeStatus, TickError> {
-        let c = self.slot().children[k];
+        let c = self.core.child(self.node, k);
         self.core.execute_tick(c)
     }
     /// Status of child `k`.
+    #[inline]
     pub fn child_status(&self, k: usize) -> NodeStatus {
-        self.core.slots[self.slot().children[k]].status
+        self.core.slots[self.core.child(self.node, k)].status
     }
     /// Halts child `k` if RUNNING, then resets it to IDLE (BT.CPP's `haltChild`).
+    #[inline]
     pub fn halt_child(&mut self, k: usize) {
-        let c = self.slot().children[k];
+        let c = self.core.child(self.node, k);
         self.core.reset_child(c);
     }
     /// [`TickContext::halt_child`] for every child (BT.CPP's `resetChildren`/`haltChildren`).
+    #[inline]
     pub fn halt_children(&mut self) {
         self.halt_children_from(0);
     }
@@ -387,8 +473,9 @@ impl TickContext<'_> {
         }
     }
     /// Sets child `k` to IDLE without halting it (Nav2's `child->setStatus(IDLE)`).
+    #[inline]
     pub fn reset_child_status(&mut self, k: usize) {
-        let c = self.slot().children[k];
+        let c = self.core.child(self.node, k);
         self.core.set_status(c, NodeStatus::Idle);
     }
     /// Clock time.
@@ -398,6 +485,7 @@ impl TickContext<'_> {
     /// Asks for the tree to be ticked again at once (BT.CPP's `emitWakeUpSignal`): an async node
     /// whose work just finished, or a loop yielding between cycles so a reactive parent can check
     /// its conditions. [`Tree::tick_once`] re-ticks the root while RUNNING and woken.
+    #[inline]
     pub fn emit_wake_up_signal(&mut self) {
         self.core.wake_up = true;
     }
@@ -412,7 +500,7 @@ impl TickContext<'_> {
     }
     /// The node's blackboard scope.
     pub fn scope(&self) -> ScopeId {
-        self.slot().scope
+        self.core.slots[self.node].scope as ScopeId
     }
     /// All blackboards of the tree.
     pub fn blackboard(&self) -> &BlackboardStore {
@@ -428,7 +516,7 @@ impl TickContext<'_> {
     }
 
     fn binding(&self, port: &str) -> Option<&PortBinding> {
-        self.slot().ports.iter().find(|p| p.name == port)
+        self.info().ports.iter().find(|p| p.name == port)
     }
 
     /// The stored value behind an input port (literal or entry), without conversion.
@@ -650,16 +738,21 @@ impl Tree {
     }
 
     fn node_info(&self, i: usize) -> NodeInfo<'_> {
-        let s = &self.core.slots[i];
+        let s = &self.core.info[i];
         NodeInfo {
             uid: s.uid,
-            parent_uid: s.parent.map(|p| self.core.slots[p].uid),
-            children_uids: s.children.iter().map(|&c| self.core.slots[c].uid).collect(),
+            parent_uid: s.parent.map(|p| self.core.info[p].uid),
+            children_uids: self
+                .core
+                .children_of(i)
+                .iter()
+                .map(|&c| self.core.info[c as usize].uid)
+                .collect(),
             name: &s.name,
             registration_id: &s.id,
             path: &s.path,
             kind: s.kind,
-            status: s.status,
+            status: self.core.slots[i].status,
             subtree_id: s.subtree_id.as_deref(),
             attributes: &s.attributes,
         }
@@ -668,7 +761,7 @@ impl Tree {
     /// The first node with instance name `name`.
     pub fn find(&self, name: &str) -> Option<NodeInfo<'_>> {
         self.core
-            .slots
+            .info
             .iter()
             .position(|s| s.name == name)
             .map(|i| self.node_info(i))

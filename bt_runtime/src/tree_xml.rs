@@ -13,7 +13,7 @@ use std::fmt::Write;
 use crate::factory::Factory;
 use crate::model::{write_model, NodeModel};
 use crate::status::NodeKind;
-use crate::tree::{Slot, Tree};
+use crate::tree::{Core, Tree};
 
 fn esc(s: &str) -> std::borrow::Cow<'_, str> {
     quick_xml::escape::escape(s)
@@ -48,7 +48,7 @@ impl Style {
 }
 
 struct Writer<'t> {
-    slots: &'t [Slot],
+    core: &'t Core,
     style: Style,
     out: String,
 }
@@ -61,8 +61,9 @@ impl Writer<'_> {
     }
 
     fn node(&mut self, i: usize, level: usize) {
-        let slots = self.slots;
-        let s = &slots[i];
+        let core = self.core;
+        let s = &core.info[i];
+        let children = core.children_of(i);
         let is_subtree = s.kind == NodeKind::SubTree;
         self.pad(level);
         let _ = write!(self.out, "<{}", esc(&s.id));
@@ -93,13 +94,13 @@ impl Writer<'_> {
         if self.style == (Style::Export { metadata: true }) {
             let _ = write!(self.out, " _uid=\"{}\" _fullpath=\"{}\"", s.uid, esc(&s.path));
         }
-        if is_subtree || s.children.is_empty() {
+        if is_subtree || children.is_empty() {
             self.out.push_str("/>\n");
             return;
         }
         self.out.push_str(">\n");
-        for &c in &s.children {
-            self.node(c, level + 1);
+        for &c in children {
+            self.node(c as usize, level + 1);
         }
         self.pad(level);
         let _ = writeln!(self.out, "</{}>", esc(&s.id));
@@ -126,9 +127,9 @@ impl Writer<'_> {
 /// The whole document in `style`; `model_of` gives the `<TreeNodesModel>` entry of a used ID
 /// (`None`: the ID is listed with its kind only).
 fn write_tree<'m>(tree: &Tree, style: Style, model_of: &dyn Fn(&str) -> Option<&'m NodeModel>) -> String {
-    let slots = &tree.core.slots;
+    let slots = &tree.core.info;
     let mut w = Writer {
-        slots,
+        core: &tree.core,
         style,
         out: String::new(),
     };
@@ -145,12 +146,13 @@ fn write_tree<'m>(tree: &Tree, style: Style, model_of: &dyn Fn(&str) -> Option<&
     // Slots are in depth-first order, the main tree's root first.
     w.behavior_tree(&tree.main_tree_id, "", slots.iter().position(|s| s.parent.is_none()));
     let mut written = BTreeSet::new();
-    for s in slots.iter().filter(|s| s.kind == NodeKind::SubTree) {
+    for (i, s) in slots.iter().enumerate().filter(|(_, s)| s.kind == NodeKind::SubTree) {
         let id = s.subtree_id.as_deref().unwrap_or(&s.name);
         if style == (Style::Export { metadata: false }) && !written.insert(id) {
             continue; // one definition per ID, or the export would not load again
         }
-        w.behavior_tree(id, &s.path, s.children.first().copied());
+        let root = tree.core.children_of(i).first().map(|&c| c as usize);
+        w.behavior_tree(id, &s.path, root);
     }
     let used: BTreeMap<&str, NodeKind> = slots
         .iter()

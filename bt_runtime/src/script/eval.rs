@@ -36,6 +36,7 @@
 
 use std::borrow::Cow;
 
+use super::fast::{FastEnv, Num};
 use super::parser::{AssignOp, BinOp, CmpOp, Node, NodeId, Program, UnOp, ENUM_NAME, UNRESOLVED};
 use super::value::{exact_i64, Location, ScriptEnv, ScriptError, ScriptValue};
 
@@ -49,7 +50,7 @@ enum Val<'p> {
 }
 
 /// Largest integer a double holds exactly (BT.CPP refuses to convert larger ones).
-const EXACT_INT: u64 = 1 << 53;
+pub(super) const EXACT_INT: u64 = 1 << 53;
 
 impl Val<'_> {
     fn into_value(self) -> ScriptValue {
@@ -149,7 +150,7 @@ fn number(b: bool) -> Val<'static> {
 }
 
 /// BT.CPP's `StringToDouble`: `true`, `false`, an enum name, or a number.
-fn string_to_number(s: &str, env: &dyn ScriptEnv) -> Option<f64> {
+fn string_to_number<E: ScriptEnv + ?Sized>(s: &str, env: &E) -> Option<f64> {
     match s {
         "true" => Some(1.0),
         "false" => Some(0.0),
@@ -171,7 +172,8 @@ fn same_f64(a: f64, b: f64) -> bool {
     (a - b).abs() <= f64::from(f32::EPSILON)
 }
 
-fn compare_f64(op: CmpOp, a: f64, b: f64) -> bool {
+#[inline]
+pub(super) fn compare_f64(op: CmpOp, a: f64, b: f64) -> bool {
     match op {
         CmpOp::Eq => same_f64(a, b),
         CmpOp::Ne => !same_f64(a, b),
@@ -217,35 +219,78 @@ impl Program {
     /// Run every statement in order against `env` and return the value of the last one.
     ///
     /// Side effects of statements before a failing one are kept (as in BT.CPP).
-    pub fn eval(&self, env: &mut dyn ScriptEnv) -> Result<ScriptValue, ScriptError> {
+    pub fn eval<E: ScriptEnv + ?Sized>(&self, env: &mut E) -> Result<ScriptValue, ScriptError> {
         self.eval_val(env).map(Val::into_value)
     }
 
     /// Run the script and interpret the result as a condition with BT.CPP's `cast<bool>()`: an
     /// integer 0 or 1, or a double (non-zero is true); anything else is an error. What
     /// `ScriptCondition`, `_skipIf`, `_while`, ... use. Does not allocate.
-    pub fn eval_condition(&self, env: &mut dyn ScriptEnv) -> Result<bool, ScriptError> {
-        let offset = self
-            .statements
-            .last()
-            .map_or(0, |&s| self.nodes[s as usize].offset as usize);
+    pub fn eval_condition<E: ScriptEnv + ?Sized>(&self, env: &mut E) -> Result<bool, ScriptError> {
         let v = self.eval_val(env)?;
+        self.condition_of(v)
+    }
+
+    /// [`Program::eval`] with the numeric fast path (`fast.rs`) tried first on every statement:
+    /// what the engine runs.
+    pub(crate) fn run<F: FastEnv>(&self, env: &mut F) -> Result<ScriptValue, ScriptError> {
+        self.run_val(env).map(Val::into_value)
+    }
+
+    /// [`Program::eval_condition`] with the numeric fast path.
+    pub(crate) fn run_condition<F: FastEnv>(&self, env: &mut F) -> Result<bool, ScriptError> {
+        let v = self.run_val(env)?;
+        self.condition_of(v)
+    }
+
+    /// The script result `v` as a condition (BT.CPP's `cast<bool>()`).
+    fn condition_of(&self, v: Val<'_>) -> Result<bool, ScriptError> {
         match v.truth() {
             Some(b) => Ok(b),
-            None => Err(match v {
-                Val::Empty => ScriptError::env("the script result is empty, expected a boolean"),
-                other => ScriptError::env(format!(
-                    "the script result {} is not a boolean (expected true/false, 0/1 or a double)",
-                    other.shown()
-                )),
+            None => {
+                let offset = self
+                    .statements
+                    .last()
+                    .map_or(0, |&s| self.nodes[s as usize].offset as usize);
+                Err(match v {
+                    Val::Empty => ScriptError::env("the script result is empty, expected a boolean"),
+                    other => ScriptError::env(format!(
+                        "the script result {} is not a boolean (expected true/false, 0/1 or a double)",
+                        other.shown()
+                    )),
+                }
+                .located(&self.src, offset))
             }
-            .located(&self.src, offset)),
         }
     }
 
-    fn eval_val(&self, env: &mut dyn ScriptEnv) -> Result<Val<'_>, ScriptError> {
+    fn eval_val<E: ScriptEnv + ?Sized>(&self, env: &mut E) -> Result<Val<'_>, ScriptError> {
         let mut last = Val::Empty;
         for &s in &self.statements {
+            last = self.eval_node(s, env)?;
+        }
+        Ok(last)
+    }
+
+    fn run_val<F: FastEnv>(&self, env: &mut F) -> Result<Val<'_>, ScriptError> {
+        let handles = if self.plan.is_empty() {
+            None
+        } else {
+            self.cache.for_env(env)
+        };
+        let mut last = Val::Empty;
+        for (k, &s) in self.statements.iter().enumerate() {
+            if let (Some(handles), Some(&plan)) = (handles, self.plan.get(k)) {
+                if let Some(r) = self.fast_statement(s, plan, handles, env) {
+                    #[cfg(test)]
+                    super::fast::FAST_STATEMENTS.with(|c| c.set(c.get() + 1));
+                    last = match r {
+                        Num::Int(i) => Val::Int(i),
+                        Num::Double(d) => Val::Double(d),
+                    };
+                    continue;
+                }
+            }
             last = self.eval_node(s, env)?;
         }
         Ok(last)
@@ -261,24 +306,27 @@ impl Program {
     /// "the left operand of '+' is empty (entry 'x' has no value)".
     fn empty_operand(&self, side: &str, op: &str, node: NodeId, offset: u32) -> ScriptError {
         let what = match &self.nodes[node as usize].node {
-            Node::Name(name) => format!(" (entry '{name}' has no value)"),
+            Node::Name(name) => format!(" (entry '{}' has no value)", self.text(*name)),
             _ => String::new(),
         };
         self.err(offset, format!("the {side} operand of '{op}' is empty{what}"))
     }
 
-    fn eval_node<'p>(&'p self, id: NodeId, env: &mut dyn ScriptEnv) -> Result<Val<'p>, ScriptError> {
+    fn eval_node<'p, E: ScriptEnv + ?Sized>(&'p self, id: NodeId, env: &mut E) -> Result<Val<'p>, ScriptError> {
         let spanned = &self.nodes[id as usize];
         let offset = spanned.offset;
         match &spanned.node {
             Node::Bool(b) => Ok(number(*b)),
             Node::Int(i) => Ok(Val::Int(*i)),
             Node::Double(d) => Ok(Val::Double(*d)),
-            Node::Str(s) => Ok(Val::Str(Cow::Borrowed(s))),
-            Node::Name(name) => match self.read_key(id, name, env) {
-                Some(v) => Ok(v),
-                None => Err(self.err(offset, format!("no blackboard entry named '{name}'"))),
-            },
+            Node::Str(s) => Ok(Val::Str(Cow::Borrowed(self.text(*s)))),
+            Node::Name(name) => {
+                let name = self.text(*name);
+                match self.read_key(id, name, env) {
+                    Some(v) => Ok(v),
+                    None => Err(self.err(offset, format!("no blackboard entry named '{name}'"))),
+                }
+            }
             Node::Unary { op, rhs } => self.eval_unary(*op, *rhs, offset, env),
             Node::Binary { op, lhs, rhs } => self.eval_binary(*op, *lhs, *rhs, offset, env),
             Node::Compare { first, rest } => {
@@ -322,18 +370,18 @@ impl Program {
                 key,
                 rhs,
                 op_offset,
-            } => self.eval_assign(id, *op, key, *rhs, offset, *op_offset, env),
+            } => self.eval_assign(id, *op, self.text(*key), *rhs, offset, *op_offset, env),
         }
     }
 
     /// The cache cell of node `id`'s key in `env`, if `env` has stable handles.
-    fn key_cell(&self, id: NodeId, env: &dyn ScriptEnv) -> Option<&std::cell::Cell<u32>> {
+    fn key_cell<E: ScriptEnv + ?Sized>(&self, id: NodeId, env: &E) -> Option<&std::cell::Cell<u32>> {
         let slot = *self.key_slot.get(id as usize)?;
         self.cache.for_env(env)?.get(usize::from(slot))
     }
 
     /// Reads name `name` (node `id`): an enum, else an entry (`None`: no such entry).
-    fn read_key<'p>(&'p self, id: NodeId, name: &str, env: &dyn ScriptEnv) -> Option<Val<'p>> {
+    fn read_key<'p, E: ScriptEnv + ?Sized>(&'p self, id: NodeId, name: &str, env: &E) -> Option<Val<'p>> {
         let cell = self.key_cell(id, env);
         match cell.map(std::cell::Cell::get) {
             Some(ENUM_NAME) => return env.enum_value(name).map(|v| Val::Double(v as f64)),
@@ -360,7 +408,7 @@ impl Program {
     }
 
     /// The current value of assignment target `key` (node `id`), through the cache.
-    fn current_of(&self, id: NodeId, key: &str, env: &dyn ScriptEnv) -> Option<ScriptValue> {
+    fn current_of<E: ScriptEnv + ?Sized>(&self, id: NodeId, key: &str, env: &E) -> Option<ScriptValue> {
         if let Some(c) = self.key_cell(id, env) {
             let h = c.get();
             if h != UNRESOLVED && h != ENUM_NAME {
@@ -376,7 +424,13 @@ impl Program {
     }
 
     /// Stores `v` into assignment target `key` (node `id`), through the cache.
-    fn store_key(&self, id: NodeId, key: &str, v: ScriptValue, env: &mut dyn ScriptEnv) -> Result<(), ScriptError> {
+    fn store_key<E: ScriptEnv + ?Sized>(
+        &self,
+        id: NodeId,
+        key: &str,
+        v: ScriptValue,
+        env: &mut E,
+    ) -> Result<(), ScriptError> {
         if let Some(c) = self.key_cell(id, env) {
             let h = c.get();
             if h != UNRESOLVED && h != ENUM_NAME {
@@ -391,12 +445,12 @@ impl Program {
         env.set(key, v)
     }
 
-    fn eval_unary<'p>(
+    fn eval_unary<'p, E: ScriptEnv + ?Sized>(
         &'p self,
         op: UnOp,
         rhs: NodeId,
         offset: u32,
-        env: &mut dyn ScriptEnv,
+        env: &mut E,
     ) -> Result<Val<'p>, ScriptError> {
         let v = self.eval_node(rhs, env)?;
         let symbol = match op {
@@ -421,13 +475,13 @@ impl Program {
         }
     }
 
-    fn eval_binary<'p>(
+    fn eval_binary<'p, E: ScriptEnv + ?Sized>(
         &'p self,
         op: BinOp,
         lhs: NodeId,
         rhs: NodeId,
         offset: u32,
-        env: &mut dyn ScriptEnv,
+        env: &mut E,
     ) -> Result<Val<'p>, ScriptError> {
         let a = self.eval_node(lhs, env)?;
         let b = self.eval_node(rhs, env)?;
@@ -507,13 +561,13 @@ impl Program {
         ))
     }
 
-    fn compare(
+    fn compare<E: ScriptEnv + ?Sized>(
         &self,
         op: CmpOp,
         a: &Val<'_>,
         b: &Val<'_>,
         offset: u32,
-        env: &dyn ScriptEnv,
+        env: &E,
     ) -> Result<bool, ScriptError> {
         let num = |v: &Val<'_>| v.f().map_err(|m| self.err(offset, m));
         let from_str = |s: &str| {
@@ -560,8 +614,8 @@ impl Program {
         }
     }
 
-    #[allow(clippy::too_many_arguments)]
-    fn eval_assign<'p>(
+    #[allow(clippy::too_many_arguments, reason = "the parts of one parsed node, passed unpacked")]
+    fn eval_assign<'p, E: ScriptEnv + ?Sized>(
         &'p self,
         id: NodeId,
         op: AssignOp,
@@ -569,7 +623,7 @@ impl Program {
         rhs: NodeId,
         offset: u32,
         op_offset: u32,
-        env: &mut dyn ScriptEnv,
+        env: &mut E,
     ) -> Result<Val<'p>, ScriptError> {
         let symbol = op.symbol();
         let stored = match op {

@@ -16,6 +16,7 @@
 //! and where they deliberately differ from BT.CPP).
 
 mod eval;
+mod fast;
 mod parser;
 mod value;
 
@@ -24,6 +25,7 @@ mod tests;
 
 use std::collections::HashMap;
 
+pub(crate) use fast::{FastEnv, Stored};
 pub use parser::{parse, validate, Program, MAX_DEPTH};
 pub use value::{Location, ScriptEnv, ScriptError, ScriptValue};
 

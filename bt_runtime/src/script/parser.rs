@@ -105,13 +105,22 @@ impl AssignOp {
     }
 }
 
+/// A piece of the program's source (`start..end` byte offsets): names and string literals
+/// point into [`Program::src`] instead of owning a copy, so parsing allocates per program, not
+/// per token.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) struct Span {
+    pub start: u32,
+    pub end: u32,
+}
+
 #[derive(Debug, Clone, PartialEq)]
 pub(crate) enum Node {
     Bool(bool),
     Int(i64),
     Double(f64),
-    Str(Box<str>),
-    Name(Box<str>),
+    Str(Span),
+    Name(Span),
     Unary {
         op: UnOp,
         rhs: NodeId,
@@ -133,7 +142,7 @@ pub(crate) enum Node {
     },
     Assign {
         op: AssignOp,
-        key: Box<str>,
+        key: Span,
         rhs: NodeId,
         op_offset: u32,
     },
@@ -158,6 +167,10 @@ pub struct Program {
     pub(crate) key_slot: Vec<u16>,
     /// Handles of the keys in the environment that last evaluated the program.
     pub(crate) cache: KeyCache,
+    /// How each statement runs (empty when none is compiled): see `fast.rs`.
+    pub(crate) plan: Vec<super::fast::FastStatement>,
+    /// The compiled numeric statements' ops.
+    pub(crate) ops: Vec<super::fast::Op>,
 }
 
 impl PartialEq for Program {
@@ -182,7 +195,8 @@ pub(crate) struct KeyCache {
 impl KeyCache {
     /// The cache for `env`, reset when it was filled by another environment; `None` when the
     /// environment has no stable handles.
-    pub(crate) fn for_env(&self, env: &dyn super::ScriptEnv) -> Option<&[std::cell::Cell<u32>]> {
+    #[inline]
+    pub(crate) fn for_env<E: super::ScriptEnv + ?Sized>(&self, env: &E) -> Option<&[std::cell::Cell<u32>]> {
         let owner = env.resolution_owner()?;
         if self.owner.get() != owner {
             for h in self.handles.iter() {
@@ -195,13 +209,13 @@ impl KeyCache {
 }
 
 /// Numbers the distinct keys of `nodes` (names read and keys assigned).
-fn key_slots(nodes: &[Spanned]) -> (Vec<u16>, usize) {
+fn key_slots(src: &str, nodes: &[Spanned]) -> (Vec<u16>, usize) {
     let mut keys: Vec<&str> = Vec::new();
     let slots = nodes
         .iter()
         .map(|n| {
             let key = match &n.node {
-                Node::Name(k) | Node::Assign { key: k, .. } => &**k,
+                Node::Name(k) | Node::Assign { key: k, .. } => k.text(src),
                 _ => return u16::MAX,
             };
             let i = keys.iter().position(|k| *k == key).unwrap_or_else(|| {
@@ -214,7 +228,19 @@ fn key_slots(nodes: &[Spanned]) -> (Vec<u16>, usize) {
     (slots, keys.len())
 }
 
+impl Span {
+    /// The text of the span in `src`.
+    pub(crate) fn text(self, src: &str) -> &str {
+        src.get(self.start as usize..self.end as usize).unwrap_or("")
+    }
+}
+
 impl Program {
+    /// The text of `span` in this program's source.
+    pub(crate) fn text(&self, span: Span) -> &str {
+        span.text(&self.src)
+    }
+
     /// The script text this program was parsed from.
     pub fn source(&self) -> &str {
         &self.src
@@ -223,7 +249,7 @@ impl Program {
     /// Keys this script assigns (`x := ..`, `x += ..`), in order of appearance, possibly repeated.
     pub fn written_keys(&self) -> impl Iterator<Item = &str> + '_ {
         self.nodes.iter().filter_map(|n| match &n.node {
-            Node::Assign { key, .. } => Some(&**key),
+            Node::Assign { key, .. } => Some(self.text(*key)),
             _ => None,
         })
     }
@@ -231,8 +257,10 @@ impl Program {
     /// Names this script reads (keys or enum names), in order of appearance, possibly repeated.
     pub fn read_names(&self) -> impl Iterator<Item = &str> + '_ {
         self.nodes.iter().filter_map(|n| match &n.node {
-            Node::Name(name) => Some(&**name),
-            Node::Assign { op, key, .. } if !matches!(op, AssignOp::Create | AssignOp::Existing) => Some(&**key),
+            Node::Name(name) => Some(self.text(*name)),
+            Node::Assign { op, key, .. } if !matches!(op, AssignOp::Create | AssignOp::Existing) => {
+                Some(self.text(*key))
+            }
             _ => None,
         })
     }
@@ -294,6 +322,14 @@ fn is_ident_start(b: u8) -> bool {
 
 fn is_ident_char(b: u8) -> bool {
     b.is_ascii_alphanumeric() || b == b'_'
+}
+
+/// The span `start..end` (the source is shorter than 4 GiB, checked by [`parse`]).
+fn span(start: usize, end: usize) -> Span {
+    Span {
+        start: start as u32,
+        end: end as u32,
+    }
 }
 
 fn syntax(src: &str, offset: usize, message: String) -> ScriptError {
@@ -617,8 +653,11 @@ impl<'s> Parser<'s> {
                 self.advance();
             }
         }
-        let (key_slot, keys) = key_slots(&self.nodes);
+        let (key_slot, keys) = key_slots(self.src, &self.nodes);
+        let (plan, ops) = super::fast::compile(&self.nodes, &key_slot, &statements);
         Ok(Program {
+            plan,
+            ops,
             src: self.src.into(),
             nodes: self.nodes,
             statements,
@@ -681,7 +720,6 @@ impl<'s> Parser<'s> {
 
     fn parse_prefix(&mut self) -> Result<NodeId, ScriptError> {
         let t = self.peek();
-        let text = &self.src[t.start..t.end];
         let unary = match t.tok {
             Tok::Minus => Some(UnOp::Neg),
             Tok::Bang => Some(UnOp::Not),
@@ -715,8 +753,8 @@ impl<'s> Parser<'s> {
             Tok::False => Node::Bool(false),
             Tok::Int(i) => Node::Int(i),
             Tok::Real(d) => Node::Double(d),
-            Tok::Str => Node::Str(text[1..text.len() - 1].into()),
-            Tok::Ident => Node::Name(text.into()),
+            Tok::Str => Node::Str(span(t.start + 1, t.end - 1)),
+            Tok::Ident => Node::Name(span(t.start, t.end)),
             _ => {
                 let message = match self.pos.checked_sub(1).map(|p| self.tokens[p]) {
                     Some(prev) if prev.tok != Tok::Semi => {
@@ -739,7 +777,7 @@ impl<'s> Parser<'s> {
         let op_tok = self.advance();
         let key_offset = self.nodes[left as usize].offset as usize;
         let key = match &self.nodes[left as usize].node {
-            Node::Name(name) => name.clone(),
+            Node::Name(name) => *name,
             _ => {
                 return Err(self.error(
                     key_offset,

@@ -315,3 +315,145 @@ fn conditions_cast_to_bool_as_btcpp() {
     assert!(cond("2").is_err(), "an integer must be 0 or 1");
     assert!(cond("'true'").is_err(), "a string is not a boolean");
 }
+
+/// A blackboard with entries of every kind the fast path meets (and gives up on).
+fn fast_path_store() -> crate::blackboard::BlackboardStore {
+    use crate::value::Value;
+    let mut store = crate::blackboard::BlackboardStore::new();
+    let now = std::time::Duration::ZERO;
+    for (key, v) in [
+        ("i", Value::Int(3)),
+        ("j", Value::Int(-2)),
+        ("z", Value::Int(0)),
+        ("one", Value::Int(1)),
+        ("d", Value::Double(2.5)),
+        ("h", Value::Double(0.5)),
+        ("t", Value::Bool(true)),
+        ("f", Value::Bool(false)),
+        ("big", Value::Int(1 << 60)),
+        ("e", Value::Empty),
+        ("s", Value::Str("4".into())),
+        ("w", Value::Str("word".into())),
+    ] {
+        let id = store.get_or_create(0, key, "", None);
+        store.write_value(id, &v, now);
+    }
+    let typed = store.get_or_create(0, "typed", "int", Some(crate::value::parse_as::<i32>));
+    store.entry_mut(typed).value = Value::Empty;
+    store
+}
+
+/// A random numeric statement over the keys of [`fast_path_store`] (and a missing one).
+fn random_statement(seed: &mut u64) -> String {
+    fn next(seed: &mut u64, n: u64) -> u64 {
+        *seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        (*seed >> 33) % n
+    }
+    fn expr(seed: &mut u64, depth: u32) -> String {
+        const LEAVES: &[&str] = &[
+            "i", "j", "z", "one", "d", "h", "t", "f", "big", "e", "s", "w", "typed", "nokey", "RED", "0", "1", "2",
+            "7", "0.5", "3.0", "true", "false", "0x10", "1e3",
+        ];
+        const BIN: &[&str] = &[
+            "+", "-", "*", "/", "&", "|", "^", "&&", "||", "==", "!=", "<", "<=", ">", ">=",
+        ];
+        if depth == 0 || next(seed, 3) == 0 {
+            return LEAVES[next(seed, LEAVES.len() as u64) as usize].to_string();
+        }
+        match next(seed, 6) {
+            0 => format!("-{}", expr(seed, depth - 1)),
+            1 => format!("!{}", expr(seed, depth - 1)),
+            2 => format!("~{}", expr(seed, depth - 1)),
+            3 => format!(
+                "({} ? {} : {})",
+                expr(seed, depth - 1),
+                expr(seed, depth - 1),
+                expr(seed, depth - 1)
+            ),
+            _ => format!(
+                "({} {} {})",
+                expr(seed, depth - 1),
+                BIN[next(seed, BIN.len() as u64) as usize],
+                expr(seed, depth - 1)
+            ),
+        }
+    }
+    const TARGETS: &[&str] = &["i", "d", "t", "e", "s", "typed", "big", "nokey", "fresh"];
+    const ASSIGN: &[&str] = &[":=", "=", "+=", "-=", "*=", "/="];
+    if next(seed, 4) == 0 {
+        expr(seed, 3)
+    } else {
+        format!(
+            "{} {} {}",
+            TARGETS[next(seed, TARGETS.len() as u64) as usize],
+            ASSIGN[next(seed, ASSIGN.len() as u64) as usize],
+            expr(seed, 3)
+        )
+    }
+}
+
+/// The root scope of `store`, as the engine evaluates scripts in it.
+fn scope<'a>(
+    store: &'a mut crate::blackboard::BlackboardStore,
+    enums: &'a std::collections::HashMap<String, i64>,
+) -> crate::blackboard::ScopeEnv<'a> {
+    crate::blackboard::ScopeEnv {
+        store,
+        scope: 0,
+        enums,
+        now: std::time::Duration::from_secs(1),
+    }
+}
+
+#[test]
+fn fast_path_agrees_with_the_general_evaluator() {
+    use crate::blackboard::BlackboardStore;
+    let enums = std::collections::HashMap::from([("RED".to_string(), 2i64)]);
+    let entries = |s: &BlackboardStore| {
+        s.scope_entries(0)
+            .into_iter()
+            .map(|(k, e)| format!("{k}={:?}#{}", e.value, e.sequence_id))
+            .collect::<Vec<_>>()
+    };
+    let mut seed = 7;
+    let mut fast_runs = 0;
+    let taken_before = super::fast::FAST_STATEMENTS.with(std::cell::Cell::get);
+    for _ in 0..3000 {
+        let src = format!("{}; {}", random_statement(&mut seed), random_statement(&mut seed));
+        let (fast, general) = (parse(&src).unwrap(), parse(&src).unwrap());
+        let (mut a, mut b) = (fast_path_store(), fast_path_store());
+        // Three runs: the first resolves the handles, the next ones can take the fast path.
+        for _ in 0..3 {
+            let ra = fast.run(&mut scope(&mut a, &enums));
+            let rb = general.eval(&mut scope(&mut b, &enums));
+            // Debug text: NaN results compare equal.
+            assert_eq!(format!("{ra:?}"), format!("{rb:?}"), "{src}");
+            assert_eq!(entries(&a), entries(&b), "{src}");
+            let ca = fast.run_condition(&mut scope(&mut a, &enums));
+            let cb = general.eval_condition(&mut scope(&mut b, &enums));
+            assert_eq!(ca, cb, "{src} as a condition");
+            assert_eq!(entries(&a), entries(&b), "{src}");
+        }
+        fast_runs += usize::from(!fast.plan.is_empty());
+    }
+    assert!(fast_runs > 1000, "most generated scripts are compiled ({fast_runs})");
+    let taken = super::fast::FAST_STATEMENTS.with(std::cell::Cell::get) - taken_before;
+    assert!(taken > 1000, "the fast path ran {taken} statements");
+}
+
+#[test]
+fn numeric_statements_are_compiled_and_others_are_not() {
+    for (src, compiled) in [
+        ("a := a + 1", true),
+        ("x > 3 && y < 2", true),
+        ("n += 1; m -= n * 2", true),
+        ("c ? 1 : 2", true),
+        ("a := 'text'", false),
+        ("a := b .. 'x'", false),
+        ("1 < x < 3", false),
+        ("a := b := 2", false),
+    ] {
+        let p = parse(src).unwrap();
+        assert_eq!(!p.plan.is_empty(), compiled, "{src}");
+    }
+}

@@ -94,11 +94,16 @@ impl ScriptValue {
 }
 
 /// `d` as an `i64` when it is finite, integral and in range.
+#[inline]
 pub(crate) fn exact_i64(d: f64) -> Option<i64> {
-    // 2^63 is exactly representable; every double below it and >= -2^63 fits in an i64.
+    // 2^63 is exactly representable; every double below it and >= -2^63 fits in an i64 (NaN
+    // and infinities are outside). In range, `d as i64` truncates; it is `d` itself exactly when
+    // `d` is integral (a double with a fraction is below 2^52, so the integer converts back
+    // exactly). No `fract()`: it is a libm call.
     const LIMIT: f64 = 9_223_372_036_854_775_808.0;
-    if d.is_finite() && d.fract() == 0.0 && (-LIMIT..LIMIT).contains(&d) {
-        Some(d as i64)
+    if (-LIMIT..LIMIT).contains(&d) {
+        let i = d as i64;
+        (i as f64 == d).then_some(i)
     } else {
         None
     }

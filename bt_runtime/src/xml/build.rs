@@ -9,8 +9,11 @@ use crate::blackboard::{BlackboardStore, EntryId, ScopeId};
 use crate::error::{Diagnostic, LoadError};
 use crate::factory::{BuildInfo, Factory};
 use crate::ports::{blackboard_key, is_strongly_typed};
-use crate::status::{NodeKind, NodeStatus};
-use crate::tree::{Core, PortBinding, PortSource, Slot, Tree, POST_NAMES, PRE_NAMES};
+use crate::status::NodeKind;
+use crate::tree::{
+    Conditions, Core, PortBinding, PortSource, Slot, SlotInfo, Tree, HAS_POST, HAS_PRE, POST_NAMES, PRE_NAMES,
+    RESETS_CHILD, SYNC_LEAF,
+};
 use crate::value::{PortValue, Value};
 use crate::xml::check::{element_id, is_port_name};
 use crate::xml::dom::Element;
@@ -64,6 +67,7 @@ struct Walker<'a> {
     factory: Option<&'a Factory>,
     store: BlackboardStore,
     slots: Vec<Slot>,
+    info: Vec<SlotInfo>,
     origins: HashMap<EntryId, Origin>,
     diags: Vec<Diagnostic>,
     ancestors: Vec<String>,
@@ -148,8 +152,9 @@ impl Walker<'_> {
         id
     }
 
-    fn push_slot(&mut self, slot: Slot) -> usize {
+    fn push_slot(&mut self, slot: Slot, info: SlotInfo) -> usize {
         self.slots.push(slot);
+        self.info.push(info);
         self.slots.len() - 1
     }
 
@@ -161,18 +166,25 @@ impl Walker<'_> {
             .collect()
     }
 
-    fn scripts(el: &Element) -> ([Option<crate::script::Program>; 4], [Option<crate::script::Program>; 4]) {
-        let mut pre: [Option<crate::script::Program>; 4] = Default::default();
-        let mut post: [Option<crate::script::Program>; 4] = Default::default();
+    /// The pre/post-condition scripts of `el` and the flags saying which exist.
+    fn scripts(el: &Element) -> (Option<Box<Conditions>>, u8) {
+        let mut conditions: Option<Box<Conditions>> = None;
+        let mut flags = 0;
         for a in &el.attrs {
             if let Some(k) = PRE_NAMES.iter().position(|n| *n == a.name) {
-                pre[k] = crate::script::parse(&a.value).ok();
+                if let Ok(p) = crate::script::parse(&a.value) {
+                    conditions.get_or_insert_with(Box::default).pre[k] = Some(p);
+                    flags |= HAS_PRE;
+                }
             }
             if let Some(k) = POST_NAMES.iter().position(|n| *n == a.name) {
-                post[k] = crate::script::parse(&a.value).ok();
+                if let Ok(p) = crate::script::parse(&a.value) {
+                    conditions.get_or_insert_with(Box::default).post[k] = Some(p);
+                    flags |= HAS_POST;
+                }
             }
         }
-        (pre, post)
+        (conditions, flags)
     }
 
     fn walk(&mut self, el: &Element, scope: ScopeId, prefix: &str, parent: Option<usize>) -> Option<usize> {
@@ -206,9 +218,9 @@ impl Walker<'_> {
         if name == id || (el.name == "SubTree" && el.attr("name").is_none()) {
             path.push_str(&format!("::{uid}"));
         }
-        let (pre, post) = Self::scripts(el);
+        let conditions = Self::scripts(el);
         if el.name == "SubTree" {
-            return self.subtree(el, &id, name, path, scope, parent, pre, post);
+            return self.subtree(el, &id, name, path, scope, parent, conditions);
         }
         let model = self.models.get(&id)?;
         let mut ports = Vec::new();
@@ -261,35 +273,33 @@ impl Walker<'_> {
                 }
             }
         }
-        let slot = Slot {
+        let resets_child = if matches!(model.kind, NodeKind::Decorator) {
+            RESETS_CHILD
+        } else {
+            0
+        };
+        let flags = conditions.1 | resets_child | if sync_leaf { SYNC_LEAF } else { 0 };
+        let slot = Slot::new(behavior, conditions.0, scope, flags);
+        let info = SlotInfo {
             uid,
             name,
             id: id.clone(),
             path: path.clone(),
             kind: model.kind,
             parent,
-            children: Vec::new(),
-            status: NodeStatus::Idle,
-            scope,
             ports,
-            pre,
-            post,
-            behavior,
-            sync_leaf,
             subtree_id: None,
             attributes,
         };
-        let me = self.push_slot(slot);
+        let me = self.push_slot(slot, info);
         let child_prefix = prefix.to_string();
         for c in &el.children {
-            if let Some(ci) = self.walk(c, scope, &child_prefix, Some(me)) {
-                self.slots[me].children.push(ci);
-            }
+            self.walk(c, scope, &child_prefix, Some(me));
         }
         Some(me)
     }
 
-    #[allow(clippy::too_many_arguments)]
+    #[allow(clippy::too_many_arguments, reason = "the parts of one SubTree element being walked")]
     fn subtree(
         &mut self,
         el: &Element,
@@ -298,8 +308,7 @@ impl Walker<'_> {
         path: String,
         scope: ScopeId,
         parent: Option<usize>,
-        pre: [Option<crate::script::Program>; 4],
-        post: [Option<crate::script::Program>; 4],
+        conditions: (Option<Box<Conditions>>, u8),
     ) -> Option<usize> {
         let tree = self.project.tree(id)?;
         if self.ancestors.iter().any(|a| a == id) {
@@ -373,35 +382,50 @@ impl Walker<'_> {
         let behavior: Option<Box<dyn crate::tree::TreeNode>> = self
             .factory
             .map(|_| Box::new(crate::nodes::decorators::subtree::SubTreeNode) as Box<dyn crate::tree::TreeNode>);
-        let slot = Slot {
+        let slot = Slot::new(behavior, conditions.0, scope, conditions.1 | RESETS_CHILD);
+        let info = SlotInfo {
             uid: u16::try_from(self.slots.len() + 1).unwrap_or(u16::MAX),
             name,
             id: "SubTree".to_string(),
             path: path.clone(),
             kind: NodeKind::SubTree,
             parent,
-            children: Vec::new(),
-            status: NodeStatus::Idle,
-            scope,
             ports: Vec::new(),
-            pre,
-            post,
-            behavior,
-            sync_leaf: false,
             subtree_id: Some(id.to_string()),
             attributes,
         };
-        let me = self.push_slot(slot);
+        let me = self.push_slot(slot, info);
         self.ancestors.push(id.to_string());
         let child_prefix = format!("{path}/");
         if let Some(root) = tree.element.children.first() {
-            if let Some(ci) = self.walk(root, new_scope, &child_prefix, Some(me)) {
-                self.slots[me].children.push(ci);
-            }
+            self.walk(root, new_scope, &child_prefix, Some(me));
         }
         self.ancestors.pop();
         Some(me)
     }
+}
+
+/// The child lists of all nodes, from their parent links (nodes are in depth-first order, so
+/// each node's children come in order): one vector for the whole tree, each slot's
+/// `first_child`/`child_count` pointing into it.
+fn link_children(info: &[SlotInfo], slots: &mut [Slot]) -> Vec<u32> {
+    for p in info.iter().filter_map(|s| s.parent) {
+        slots[p].child_count += 1;
+    }
+    let mut next = 0u32;
+    for s in slots.iter_mut() {
+        s.first_child = next;
+        next += s.child_count;
+    }
+    let mut children = vec![0u32; next as usize];
+    let mut fill: Vec<u32> = slots.iter().map(|s| s.first_child).collect();
+    for (i, s) in info.iter().enumerate() {
+        if let Some(p) = s.parent {
+            children[fill[p] as usize] = i as u32;
+            fill[p] += 1;
+        }
+    }
+    children
 }
 
 fn run_walk<'a>(
@@ -416,6 +440,7 @@ fn run_walk<'a>(
         factory,
         store: BlackboardStore::new(),
         slots: Vec::new(),
+        info: Vec::new(),
         origins: HashMap::new(),
         diags: Vec::new(),
         ancestors: vec![tree_id.to_string()],
@@ -480,14 +505,18 @@ pub(crate) fn instantiate(factory: &Factory, project: &Project, tree_id: Option<
             errors: vec![project.error(0, 0, "tree has more than 65534 nodes")],
         });
     }
-    let mut used: Vec<&str> = w.slots.iter().map(|s| s.id.as_str()).collect();
+    let mut used: Vec<&str> = w.info.iter().map(|s| s.id.as_str()).collect();
     used.sort_unstable();
     used.dedup();
     let used_models = used.iter().filter_map(|id| models.get(id).cloned()).collect();
+    let mut slots = w.slots;
+    let children = link_children(&w.info, &mut slots);
     Ok(Tree {
         models: used_models,
         core: Core {
-            slots: w.slots,
+            slots,
+            info: w.info,
+            children,
             store: w.store,
             clock: Arc::clone(&factory.clock),
             enums: Arc::new(factory.enums.clone()),
