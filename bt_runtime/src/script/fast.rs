@@ -138,7 +138,7 @@ pub(crate) enum FastStatement {
 
 /// Compiles the statements of a parsed program: `(per-statement plan, ops)`.
 pub(super) fn compile(nodes: &[Spanned], key_slot: &[u16], statements: &[NodeId]) -> (Vec<FastStatement>, Vec<Op>) {
-    let mut ops = Vec::new();
+    let mut ops = Vec::with_capacity(nodes.len());
     let mut plan = Vec::with_capacity(statements.len());
     for &s in statements {
         let start = ops.len();

@@ -342,7 +342,8 @@ fn syntax(src: &str, offset: usize, message: String) -> ScriptError {
 fn tokenize(src: &str) -> Result<Vec<Token>, ScriptError> {
     let bytes = src.as_bytes();
     let len = bytes.len();
-    let mut tokens = Vec::new();
+    // A token every three bytes or so in typical scripts (`a := a + 1`): few regrowths.
+    let mut tokens = Vec::with_capacity(len / 3 + 2);
     let mut i = 0;
     while i < len {
         let c = bytes[i];
@@ -642,7 +643,8 @@ impl<'s> Parser<'s> {
         Ok(id)
     }
 
-    fn parse_all(mut self) -> Result<Program, ScriptError> {
+    /// Parses every statement: their root nodes.
+    fn parse_statements(&mut self) -> Result<Vec<NodeId>, ScriptError> {
         let mut statements = Vec::new();
         if self.peek().tok == Tok::Eof {
             return Err(self.error(0, "empty script".to_owned()));
@@ -653,6 +655,11 @@ impl<'s> Parser<'s> {
                 self.advance();
             }
         }
+        Ok(statements)
+    }
+
+    fn parse_all(mut self) -> Result<Program, ScriptError> {
+        let statements = self.parse_statements()?;
         let (key_slot, keys) = key_slots(self.src, &self.nodes);
         let (plan, ops) = super::fast::compile(&self.nodes, &key_slot, &statements);
         Ok(Program {
@@ -852,19 +859,29 @@ pub fn parse(src: &str) -> Result<Program, ScriptError> {
     if u32::try_from(src.len()).is_err() {
         return Err(syntax(src, 0, "script too long".to_owned()));
     }
+    parser(src)?.parse_all()
+}
+
+/// The parser of `src`, tokenized.
+fn parser(src: &str) -> Result<Parser<'_>, ScriptError> {
     let tokens = tokenize(src)?;
-    let parser = Parser {
+    // At most one node per token: no regrowth while parsing.
+    let n = tokens.len();
+    Ok(Parser {
         src,
         tokens,
         pos: 0,
-        nodes: Vec::new(),
-        depths: Vec::new(),
+        nodes: Vec::with_capacity(n),
+        depths: Vec::with_capacity(n),
         recursion: 0,
-    };
-    parser.parse_all()
+    })
 }
 
-/// Check that a script parses (what the XML loader reports as "bad script").
+/// Check that a script parses (what the XML loader reports as "bad script"), with the same
+/// errors as [`parse`] but without building the program (what loading checks every script with).
 pub fn validate(src: &str) -> Result<(), ScriptError> {
-    parse(src).map(|_| ())
+    if u32::try_from(src.len()).is_err() {
+        return Err(syntax(src, 0, "script too long".to_owned()));
+    }
+    parser(src)?.parse_statements().map(|_| ())
 }

@@ -43,7 +43,7 @@ fn suggestion(name: &str, candidates: &[&str]) -> String {
 
 /// Checks one script attribute; reports at the exact column inside the attribute when possible.
 pub(crate) fn check_script(project: &Project, file: usize, attr: &Attr, what: &str, out: &mut Vec<Diagnostic>) {
-    if let Err(e) = crate::script::parse(&attr.value) {
+    if let Err(e) = crate::script::validate(&attr.value) {
         let loc = e.location();
         let offset = if attr.value_is_verbatim && !loc.is_unknown() && loc.offset <= attr.value.len() {
             attr.value_offset + loc.offset
