@@ -3,6 +3,7 @@
 //! SubTree remapping, and two strongly typed ports sharing an entry must agree on its type.
 
 use std::collections::HashMap;
+use std::fmt::Write;
 use std::sync::Arc;
 
 use crate::blackboard::{BlackboardStore, EntryId, ScopeId};
@@ -214,9 +215,11 @@ impl Walker<'_> {
         let name = el.attr("name").map_or_else(|| id.clone(), str::to_string);
         let index = self.slots.len();
         let uid = u16::try_from(index + 1).unwrap_or(u16::MAX);
-        let mut path = format!("{prefix}{name}");
+        let mut path = String::with_capacity(prefix.len() + name.len() + 7);
+        path.push_str(prefix);
+        path.push_str(&name);
         if name == id || (el.name == "SubTree" && el.attr("name").is_none()) {
-            path.push_str(&format!("::{uid}"));
+            let _ = write!(path, "::{uid}");
         }
         let conditions = Self::scripts(el);
         if el.name == "SubTree" {
@@ -239,9 +242,9 @@ impl Walker<'_> {
                 match p.parse {
                     Some(parse) if !p.script => match parse(&raw) {
                         Ok(v) => PortSource::Literal(v),
-                        Err(_) => PortSource::Literal(Value::Str(raw.clone())),
+                        Err(_) => PortSource::Literal(Value::Str(raw)),
                     },
-                    _ => PortSource::Literal(Value::Str(raw.clone())),
+                    _ => PortSource::Literal(Value::Str(raw)),
                 }
             };
             ports.push(PortBinding {
@@ -283,8 +286,8 @@ impl Walker<'_> {
         let info = SlotInfo {
             uid,
             name,
-            id: id.clone(),
-            path: path.clone(),
+            id,
+            path,
             kind: model.kind,
             parent,
             ports,
@@ -292,9 +295,8 @@ impl Walker<'_> {
             attributes,
         };
         let me = self.push_slot(slot, info);
-        let child_prefix = prefix.to_string();
         for c in &el.children {
-            self.walk(c, scope, &child_prefix, Some(me));
+            self.walk(c, scope, prefix, Some(me));
         }
         Some(me)
     }

@@ -153,7 +153,12 @@ fn make_element(
 ) -> Result<Element, XmlError> {
     let name = String::from_utf8_lossy(e.name().as_ref()).into_owned();
     // Count first without quick-xml's duplicate check, which is quadratic in the attributes.
-    if e.attributes().with_checks(false).nth(limits.max_attributes).is_some() {
+    let count = e
+        .attributes()
+        .with_checks(false)
+        .take(limits.max_attributes + 1)
+        .count();
+    if count > limits.max_attributes {
         return Err(XmlError {
             offset: start,
             message: format!(
@@ -162,7 +167,7 @@ fn make_element(
             ),
         });
     }
-    let mut attrs = Vec::new();
+    let mut attrs = Vec::with_capacity(count);
     let mut cursor = start + 1 + name.len();
     for a in e.attributes().with_checks(true) {
         let a = a.map_err(|err| XmlError {
@@ -170,7 +175,8 @@ fn make_element(
             message: format!("bad attribute in <{name}>: {err}"),
         })?;
         let aname = String::from_utf8_lossy(a.key.as_ref()).into_owned();
-        let raw = String::from_utf8_lossy(&a.value).into_owned();
+        // The raw (escaped) value, a slice of `text`: only its length and bytes are looked at.
+        let raw: &[u8] = &a.value;
         let value = match a.unescape_value() {
             Ok(v) => v.into_owned(),
             Err(err) => {
@@ -187,7 +193,7 @@ fn make_element(
             .and_then(|s| s.find(['"', '\'']))
             .map_or(offset, |q| offset + q + 1);
         cursor = (value_offset + raw.len()).max(cursor);
-        let value_is_verbatim = !raw.contains('&') && !raw.contains('\n');
+        let value_is_verbatim = !raw.iter().any(|&b| b == b'&' || b == b'\n');
         attrs.push(Attr {
             name: aname,
             value,
