@@ -42,7 +42,15 @@ fn suggestion(name: &str, candidates: &[&str]) -> String {
 }
 
 /// Checks one script attribute; reports at the exact column inside the attribute when possible.
-pub(crate) fn check_script(project: &Project, file: usize, attr: &Attr, what: &str, out: &mut Vec<Diagnostic>) {
+///
+/// `what` names the attribute in the error (built only when there is one).
+pub(crate) fn check_script(
+    project: &Project,
+    file: usize,
+    attr: &Attr,
+    what: impl FnOnce() -> String,
+    out: &mut Vec<Diagnostic>,
+) {
     if let Err(e) = crate::script::validate(&attr.value) {
         let loc = e.location();
         let offset = if attr.value_is_verbatim && !loc.is_unknown() && loc.offset <= attr.value.len() {
@@ -50,7 +58,7 @@ pub(crate) fn check_script(project: &Project, file: usize, attr: &Attr, what: &s
         } else {
             attr.offset
         };
-        out.push(project.error(file, offset, format!("bad script in {what}: {}", e.message())));
+        out.push(project.error(file, offset, format!("bad script in {}: {}", what(), e.message())));
     }
 }
 
@@ -66,7 +74,6 @@ pub(crate) fn element_id(el: &Element) -> Option<&str> {
 struct Checker<'a> {
     project: &'a Project,
     models: crate::model::Models<'a>,
-    model_names: Vec<&'a str>,
     tree_names: Vec<&'a str>,
     out: Vec<Diagnostic>,
 }
@@ -80,8 +87,7 @@ impl Checker<'_> {
     fn check_conditions(&mut self, el: &Element) {
         for a in &el.attrs {
             if PRE_NAMES.contains(&a.name.as_str()) || POST_NAMES.contains(&a.name.as_str()) {
-                let what = format!("`{}`", a.name);
-                check_script(self.project, el.file, a, &what, &mut self.out);
+                check_script(self.project, el.file, a, || format!("`{}`", a.name), &mut self.out);
             }
         }
     }
@@ -90,7 +96,7 @@ impl Checker<'_> {
         let explicit = EXPLICIT_TAGS.contains(&el.name.as_str());
         let id = if explicit {
             match el.attr("ID") {
-                Some(id) => id.to_string(),
+                Some(id) => id,
                 None => {
                     self.err(el.file, el.offset, format!("<{}> needs an ID attribute", el.name));
                     return;
@@ -104,20 +110,21 @@ impl Checker<'_> {
                     format!("attribute ID is not allowed in <{}> (compact form)", el.name),
                 );
             }
-            el.name.clone()
+            el.name.as_str()
         };
         self.check_conditions(el);
         if el.name == "SubTree" {
-            self.subtree(el, &id);
+            self.subtree(el, id);
             return;
         }
-        let Some(model) = self.models.get(&id) else {
-            let mut cands = self.model_names.clone();
+        let Some(model) = self.models.get(id) else {
+            // Only on an error: the catalogue's names, for the suggestion.
+            let mut cands = self.models.names();
             cands.extend(self.tree_names.iter().copied());
-            let hint = if self.tree_names.contains(&id.as_str()) {
+            let hint = if self.tree_names.contains(&id) {
                 format!("; `{id}` is a BehaviorTree: use <SubTree ID=\"{id}\"/>")
             } else {
-                suggestion(&id, &cands)
+                suggestion(id, &cands)
             };
             self.err(el.file, el.offset, format!("unknown node `{id}`{hint}"));
             for c in &el.children {
@@ -140,12 +147,12 @@ impl Checker<'_> {
                 format!("`{id}` ({}) takes {want}, found {n}", model.kind),
             );
         }
-        let port_names: Vec<&str> = model.ports.iter().map(|p| p.name.as_str()).collect();
         for a in &el.attrs {
             if is_reserved_attribute(&a.name) || !is_port_name(&a.name) {
                 continue;
             }
             let Some(port) = model.port(&a.name) else {
+                let port_names: Vec<&str> = model.ports.iter().map(|p| p.name.as_str()).collect();
                 let known = if port_names.is_empty() {
                     "it has no ports".to_string()
                 } else {
@@ -180,8 +187,8 @@ impl Checker<'_> {
                 continue;
             }
             if port.script {
-                let what = format!("port `{}` of `{id}`", a.name);
-                check_script(self.project, el.file, a, &what, &mut self.out);
+                let what = || format!("port `{}` of `{id}`", a.name);
+                check_script(self.project, el.file, a, what, &mut self.out);
             } else if let Some(parse) = port.parse {
                 if let Err(msg) = parse(&a.value) {
                     self.err(
@@ -324,7 +331,6 @@ pub(crate) fn check_all(
     let mut c = Checker {
         project,
         models,
-        model_names: models.names(),
         tree_names: project.trees.iter().map(|t| t.id.as_str()).collect(),
         out: Vec::new(),
     };
