@@ -27,6 +27,7 @@ use std::collections::HashMap;
 
 pub(crate) use fast::{FastEnv, Stored};
 pub use parser::{parse, validate, Program, MAX_DEPTH};
+pub(crate) use parser::{validate_with, ParseBuffers};
 pub use value::{Location, ScriptEnv, ScriptError, ScriptValue};
 
 /// A simple [`ScriptEnv`] over hash maps: for tests, tools and fuzzing. Keys are stored as

@@ -340,10 +340,16 @@ fn syntax(src: &str, offset: usize, message: String) -> ScriptError {
 }
 
 fn tokenize(src: &str) -> Result<Vec<Token>, ScriptError> {
+    // A token every three bytes or so in typical scripts (`a := a + 1`): few regrowths.
+    let mut tokens = Vec::with_capacity(src.len() / 3 + 2);
+    tokenize_into(src, &mut tokens)?;
+    Ok(tokens)
+}
+
+/// Appends the tokens of `src` (then `Eof`) to `tokens`.
+fn tokenize_into(src: &str, tokens: &mut Vec<Token>) -> Result<(), ScriptError> {
     let bytes = src.as_bytes();
     let len = bytes.len();
-    // A token every three bytes or so in typical scripts (`a := a + 1`): few regrowths.
-    let mut tokens = Vec::with_capacity(len / 3 + 2);
     let mut i = 0;
     while i < len {
         let c = bytes[i];
@@ -451,7 +457,7 @@ fn tokenize(src: &str) -> Result<Vec<Token>, ScriptError> {
         start: len,
         end: len,
     });
-    Ok(tokens)
+    Ok(())
 }
 
 /// Scan a number starting at `*i` (a digit), with BT.CPP's rules: `65..` is `65` then `..`;
@@ -643,9 +649,8 @@ impl<'s> Parser<'s> {
         Ok(id)
     }
 
-    /// Parses every statement: their root nodes.
-    fn parse_statements(&mut self) -> Result<Vec<NodeId>, ScriptError> {
-        let mut statements = Vec::new();
+    /// Parses every statement, appending their root nodes to `statements`.
+    fn parse_statements(&mut self, statements: &mut Vec<NodeId>) -> Result<(), ScriptError> {
         if self.peek().tok == Tok::Eof {
             return Err(self.error(0, "empty script".to_owned()));
         }
@@ -655,11 +660,12 @@ impl<'s> Parser<'s> {
                 self.advance();
             }
         }
-        Ok(statements)
+        Ok(())
     }
 
     fn parse_all(mut self) -> Result<Program, ScriptError> {
-        let statements = self.parse_statements()?;
+        let mut statements = Vec::new();
+        self.parse_statements(&mut statements)?;
         let (key_slot, keys) = key_slots(self.src, &self.nodes);
         let (plan, ops) = super::fast::compile(&self.nodes, &key_slot, &statements);
         Ok(Program {
@@ -880,8 +886,46 @@ fn parser(src: &str) -> Result<Parser<'_>, ScriptError> {
 /// Check that a script parses (what the XML loader reports as "bad script"), with the same
 /// errors as [`parse`] but without building the program (what loading checks every script with).
 pub fn validate(src: &str) -> Result<(), ScriptError> {
+    validate_with(src, &mut ParseBuffers::default())
+}
+
+/// The working memory of [`validate_with`], kept between scripts so that checking many scripts
+/// does not allocate per script.
+#[derive(Default)]
+pub(crate) struct ParseBuffers {
+    tokens: Vec<Token>,
+    nodes: Vec<Spanned>,
+    depths: Vec<u16>,
+    statements: Vec<NodeId>,
+}
+
+/// [`validate`] in reused buffers.
+pub(crate) fn validate_with(src: &str, buffers: &mut ParseBuffers) -> Result<(), ScriptError> {
     if u32::try_from(src.len()).is_err() {
         return Err(syntax(src, 0, "script too long".to_owned()));
     }
-    parser(src)?.parse_statements().map(|_| ())
+    let mut tokens = std::mem::take(&mut buffers.tokens);
+    tokens.clear();
+    if let Err(e) = tokenize_into(src, &mut tokens) {
+        buffers.tokens = tokens;
+        return Err(e);
+    }
+    let mut nodes = std::mem::take(&mut buffers.nodes);
+    let mut depths = std::mem::take(&mut buffers.depths);
+    nodes.clear();
+    depths.clear();
+    let mut parser = Parser {
+        src,
+        tokens,
+        pos: 0,
+        nodes,
+        depths,
+        recursion: 0,
+    };
+    buffers.statements.clear();
+    let r = parser.parse_statements(&mut buffers.statements);
+    buffers.tokens = parser.tokens;
+    buffers.nodes = parser.nodes;
+    buffers.depths = parser.depths;
+    r
 }

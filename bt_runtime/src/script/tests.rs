@@ -457,3 +457,23 @@ fn numeric_statements_are_compiled_and_others_are_not() {
         assert_eq!(!p.plan.is_empty(), compiled, "{src}");
     }
 }
+
+#[test]
+fn validating_in_reused_buffers_gives_the_errors_of_a_fresh_parse() {
+    let mut buffers = super::ParseBuffers::default();
+    for src in [
+        "a := a + 1; b := a * 2",
+        "x := (1 + ",
+        "",
+        "1 < x < 3; y := x ? 'a' : 'b'",
+        "a := \"text\"",
+        "0x",
+        "n += 1; m -= n * 2",
+        "((((1))))",
+        "a :=",
+    ] {
+        let reused = super::validate_with(src, &mut buffers).map_err(|e| e.to_string());
+        let fresh = parse(src).map(|_| ()).map_err(|e| e.to_string());
+        assert_eq!(reused, fresh, "{src:?}");
+    }
+}

@@ -49,9 +49,10 @@ pub(crate) fn check_script(
     file: usize,
     attr: &Attr,
     what: impl FnOnce() -> String,
+    buffers: &mut crate::script::ParseBuffers,
     out: &mut Vec<Diagnostic>,
 ) {
-    if let Err(e) = crate::script::validate(&attr.value) {
+    if let Err(e) = crate::script::validate_with(&attr.value, buffers) {
         let loc = e.location();
         let offset = if attr.value_is_verbatim && !loc.is_unknown() && loc.offset <= attr.value.len() {
             attr.value_offset + loc.offset
@@ -75,6 +76,8 @@ struct Checker<'a> {
     project: &'a Project,
     models: crate::model::Models<'a>,
     tree_names: Vec<&'a str>,
+    /// Reused by every script check.
+    buffers: crate::script::ParseBuffers,
     out: Vec<Diagnostic>,
 }
 
@@ -87,7 +90,8 @@ impl Checker<'_> {
     fn check_conditions(&mut self, el: &Element) {
         for a in &el.attrs {
             if PRE_NAMES.contains(&a.name.as_str()) || POST_NAMES.contains(&a.name.as_str()) {
-                check_script(self.project, el.file, a, || format!("`{}`", a.name), &mut self.out);
+                let what = || format!("`{}`", a.name);
+                check_script(self.project, el.file, a, what, &mut self.buffers, &mut self.out);
             }
         }
     }
@@ -188,7 +192,7 @@ impl Checker<'_> {
             }
             if port.script {
                 let what = || format!("port `{}` of `{id}`", a.name);
-                check_script(self.project, el.file, a, what, &mut self.out);
+                check_script(self.project, el.file, a, what, &mut self.buffers, &mut self.out);
             } else if let Some(parse) = port.parse {
                 if let Err(msg) = parse(&a.value) {
                     self.err(
@@ -332,6 +336,7 @@ pub(crate) fn check_all(
         project,
         models,
         tree_names: project.trees.iter().map(|t| t.id.as_str()).collect(),
+        buffers: crate::script::ParseBuffers::default(),
         out: Vec::new(),
     };
     for t in &project.trees {
