@@ -16,6 +16,7 @@
 //! and where they deliberately differ from BT.CPP).
 
 mod eval;
+mod fast;
 mod parser;
 mod value;
 
@@ -24,7 +25,9 @@ mod tests;
 
 use std::collections::HashMap;
 
+pub(crate) use fast::{FastEnv, Stored};
 pub use parser::{parse, validate, Program, MAX_DEPTH};
+pub(crate) use parser::{validate_with, ParseBuffers};
 pub use value::{Location, ScriptEnv, ScriptError, ScriptValue};
 
 /// A simple [`ScriptEnv`] over hash maps: for tests, tools and fuzzing. Keys are stored as

@@ -68,7 +68,8 @@ impl Element {
     }
 }
 
-/// A loaded file with a line index.
+/// A loaded file with a line index (built on the first [`SourceFile::line_col`]: a file
+/// that loads without a diagnostic never needs it).
 #[derive(Debug, Clone)]
 pub struct SourceFile {
     /// Path as shown in diagnostics.
@@ -77,35 +78,44 @@ pub struct SourceFile {
     pub path: Option<std::path::PathBuf>,
     /// The text.
     pub text: String,
-    line_starts: Vec<usize>,
+    line_starts: std::sync::OnceLock<Vec<usize>>,
 }
 
 impl SourceFile {
-    /// Indexes `text`.
+    /// A file with `text`.
     pub fn new(display: String, path: Option<std::path::PathBuf>, text: String) -> Self {
-        let mut line_starts = vec![0];
-        line_starts.extend(
-            text.bytes()
-                .enumerate()
-                .filter(|(_, b)| *b == b'\n')
-                .map(|(i, _)| i + 1),
-        );
         SourceFile {
             display,
             path,
             text,
-            line_starts,
+            line_starts: std::sync::OnceLock::new(),
         }
+    }
+
+    /// Byte offsets of the line starts.
+    fn line_starts(&self) -> &[usize] {
+        self.line_starts.get_or_init(|| {
+            std::iter::once(0)
+                .chain(
+                    self.text
+                        .bytes()
+                        .enumerate()
+                        .filter(|(_, b)| *b == b'\n')
+                        .map(|(i, _)| i + 1),
+                )
+                .collect()
+        })
     }
 
     /// 1-based line and column (in characters) of byte `offset`.
     pub fn line_col(&self, offset: usize) -> (usize, usize) {
         let offset = offset.min(self.text.len());
-        let line = match self.line_starts.binary_search(&offset) {
+        let line_starts = self.line_starts();
+        let line = match line_starts.binary_search(&offset) {
             Ok(i) => i,
             Err(i) => i - 1,
         };
-        let start = self.line_starts[line];
+        let start = line_starts[line];
         let mut end = offset;
         while end > start && !self.text.is_char_boundary(end) {
             end -= 1;
@@ -153,7 +163,12 @@ fn make_element(
 ) -> Result<Element, XmlError> {
     let name = String::from_utf8_lossy(e.name().as_ref()).into_owned();
     // Count first without quick-xml's duplicate check, which is quadratic in the attributes.
-    if e.attributes().with_checks(false).nth(limits.max_attributes).is_some() {
+    let count = e
+        .attributes()
+        .with_checks(false)
+        .take(limits.max_attributes + 1)
+        .count();
+    if count > limits.max_attributes {
         return Err(XmlError {
             offset: start,
             message: format!(
@@ -162,7 +177,7 @@ fn make_element(
             ),
         });
     }
-    let mut attrs = Vec::new();
+    let mut attrs = Vec::with_capacity(count);
     let mut cursor = start + 1 + name.len();
     for a in e.attributes().with_checks(true) {
         let a = a.map_err(|err| XmlError {
@@ -170,7 +185,8 @@ fn make_element(
             message: format!("bad attribute in <{name}>: {err}"),
         })?;
         let aname = String::from_utf8_lossy(a.key.as_ref()).into_owned();
-        let raw = String::from_utf8_lossy(&a.value).into_owned();
+        // The raw (escaped) value, a slice of `text`: only its length and bytes are looked at.
+        let raw: &[u8] = &a.value;
         let value = match a.unescape_value() {
             Ok(v) => v.into_owned(),
             Err(err) => {
@@ -187,7 +203,7 @@ fn make_element(
             .and_then(|s| s.find(['"', '\'']))
             .map_or(offset, |q| offset + q + 1);
         cursor = (value_offset + raw.len()).max(cursor);
-        let value_is_verbatim = !raw.contains('&') && !raw.contains('\n');
+        let value_is_verbatim = !raw.iter().any(|&b| b == b'&' || b == b'\n');
         attrs.push(Attr {
             name: aname,
             value,
