@@ -202,6 +202,8 @@
     planner_max_sim_time: 60.0
     # Margin of the route planner beyond the footprint (m), [0, 10].
     route_margin: 0.1
+    # The route planner plans on every obstacle circle seen within this long (s), [0.01, 3600].
+    obstacle_memory_time: 10.0
     # At most this many poses in a compute_path_to_pose result, evenly decimated (count, 0 = all; the plan topic has all), [0, 1e6].
     # 12 here (the node's own default is 0): rustdds 0.15.1 loses action replies above ~1.4 KB
     # (~15 poses) to Fast DDS clients, so rclpy / ros2 action clients would never get the result.
@@ -215,7 +217,7 @@
     # Tree files (paths) for goals with an empty behavior_tree. Left out here as in Nav2's own
     # nav2_params.yaml: the launch file sets them to share/behavior_trees/trees/... (found through
     # the ament index); the built-in default is share/behavior_trees/trees of the install (or the crate's trees/ folder).
-    # default_nav_to_pose_bt_xml: <prefix>/share/behavior_trees/trees/navigate_paper.xml
+    # default_nav_to_pose_bt_xml: <prefix>/share/behavior_trees/trees/navigate_w_global_route.xml
     # default_nav_through_poses_bt_xml: <prefix>/share/behavior_trees/trees/navigate_through_poses_paper.xml
     # Folder for one Groot2-replayable .btlog per navigation run (path; empty: none; must exist).
     btlog_dir: ""

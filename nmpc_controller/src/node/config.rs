@@ -5,6 +5,7 @@
 
 use super::executor::{ExecutorSettings, ExecutorSettingsError};
 use super::planner::PlanSettings;
+use crate::route::MemorySettings;
 use crate::settings::{NmpcSettings, SettingsError, SqpMode};
 use mecanum_base::MecanumGeometry;
 use params::{NodeParams, ParamError, ParamSpec};
@@ -71,6 +72,10 @@ pub struct NmpcNodeParams {
     pub planner_max_sim_time_s: f64,
     /// `route_margin`: the route planner's margin beyond the footprint (m).
     pub route_margin_m: f64,
+    /// `obstacle_memory_time`: the `route` planner plans on every circle seen within this long
+    /// (s), not only on the latest `obstacles` message (see [`crate::route::ObstacleMemory`]);
+    /// `~/clear_entirely_obstacle_memory` forgets them. A change empties the memory.
+    pub obstacle_memory_time_s: f64,
     /// `result_max_poses`: at most this many poses in a ComputePathToPose result, evenly
     /// decimated, first and last kept (0 = all). The `plan` topic always carries all of them.
     /// Workaround: rustdds 0.15.1 service replies above ~1.4 KB (about 15 poses) do not reach
@@ -118,6 +123,7 @@ impl Default for NmpcNodeParams {
             planner_time_budget_s: pl.time_budget_s,
             planner_max_sim_time_s: pl.max_sim_time_s,
             route_margin_m: pl.route_margin_m,
+            obstacle_memory_time_s: MemorySettings::default().keep_s,
             result_max_poses: 0,
             enable_stamped_cmd_vel: false,
             robot_base_frame: "base_link".into(),
@@ -290,6 +296,14 @@ impl NmpcNodeParams {
     /// `safety_radius + radius`.
     pub fn sensed_circle(&self, c: [f64; 3]) -> [f64; 3] {
         [c[0], c[1], (c[2] + self.safety_radius_m - self.robot_radius_m).max(0.0)]
+    }
+
+    /// The settings of the route planner's obstacle memory.
+    pub fn memory_settings(&self) -> MemorySettings {
+        MemorySettings {
+            keep_s: self.obstacle_memory_time_s,
+            ..MemorySettings::default()
+        }
     }
 
     /// `known_obstacles` as circles `[x, y, radius]`.
@@ -473,6 +487,13 @@ impl NodeParams for NmpcNodeParams {
                 |p| &mut p.route_margin_m,
             )
             .range(0.0, 10.0),
+            Self::param(
+                "obstacle_memory_time",
+                "the route planner plans on the circles seen within this long (s)",
+                |p| &p.obstacle_memory_time_s,
+                |p| &mut p.obstacle_memory_time_s,
+            )
+            .range(0.01, 3600.0),
             Self::param(
                 "result_max_poses",
                 "at most this many poses in a compute_path_to_pose result, 0 = all (the plan topic has all)",

@@ -3,7 +3,10 @@
 //! serves the `reach_pose` and `compute_path_to_pose` actions through `ros_node`'s action server
 //! (results never wait for the client). ReachPose runs one goal at a time (a new one preempts);
 //! compute_path_to_pose plans each goal on a blocking thread, and a canceled one stops its
-//! rollout at the next control step and ends CANCELED.
+//! rollout at the next control step and ends CANCELED. The `route` planner plans on the obstacle
+//! memory (every circle of `obstacles` seen within `obstacle_memory_time`, fed with the robot
+//! pose of `odom`); `~/clear_entirely_obstacle_memory` (nav2_msgs/srv/ClearEntireCostmap, the
+//! trees call it beside the obstacle layer's clear) forgets it.
 //!
 //! What survives a rebuilt DDS participant lives in [`NmpcControllerNode`] (the executor, both
 //! NMPC solvers, the obstacle memory); endpoints and the goals of one participant live in `run`.
@@ -12,11 +15,14 @@ use super::config::{CheckedSettings, NmpcNodeParams};
 use super::controller::{ControlOutcome, ControlStep, Controller, FailureKind, NmpcController};
 use super::executor::{Feedback, GoalEnd, ReachGoal, ReachPoseError, ReachPoseExecutor, Tick};
 use super::planner::{plan_path, PlanError, Planner};
+use crate::route::ObstacleMemory;
 use crate::Nmpc;
 use futures::StreamExt;
 use interfaces::builtin_interfaces::Duration as RosDuration;
 use interfaces::geometry_msgs::{PoseStamped, Twist};
-use interfaces::nav2_msgs::{ComputePathToPose, ComputePathToPoseGoal, ComputePathToPoseResult};
+use interfaces::nav2_msgs::{
+    ClearEntireCostmap, ClearEntireCostmapResponse, ComputePathToPose, ComputePathToPoseGoal, ComputePathToPoseResult,
+};
 use interfaces::nav_msgs::{Odometry, Path};
 use interfaces::omninav_msgs::{Obstacle, ObstacleArray, ReachPose, ReachPoseFeedback, ReachPoseGoal, ReachPoseResult};
 use interfaces::std_msgs::Header;
@@ -57,6 +63,9 @@ struct Core {
     /// The latest ObstacleArray's circles, each with whether it was sensed (SOURCE_SCAN).
     detected: Vec<([f64; 3], bool)>,
     detected_at_s: f64,
+    /// What the `route` planner plans on: the circles seen recently (sensed ones grown as for
+    /// the NMPC), the known ones of `obstacles` among them.
+    memory: ObstacleMemory,
     /// The running reach_pose goal.
     active: Option<GoalHandle<ReachPose>>,
     odom_frame_warned: bool,
@@ -74,6 +83,14 @@ impl Core {
                     .map(|&(circle, sensed)| if sensed { p.sensed_circle(circle) } else { circle }),
             );
         }
+        c
+    }
+
+    /// What the `route` planner plans on: the `known_obstacles` parameter's circles and the
+    /// remembered ones.
+    fn route_circles(&self) -> Vec<[f64; 3]> {
+        let mut c = self.known.clone();
+        c.extend(self.memory.circles());
         c
     }
 }
@@ -158,6 +175,8 @@ impl Node for NmpcControllerNode {
         let controller = NmpcController::new(new_nmpc(&checked)?);
         let planner = NmpcController::new(new_nmpc(&checked)?);
         let executor = ReachPoseExecutor::new(checked.executor).map_err(|e| NmpcNodeParams::executor_error(&e))?;
+        let memory = ObstacleMemory::new(p.memory_settings())
+            .map_err(|e| ParamError::invalid("obstacle_memory_time", e.to_string()))?;
         Ok(NmpcControllerNode {
             state: Arc::new(State {
                 core: Mutex::new(Core {
@@ -167,6 +186,7 @@ impl Node for NmpcControllerNode {
                     params: p,
                     detected: Vec::new(),
                     detected_at_s: f64::NEG_INFINITY,
+                    memory,
                     active: None,
                     odom_frame_warned: false,
                 }),
@@ -197,6 +217,7 @@ async fn serve(state: Arc<State>, mut rt: NodeRuntime, params: Params<NmpcNodePa
     let obstacles = rt.subscription::<ObstacleArray>("obstacles", qos::sensor_data())?;
     let mut reach = rt.action_server::<ReachPose>("reach_pose")?;
     let mut compute = rt.action_server::<ComputePathToPose>("compute_path_to_pose")?;
+    let clear = rt.service_server::<ClearEntireCostmap>("~/clear_entirely_obstacle_memory")?;
     tracing::info!(
         "nmpc_controller up: N = {}, dt = {} s, frame {}, {} known obstacles, cmd_vel {}",
         p.horizon,
@@ -223,6 +244,7 @@ async fn serve(state: Arc<State>, mut rt: NodeRuntime, params: Params<NmpcNodePa
         _ = control_loop(&shared) => {},
         _ = reach_loop(&shared, &mut reach) => {},
         _ = plan_loop(&shared, &mut compute) => {},
+        _ = clear_loop(&shared, &clear) => {},
     }
     // Stop the planning threads (they would run on to their budget), leave the robot standing,
     // end the running goal.
@@ -314,8 +336,36 @@ async fn obstacle_loop(shared: &Shared, sub: &Subscription<ObstacleArray>) {
         }
         let now = shared.clock.now_s();
         let mut core = shared.state.core();
+        // Remembered as the NMPC sees them; without a robot pose yet, nothing is remembered
+        // (the memory forgets what the robot stands on, so it needs the pose).
+        if let Some((_, robot)) = core.executor.odometry() {
+            let seen: Vec<[f64; 3]> = circles
+                .iter()
+                .map(|&(c, sensed)| if sensed { core.params.sensed_circle(c) } else { c })
+                .collect();
+            let rr = core.params.robot_radius_m;
+            if let Err(e) = core.memory.update(now, [robot[0], robot[1]], rr, &seen) {
+                tracing::warn!("obstacle memory not updated: {e}");
+            }
+        }
         core.detected = circles;
         core.detected_at_s = now;
+    }
+}
+
+/// `~/clear_entirely_obstacle_memory`: forgets every remembered circle (the latest `obstacles`
+/// message stays, for the NMPC; the next one refills the memory with what is seen now).
+async fn clear_loop(shared: &Shared, server: &ros_node::ServiceServer<ClearEntireCostmap>) {
+    let mut requests = std::pin::pin!(server.requests());
+    while let Some((id, _)) = requests.next().await {
+        let n = {
+            let mut core = shared.state.core();
+            let n = core.memory.len();
+            core.memory.clear();
+            n
+        };
+        tracing::info!("clear_entirely_obstacle_memory: {n} circles forgotten");
+        server.reply(id, ClearEntireCostmapResponse::default());
     }
 }
 
@@ -353,6 +403,12 @@ async fn param_loop(shared: &Shared, params: &Params<NmpcNodeParams>) {
                 tracing::error!("bug: validated parameters refused by the executor: {e}");
             }
             core.known = p.known_circles();
+            if p.obstacle_memory_time_s != core.params.obstacle_memory_time_s {
+                match ObstacleMemory::new(p.memory_settings()) {
+                    Ok(m) => core.memory = m,
+                    Err(e) => tracing::error!("bug: validated obstacle_memory_time refused: {e}"),
+                }
+            }
             core.params = p.clone();
             let mut planner = shared.state.planner();
             if let Err(e) = apply(&mut planner) {
@@ -681,7 +737,12 @@ async fn compute_path(
                 }
             }
         };
-        (start, core.circles(shared.clock.now_s()), core.params.plan_settings())
+        let circles = if planner == Planner::Route {
+            core.route_circles()
+        } else {
+            core.circles(shared.clock.now_s())
+        };
+        (start, circles, core.params.plan_settings())
     };
     let state = Arc::clone(&shared.state);
     tokio::task::spawn_blocking(move || {
