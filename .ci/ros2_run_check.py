@@ -101,7 +101,7 @@ def main():
     overlay = {'/**/' + name: {'ros__parameters': {key: value}} for _, _, name, key, value in NODES}
     overlay['/**/mecanum_sim']['ros__parameters']['scenario'] = scenario
     overlay['/**/bt_navigator']['ros__parameters'].update({
-        'default_nav_to_pose_bt_xml': os.path.join(trees, 'navigate_paper.xml'),
+        'default_nav_to_pose_bt_xml': os.path.join(trees, 'navigate_w_global_route.xml'),
         'default_nav_through_poses_bt_xml': os.path.join(trees, 'navigate_through_poses_paper.xml'),
     })
     overlay_file = os.path.join(args.log_dir, 'overlay.yaml')

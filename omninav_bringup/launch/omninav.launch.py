@@ -21,7 +21,7 @@ from launch.substitutions import LaunchConfiguration
 from launch_ros.actions import Node
 
 BRINGUP = 'omninav_bringup'
-TREES = ('navigate_paper.xml', 'navigate_through_poses_paper.xml')
+TREES = ('navigate_w_global_route.xml', 'navigate_through_poses_paper.xml')
 
 
 def trees_dir():

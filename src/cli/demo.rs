@@ -29,7 +29,7 @@ pub struct DemoArgs {
     /// Scenario file (default: scenarios/paper_sim1.yaml).
     #[arg(long)]
     pub scenario: Option<PathBuf>,
-    /// Behavior tree for the goal (default: the navigator's, behavior_trees/trees/navigate_paper.xml).
+    /// Behavior tree for the goal (default: the navigator's, behavior_trees/trees/navigate_w_global_route.xml).
     #[arg(long)]
     pub tree: Option<PathBuf>,
     /// Write `{"summary": {...}, "stack": {...}, "steps": [...]}` to this file.
@@ -44,6 +44,10 @@ pub struct DemoArgs {
     /// Wall-time limit for the goal (s); default: the scenario's max_time / real-time factor + 30.
     #[arg(long)]
     pub timeout: Option<f64>,
+    /// Give the stack the scenario's obstacle circles as known obstacles (obstacle_layer's
+    /// `known_obstacles`). Default: none; the stack sees every obstacle with the lasers only.
+    #[arg(long)]
+    pub known_obstacles: bool,
 }
 
 /// The demo's summary: the keys of `omninav sim` plus the navigation outcome.
@@ -153,11 +157,18 @@ async fn demo(args: DemoArgs, scenario_path: PathBuf, scenario: Scenario, timeou
     let proc0 = procstat::sample();
     let mut options = StackOptions::new(&scenario_path, domain).real_time_factor(args.real_time_factor);
     options.nav_to_pose_tree = args.tree.clone();
+    options.known_obstacles = args.known_obstacles;
     let mut stack = Stack::start(options)?;
     let client = NavClient::new("omninav_demo", domain, true)?;
     eprintln!(
-        "omninav demo: {} on DDS domain {domain} (loopback), sim time x{}",
-        scenario.name, args.real_time_factor
+        "omninav demo: {} on DDS domain {domain} (loopback), sim time x{}, obstacles {}",
+        scenario.name,
+        args.real_time_factor,
+        if args.known_obstacles {
+            "known and from the lasers"
+        } else {
+            "from the lasers only"
+        }
     );
     if let Err(e) = client.wait_ready(Duration::from_secs(30)).await {
         stack.check().await?;

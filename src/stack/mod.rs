@@ -126,7 +126,7 @@ pub struct StackOptions {
     pub localhost_only: bool,
     /// Simulated seconds per wall second, (0, 100]; 1 = real time.
     pub real_time_factor: f64,
-    /// Tree for NavigateToPose goals without `behavior_tree` (None: the navigator's default, the paper's tree).
+    /// Tree for NavigateToPose goals without `behavior_tree` (None: the navigator's default, the paper's tree with the route fallback).
     pub nav_to_pose_tree: Option<PathBuf>,
     /// Tree for NavigateThroughPoses goals without `behavior_tree` (None: the navigator's default).
     pub nav_through_poses_tree: Option<PathBuf>,
@@ -135,6 +135,10 @@ pub struct StackOptions {
     pub params_files: Vec<PathBuf>,
     /// Per-node parameter overrides applied last.
     pub overrides: Vec<(NodeKind, String, ParamValue)>,
+    /// Hand the scenario's obstacle circles to obstacle_layer as `known_obstacles` (true, the
+    /// default of [`StackOptions::new`]); false: the stack sees obstacles from the lasers only,
+    /// as on a robot without a map.
+    pub known_obstacles: bool,
 }
 
 impl StackOptions {
@@ -149,7 +153,14 @@ impl StackOptions {
             nav_through_poses_tree: None,
             params_files: Vec::new(),
             overrides: Vec::new(),
+            known_obstacles: true,
         }
+    }
+
+    /// Whether obstacle_layer gets the scenario's circles as `known_obstacles` (see the field).
+    pub fn known_obstacles(mut self, known: bool) -> Self {
+        self.known_obstacles = known;
+        self
     }
 
     /// Sets the simulated seconds per wall second.
@@ -182,8 +193,18 @@ pub fn quiet_log_filter() -> tracing_subscriber::EnvFilter {
     tracing_subscriber::EnvFilter::new(spec)
 }
 
-/// The scenario's values as parameters of `node` (before files and overrides).
-pub fn scenario_params(node: NodeKind, sc: &Scenario, scenario_path: &Path, rtf: f64) -> Vec<(String, ParamValue)> {
+/// Radius of obstacle_layer's scan circles in the stack (m): see [`scenario_params`].
+pub const SCAN_CIRCLE_RADIUS_M: f64 = 0.1;
+
+/// The scenario's values as parameters of `node` (before files and overrides); the scenario's
+/// obstacle circles go to obstacle_layer as `known_obstacles` only when `known_obstacles`.
+pub fn scenario_params(
+    node: NodeKind,
+    sc: &Scenario,
+    scenario_path: &Path,
+    rtf: f64,
+    known_obstacles: bool,
+) -> Vec<(String, ParamValue)> {
     use ParamValue::{Boolean, Double, DoubleArray, Integer};
     let flat = |c: &[[f64; 3]]| DoubleArray(c.iter().flatten().copied().collect());
     let r = &sc.robot;
@@ -195,8 +216,16 @@ pub fn scenario_params(node: NodeKind, sc: &Scenario, scenario_path: &Path, rtf:
         ],
         NodeKind::ObstacleLayer => vec![
             ("use_sim_time", Boolean(true)),
-            ("known_obstacles", flat(&sc.obstacles)),
+            (
+                "known_obstacles",
+                flat(if known_obstacles { &sc.obstacles[..] } else { &[] }),
+            ),
             ("robot_radius", Double(r.radius)),
+            // Scan circles of 0.1 m instead of the layer's default 0.2: the route planner keeps
+            // radius + robot radius + margin from each centre, and with 0.2 m circles that closes
+            // the paper corridor's 0.9 m passages (the NMPC still keeps its robot radius from
+            // every laser point, as each point lies within the circle).
+            ("safety_radius_m", Double(SCAN_CIRCLE_RADIUS_M)),
         ],
         NodeKind::BaseController => vec![
             ("use_sim_time", Boolean(true)),
@@ -310,7 +339,13 @@ impl Stack {
     pub fn node_config(&self, kind: NodeKind) -> Result<NodeConfig, StackError> {
         let mut cfg = NodeConfig::new(kind.node_name(), self.options.domain_id);
         cfg.localhost_only = self.options.localhost_only;
-        cfg.params = scenario_params(kind, &self.scenario, &self.scenario_path, self.options.real_time_factor);
+        cfg.params = scenario_params(
+            kind,
+            &self.scenario,
+            &self.scenario_path,
+            self.options.real_time_factor,
+            self.options.known_obstacles,
+        );
         if kind == NodeKind::BtNavigator {
             if let Some(t) = &self.options.nav_to_pose_tree {
                 cfg.params

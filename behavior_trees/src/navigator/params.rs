@@ -22,7 +22,8 @@ pub fn resolve_tree(requested: &str) -> PathBuf {
 #[derive(Debug, Clone, PartialEq)]
 pub struct NavigatorParams {
     /// Tree file for NavigateToPose goals with an empty `behavior_tree` (default: the shipped
-    /// `trees/navigate_paper.xml`).
+    /// `trees/navigate_w_global_route.xml`: the paper's tree with the global-route fallback;
+    /// `trees/navigate_paper.xml` is the paper's figure 5 as published).
     pub default_nav_to_pose_bt_xml: String,
     /// Tree file for NavigateThroughPoses goals with an empty `behavior_tree` (default: the
     /// shipped `trees/navigate_through_poses_paper.xml`).
@@ -72,7 +73,7 @@ pub struct NavigatorParams {
 impl Default for NavigatorParams {
     fn default() -> Self {
         NavigatorParams {
-            default_nav_to_pose_bt_xml: trees_dir().join("navigate_paper.xml").display().to_string(),
+            default_nav_to_pose_bt_xml: trees_dir().join("navigate_w_global_route.xml").display().to_string(),
             default_nav_through_poses_bt_xml: trees_dir()
                 .join("navigate_through_poses_paper.xml")
                 .display()
