@@ -41,7 +41,8 @@ fn a_misspelt_node_is_reported_with_file_line_and_column() {
 
 /// Without servers every ComputePathToPose fails: the task is tried 1 + 3 times, the global
 /// recovery runs once and the task again 1 + 3 times, then the tree fails. The global recovery's
-/// actions are counted (GlobalRecoveryAction, ClearEntireCostmap); the pauses between retries
+/// actions are counted (GlobalRecoveryAction, ClearEntireCostmap of the obstacle layer and, in
+/// the route tree, of the route planner's memory); the pauses between retries
 /// are the tree's own Sleep, not recovery actions.
 #[test]
 fn paper_tree_retries_then_fails_when_nothing_answers() {
@@ -72,9 +73,12 @@ fn paper_tree_retries_then_fails_when_nothing_answers() {
             .count();
         assert_eq!(plans, 8, "{t}: 2 x (1 + 3) planning attempts");
         let recoveries: i32 = tree.get("number_recoveries").unwrap_or(0);
+        // The route tree's global recovery also clears the route planner's obstacle memory.
+        let clears = if *t == "navigate_w_global_route.xml" { 2 } else { 1 };
         assert_eq!(
-            recoveries, 2,
-            "{t}: GlobalRecoveryAction and ClearEntireCostmap once each"
+            recoveries,
+            1 + clears,
+            "{t}: GlobalRecoveryAction once, ClearEntireCostmap {clears} time(s)"
         );
     }
 }
