@@ -62,7 +62,8 @@ pub use param_client::ParamClient;
 pub use runtime::{init_tracing, with_timeout, ActionClientOf, NodeConfig, NodeRuntime, RuntimeError};
 pub use service::{RequestId, ServiceClient, ServiceServer};
 pub use shutdown::Shutdown;
-pub use tf::{TfHandle, TfListener};
+pub use tf::{checked_goal_pose, GoalPoseError, TfHandle, TfListener};
+pub use tf_buffer;
 
 /// ros2-client's types the nodes hold or read (endpoints, message info, action answers).
 pub use ros2_client::action::CancelGoalResponse;

@@ -15,8 +15,10 @@ use std::sync::{Arc, Mutex, PoisonError, RwLock};
 
 use futures::StreamExt;
 use interfaces::builtin_interfaces::Time as MsgTime;
-use interfaces::geometry_msgs::TransformStamped;
+use interfaces::geometry_msgs::{Point, Pose, PoseStamped, Quaternion, Transform, TransformStamped, Vector3};
+use interfaces::std_msgs::Header;
 use interfaces::tf2_msgs::TFMessage;
+use tf_buffer::nalgebra::{Point3, Quaternion as NaQuaternion, UnitQuaternion};
 use tf_buffer::{LookupOptions, RawTransform, StampedTransform, Stored, TfBuffer, TfBufferSettings, TfError, Time};
 
 use crate::{qos, NodeRuntime, RuntimeError};
@@ -69,6 +71,72 @@ impl TfHandle {
     ) -> Result<StampedTransform, TfError> {
         let options = LookupOptions::with_tolerance(transform_tolerance_s);
         self.read().lookup_transform_with(target, source, time, &options)
+    }
+
+    /// `pose` (in its header frame) expressed in `target` (tf2's `doTransform` of a pose, Nav2's
+    /// `transformPoseInTargetFrame`): looked up at the pose's stamp, or the latest common time
+    /// for a zero stamp (tf2's `TimePointZero`, what RViz and most clients send), accepting data
+    /// up to `transform_tolerance_s` old. An empty header frame is taken as `target` (our
+    /// nodes' convention). The result carries `target` and the lookup's stamp.
+    pub fn transform_pose(
+        &self,
+        pose: &PoseStamped,
+        target: &str,
+        transform_tolerance_s: f64,
+    ) -> Result<PoseStamped, TfError> {
+        let source = pose.header.frame_id.as_str();
+        if source.is_empty() || source == target {
+            let mut same = pose.clone();
+            same.header.frame_id = target.to_string();
+            return Ok(same);
+        }
+        let stamp = tf_time(&pose.header.stamp);
+        let t = self.lookup(target, source, stamp, transform_tolerance_s)?;
+        let (p, q) = (&pose.pose.position, &pose.pose.orientation);
+        let moved = t.transform * Point3::new(p.x, p.y, p.z);
+        let rotated = t.transform.rotation * UnitQuaternion::from_quaternion(NaQuaternion::new(q.w, q.x, q.y, q.z));
+        let r = rotated.quaternion();
+        Ok(PoseStamped {
+            header: Header::new(msg_time(t.stamp), target),
+            pose: Pose {
+                position: Point {
+                    x: moved.x,
+                    y: moved.y,
+                    z: moved.z,
+                },
+                orientation: Quaternion {
+                    x: r.i,
+                    y: r.j,
+                    z: r.k,
+                    w: r.w,
+                },
+            },
+        })
+    }
+
+    /// The latest transform `target` <- `source` as a message (tf2_ros `Buffer::lookupTransform`
+    /// with `TimePointZero`).
+    pub fn lookup_latest_msg(
+        &self,
+        target: &str,
+        source: &str,
+        transform_tolerance_s: f64,
+    ) -> Result<TransformStamped, TfError> {
+        let t = self.lookup(target, source, Time::LATEST, transform_tolerance_s)?;
+        let (v, r) = (t.transform.translation.vector, t.transform.rotation.quaternion());
+        Ok(TransformStamped {
+            header: Header::new(msg_time(t.stamp), target),
+            child_frame_id: source.to_string(),
+            transform: Transform {
+                translation: Vector3 { x: v.x, y: v.y, z: v.z },
+                rotation: Quaternion {
+                    x: r.i,
+                    y: r.j,
+                    z: r.k,
+                    w: r.w,
+                },
+            },
+        })
     }
 
     /// True when `frame` is known (some transform named it).
@@ -127,6 +195,82 @@ impl TfHandle {
     fn read(&self) -> std::sync::RwLockReadGuard<'_, TfBuffer> {
         self.buffer.read().unwrap_or_else(PoisonError::into_inner)
     }
+}
+
+/// Goal coordinates beyond this (m) from their frame's origin are refused: no map is 100 km
+/// wide, and the actions' `f32` feedback (`distance_remaining`) resolves only ~1 cm there.
+pub const MAX_GOAL_COORDINATE_M: f64 = 1e5;
+
+/// Why a goal pose is refused before any lookup or planning (each names the field).
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum GoalPoseError {
+    /// A NaN or infinite number.
+    #[error("{field} = {value} is not finite")]
+    NotFinite {
+        /// The field, e.g. `pose.position.x`.
+        field: String,
+        /// Its value.
+        value: f64,
+    },
+    /// A quaternion too short to normalize (all zero, as a default-constructed message).
+    #[error("{field} is a zero quaternion (norm {norm:e}): no orientation")]
+    ZeroQuaternion {
+        /// The field, e.g. `pose.orientation`.
+        field: String,
+        /// Its norm.
+        norm: f64,
+    },
+    /// A coordinate beyond [`MAX_GOAL_COORDINATE_M`].
+    #[error("{field} = {value} m is farther than {MAX_GOAL_COORDINATE_M} m from the origin of its frame")]
+    TooFar {
+        /// The field, e.g. `pose.position.x`.
+        field: String,
+        /// Its value.
+        value: f64,
+    },
+}
+
+/// `pose` checked as Nav2's servers check a goal, its orientation normalized (a finite non-unit
+/// quaternion is scaled to unit length, as tf2 does); `prefix` names the pose in errors
+/// (`pose`, `poses[2].pose`, `goal.pose`).
+pub fn checked_goal_pose(pose: &PoseStamped, prefix: &str) -> Result<PoseStamped, GoalPoseError> {
+    let (p, q) = (&pose.pose.position, &pose.pose.orientation);
+    let numbers = [
+        ("position.x", p.x),
+        ("position.y", p.y),
+        ("position.z", p.z),
+        ("orientation.x", q.x),
+        ("orientation.y", q.y),
+        ("orientation.z", q.z),
+        ("orientation.w", q.w),
+    ];
+    if let Some((f, v)) = numbers.iter().find(|(_, v)| !v.is_finite()) {
+        return Err(GoalPoseError::NotFinite {
+            field: format!("{prefix}.{f}"),
+            value: *v,
+        });
+    }
+    if let Some((f, v)) = numbers[..3].iter().find(|(_, v)| v.abs() > MAX_GOAL_COORDINATE_M) {
+        return Err(GoalPoseError::TooFar {
+            field: format!("{prefix}.{f}"),
+            value: *v,
+        });
+    }
+    let norm = (q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w).sqrt();
+    if norm < tf_buffer::MIN_QUATERNION_NORM {
+        return Err(GoalPoseError::ZeroQuaternion {
+            field: format!("{prefix}.orientation"),
+            norm,
+        });
+    }
+    let mut out = pose.clone();
+    out.pose.orientation = Quaternion {
+        x: q.x / norm,
+        y: q.y / norm,
+        z: q.z / norm,
+        w: q.w / norm,
+    };
+    Ok(out)
 }
 
 fn raw(t: &TransformStamped) -> RawTransform {
@@ -204,6 +348,68 @@ mod tests {
                 0.0,
             )],
         }
+    }
+
+    #[test]
+    fn a_pose_is_transformed_through_the_chain_and_an_unknown_frame_is_named() {
+        let h = TfHandle::default();
+        let mut m = TFMessage {
+            transforms: vec![TransformStamped::planar(
+                T { sec: 1, nanosec: 0 },
+                "map",
+                "odom",
+                1.0,
+                2.0,
+                0.5,
+            )],
+        };
+        h.insert(&m, "/tf", false);
+        m.transforms[0] = TransformStamped::planar(T { sec: 1, nanosec: 0 }, "odom", "base_link", 0.0, 0.0, 0.0);
+        h.insert(&m, "/tf", false);
+        let goal = PoseStamped::from_xy_yaw("map", T::default(), 1.0, 2.0, 0.7);
+        let in_odom = h.transform_pose(&goal, "odom", 0.0).expect("map -> odom known");
+        let (x, y, yaw) = in_odom.pose.xy_yaw();
+        assert!(
+            x.abs() < 1e-12 && y.abs() < 1e-12 && (yaw - 0.2).abs() < 1e-12,
+            "{x} {y} {yaw}"
+        );
+        assert_eq!(in_odom.header.frame_id, "odom");
+        let back = h.transform_pose(&in_odom, "map", 0.0).expect("and back");
+        let (x, y, yaw) = back.pose.xy_yaw();
+        assert!((x - 1.0).abs() < 1e-12 && (y - 2.0).abs() < 1e-12 && (yaw - 0.7).abs() < 1e-12);
+        let lost = PoseStamped::from_xy_yaw("mapp", T::default(), 1.0, 2.0, 0.7);
+        let e = h.transform_pose(&lost, "odom", 0.0).unwrap_err();
+        assert!(e.to_string().contains("mapp"), "{e}");
+        let t = h.lookup_latest_msg("map", "base_link", 0.0).expect("chain");
+        assert_eq!(
+            (t.header.frame_id.as_str(), t.child_frame_id.as_str()),
+            ("map", "base_link")
+        );
+        assert!((t.transform.translation.x - 1.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn goal_poses_are_checked_field_by_field_and_normalized() {
+        let ok = PoseStamped::from_xy_yaw("map", T::default(), 1.0, 2.0, 0.0);
+        let mut q = ok.clone();
+        q.pose.orientation.w = 2.0;
+        assert!((checked_goal_pose(&q, "pose").unwrap().pose.orientation.w - 1.0).abs() < 1e-15);
+        let mut nan = ok.clone();
+        nan.pose.position.y = f64::NAN;
+        let e = checked_goal_pose(&nan, "pose").unwrap_err().to_string();
+        assert!(e.contains("pose.position.y") && e.contains("not finite"), "{e}");
+        let mut inf = ok.clone();
+        inf.pose.orientation.z = f64::INFINITY;
+        let e = checked_goal_pose(&inf, "poses[1].pose").unwrap_err().to_string();
+        assert!(e.contains("poses[1].pose.orientation.z"), "{e}");
+        let mut zero = ok.clone();
+        zero.pose.orientation.w = 0.0;
+        let e = checked_goal_pose(&zero, "pose").unwrap_err().to_string();
+        assert!(e.contains("pose.orientation") && e.contains("zero quaternion"), "{e}");
+        let mut far = ok;
+        far.pose.position.x = 1e9;
+        let e = checked_goal_pose(&far, "pose").unwrap_err().to_string();
+        assert!(e.contains("pose.position.x") && e.contains("1000000000"), "{e}");
     }
 
     #[test]
