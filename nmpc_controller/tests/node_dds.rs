@@ -7,11 +7,12 @@
 #![allow(clippy::unwrap_used, reason = "test helpers: a failed unwrap is a failed test")]
 
 use futures::StreamExt;
-use interfaces::geometry_msgs::{PoseStamped, PoseWithCovariance, Twist};
+use interfaces::geometry_msgs::{PoseStamped, PoseWithCovariance, TransformStamped, Twist};
 use interfaces::nav2_msgs::{ComputePathToPose, ComputePathToPoseGoal, ComputePathToPoseResult};
 use interfaces::nav_msgs::{Odometry, Path};
 use interfaces::omninav_msgs::{ReachPose, ReachPoseGoal, ReachPoseResult};
 use interfaces::std_msgs::Header;
+use interfaces::tf2_msgs::TFMessage;
 use interfaces::{GoalStatusEnum, RosAction};
 use nmpc_controller::node::NmpcControllerNode;
 use params::{NoParams, ParamValue};
@@ -583,5 +584,150 @@ async fn cancel_stops_a_running_compute_path_to_pose() {
     };
     let (status, r) = plan(&c, near).await;
     assert_eq!(status, GoalStatusEnum::Succeeded, "{}", r.error_msg);
+    s.stop().await;
+}
+
+/// A localization's `map -> odom` on `/tf_static` (transient local: late joiners get it).
+async fn publish_map_to_odom(rt: &mut NodeRuntime, x: f64, y: f64, yaw: f64) -> ros_node::Publisher<TFMessage> {
+    let p = rt
+        .publisher::<TFMessage>("/tf_static", qos::tf_static())
+        .expect("tf_static publisher");
+    let t = TransformStamped::planar(Default::default(), "map", "odom", x, y, yaw);
+    p.async_publish(TFMessage { transforms: vec![t] })
+        .await
+        .expect("tf_static published");
+    p
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 4)]
+async fn goals_in_map_are_transformed_and_bad_goals_end_at_once_naming_the_field() {
+    let mut s = start(122, &fast(), [0.0, 0.0, 0.0]).await;
+    let _tf = publish_map_to_odom(&mut s.client, 1.5, -0.7, 0.4).await;
+    let c = action_client::<ReachPose>(&mut s.client, "reach_pose").await;
+    // (0.8, 0.4, 0.5) in odom, given in map.
+    let (sn, cs) = 0.4f64.sin_cos();
+    let map_goal = PoseStamped::from_xy_yaw(
+        "map",
+        Default::default(),
+        1.5 + cs * 0.8 - sn * 0.4,
+        -0.7 + sn * 0.8 + cs * 0.4,
+        0.9,
+    );
+    let mut result = None;
+    // The static transform may take a moment to be matched: TF_ERROR until then.
+    for _ in 0..50 {
+        let r = reach(
+            &c,
+            ReachPoseGoal {
+                pose: map_goal.clone(),
+                ..Default::default()
+            },
+        )
+        .await;
+        if r.1.error_code != ReachPoseResult::TF_ERROR {
+            result = Some(r);
+            break;
+        }
+        tokio::time::sleep(Duration::from_millis(100)).await;
+    }
+    let (status, r) = result.expect("map -> odom never arrived");
+    assert_eq!(status, GoalStatusEnum::Succeeded, "{r:?}");
+    let p = s.log.lock().unwrap().pose;
+    assert!(
+        (p[0] - 0.8).hypot(p[1] - 0.4) <= 0.06 && (p[2] - 0.5).abs() <= 0.06,
+        "plant (odom) at {p:?}"
+    );
+
+    let bad = |f: &dyn Fn(&mut PoseStamped)| {
+        let mut g = pose(1.0, 0.0, 0.0);
+        f(&mut g);
+        ReachPoseGoal {
+            pose: g,
+            ..Default::default()
+        }
+    };
+    let cases: [(ReachPoseGoal, u16, &str); 4] = [
+        (
+            bad(&|g| g.pose.position.y = f64::INFINITY),
+            ReachPoseResult::INVALID_GOAL,
+            "pose.position.y",
+        ),
+        (
+            bad(&|g| g.pose.orientation.w = 0.0),
+            ReachPoseResult::INVALID_GOAL,
+            "pose.orientation",
+        ),
+        (
+            bad(&|g| g.pose.position.x = 1e9),
+            ReachPoseResult::INVALID_GOAL,
+            "pose.position.x",
+        ),
+        (
+            bad(&|g| g.header.frame_id = "mapp".into()),
+            ReachPoseResult::TF_ERROR,
+            "mapp",
+        ),
+    ];
+    for (goal, code, field) in cases {
+        let t0 = Instant::now();
+        let (st, r) = reach(&c, goal).await;
+        assert_eq!((st, r.error_code), (GoalStatusEnum::Aborted, code), "{}", r.error_msg);
+        assert!(r.error_msg.contains(field), "`{}` does not name {field}", r.error_msg);
+        eprintln!(
+            "bad reach_pose goal ({field}) ended in {:.1} ms: {}",
+            t0.elapsed().as_secs_f64() * 1e3,
+            r.error_msg
+        );
+    }
+    // A finite non-unit quaternion is normalized, not refused.
+    let mut scaled = pose(0.8, 0.4, 0.5);
+    scaled.pose.orientation.z *= 3.0;
+    scaled.pose.orientation.w *= 3.0;
+    let (st, r) = reach(
+        &c,
+        ReachPoseGoal {
+            pose: scaled,
+            ..Default::default()
+        },
+    )
+    .await;
+    assert_eq!(st, GoalStatusEnum::Succeeded, "{r:?}");
+
+    // compute_path_to_pose: a goal in map planned in odom; an unknown frame is TF_ERROR 202.
+    let pc = action_client::<ComputePathToPose>(&mut s.client, "compute_path_to_pose").await;
+    let id = send_goal(
+        &pc,
+        ComputePathToPoseGoal {
+            goal: map_goal.clone(),
+            ..Default::default()
+        },
+    )
+    .await;
+    let (st, r) = pc.result(id, Some(T), |_| {}).await.expect("plan result");
+    assert_eq!(st, GoalStatusEnum::Succeeded, "{r:?}");
+    assert_eq!(r.path.header.frame_id, "odom");
+    let (x, y, _) = r.path.poses.last().expect("poses").pose.xy_yaw();
+    assert!((x - 0.8).hypot(y - 0.4) <= 0.06, "path ends at ({x}, {y}) in odom");
+    let mut lost = map_goal;
+    lost.header.frame_id = "mapp".into();
+    let id = send_goal(
+        &pc,
+        ComputePathToPoseGoal {
+            goal: lost,
+            ..Default::default()
+        },
+    )
+    .await;
+    let (st, r) = pc.result(id, Some(T), |_| {}).await.expect("plan result");
+    assert_eq!(
+        (st, r.error_code),
+        (GoalStatusEnum::Aborted, ComputePathToPoseResult::TF_ERROR),
+        "{r:?}"
+    );
+    assert!(
+        r.error_msg.contains("mapp") && r.error_msg.contains("goal.pose"),
+        "{}",
+        r.error_msg
+    );
     s.stop().await;
 }

@@ -63,8 +63,23 @@ pub struct NmpcNodeParams {
     pub known_obstacles: Vec<f64>,
     /// `obstacle_timeout`: ignore an `obstacles` message older than this (s).
     pub obstacle_timeout_s: f64,
-    /// `global_frame`: the frame of odometry, obstacles and goals.
+    /// `global_frame` (Nav2's name): the frame the NMPC, its obstacles, goals and plans live in.
+    /// Default `odom`, as Nav2's controller_server: odometry's frame is continuous (REP-105), so
+    /// a localization's correction (a `map -> odom` jump) never jumps the NMPC's state. Goals in
+    /// any frame TF knows (`map`) are transformed into it when received; set it to `map` to
+    /// plan and track in the map frame (the pose is then re-read from TF every control step,
+    /// so a relocalization moves the robot's estimate, not the goal).
     pub global_frame: String,
+    /// `robot_base_frame` (Nav2's name): the robot's frame; its pose is TF `global_frame` <-
+    /// `robot_base_frame` (odometry's child frame, e.g. `base_footprint`, when the driver
+    /// publishes no `base_link`). Default `base_link`. Also the header frame of stamped `cmd_vel`.
+    pub robot_base_frame: String,
+    /// `odom_topic` (Nav2's name): the nav_msgs/Odometry topic. Default `odom`. Gives the
+    /// freshness (`odom_timeout`) and, when TF has no `global_frame` <- `robot_base_frame`, the
+    /// pose (through TF `global_frame` <- the message's frame).
+    pub odom_topic: String,
+    /// `transform_tolerance` (Nav2's name): how old (s) a transform may be and still be used.
+    pub transform_tolerance_s: f64,
     /// `planner_time_budget`: wall-time budget of one compute_path_to_pose (s).
     pub planner_time_budget_s: f64,
     /// `planner_max_sim_time`: simulated time a rollout may take to reach the goal (s).
@@ -81,8 +96,6 @@ pub struct NmpcNodeParams {
     /// start-up only (read-only: the topic's type cannot change while running). Default false;
     /// every node that publishes or reads cmd_vel has this parameter: set it alike on all.
     pub enable_stamped_cmd_vel: bool,
-    /// `robot_base_frame` (Nav2's name): header frame of stamped `cmd_vel`, default `base_link`.
-    pub robot_base_frame: String,
 }
 
 impl Default for NmpcNodeParams {
@@ -115,6 +128,8 @@ impl Default for NmpcNodeParams {
             known_obstacles: Vec::new(),
             obstacle_timeout_s: 2.0,
             global_frame: "odom".into(),
+            odom_topic: "odom".into(),
+            transform_tolerance_s: 0.1,
             planner_time_budget_s: pl.time_budget_s,
             planner_max_sim_time_s: pl.max_sim_time_s,
             route_margin_m: pl.route_margin_m,
@@ -447,11 +462,25 @@ impl NodeParams for NmpcNodeParams {
             .range(0.001, 3600.0),
             Self::param(
                 "global_frame",
-                "frame of odometry, obstacles and goals",
+                "frame of the NMPC, its obstacles, goals and plans (goals in other frames are transformed by TF)",
                 |p| &p.global_frame,
                 |p| &mut p.global_frame,
             )
             .read_only(),
+            Self::param(
+                "odom_topic",
+                "nav_msgs/Odometry topic (freshness; the pose when TF has no global_frame <- robot_base_frame)",
+                |p| &p.odom_topic,
+                |p| &mut p.odom_topic,
+            )
+            .read_only(),
+            Self::param(
+                "transform_tolerance",
+                "how old a transform may be and still be used (s)",
+                |p| &p.transform_tolerance_s,
+                |p| &mut p.transform_tolerance_s,
+            )
+            .range(0.0, 60.0),
             Self::param(
                 "planner_time_budget",
                 "wall-time budget of one compute_path_to_pose (s)",
@@ -489,7 +518,7 @@ impl NodeParams for NmpcNodeParams {
             .read_only(),
             Self::param(
                 "robot_base_frame",
-                "header frame of stamped cmd_vel",
+                "the robot's TF frame (its pose: global_frame <- robot_base_frame); header frame of stamped cmd_vel",
                 |p| &p.robot_base_frame,
                 |p| &mut p.robot_base_frame,
             )
@@ -514,8 +543,14 @@ impl NodeParams for NmpcNodeParams {
                 format!("radius {} < 0 in {c:?}", c[2]),
             ));
         }
-        if self.global_frame.is_empty() {
-            return Err(ParamError::invalid("global_frame", "must not be empty"));
+        for (key, v) in [
+            ("global_frame", &self.global_frame),
+            ("robot_base_frame", &self.robot_base_frame),
+            ("odom_topic", &self.odom_topic),
+        ] {
+            if v.is_empty() {
+                return Err(ParamError::invalid(key, "must not be empty"));
+            }
         }
         Ok(())
     }

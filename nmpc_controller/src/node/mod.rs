@@ -5,8 +5,9 @@
 //!
 //! | kind | name | type | notes |
 //! | --- | --- | --- | --- |
-//! | sub | `odom` | nav_msgs/Odometry | best effort; NaN/inf samples rejected |
-//! | sub | `obstacles` | omninav_msgs/ObstacleArray | best effort; ignored after `obstacle_timeout` |
+//! | sub | `odom` (`odom_topic`) | nav_msgs/Odometry | best effort; NaN/inf samples rejected; freshness, and the pose when TF lacks `global_frame` <- `robot_base_frame` |
+//! | sub | `/tf`, `/tf_static` | tf2_msgs/TFMessage | the robot pose (`global_frame` <- `robot_base_frame`, re-read every control step), goals' and obstacles' frames |
+//! | sub | `obstacles` | omninav_msgs/ObstacleArray | best effort; ignored after `obstacle_timeout`; transformed from its header frame into `global_frame` |
 //! | pub | `cmd_vel` | geometry_msgs/Twist (TwistStamped: `enable_stamped_cmd_vel`) | every `dt` while a goal runs; zero at every end |
 //! | pub | `local_plan` | nav_msgs/Path | the predicted horizon, every `dt` |
 //! | pub | `plan` | nav_msgs/Path | transient local; each compute_path_to_pose result |
@@ -20,6 +21,11 @@
 //! GOAL_OUTSIDE_MAP 204 (`route`: goal beyond its `max_goal_distance_m`), START_OCCUPIED 205,
 //! GOAL_OCCUPIED 206, TIMEOUT 207, NO_VALID_PATH 208 (also `route` beyond `max_poses`); the
 //! route's bounds: [`crate::route::RouteSettings`]. Parameters: see [`NmpcNodeParams`].
+//!
+//! Frames (Nav2's names): goals, starts and reference paths in any frame TF knows are checked
+//! (NaN/inf, zero quaternion, beyond [`ros_node::tf::MAX_GOAL_COORDINATE_M`]: INVALID_GOAL /
+//! UNKNOWN naming the field; a finite non-unit quaternion is normalized) and transformed into
+//! `global_frame` when received; a frame TF cannot transform ends TF_ERROR naming it.
 
 pub mod config;
 pub mod controller;

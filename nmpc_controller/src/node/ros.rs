@@ -23,9 +23,10 @@ use interfaces::std_msgs::Header;
 use interfaces::{quaternion_to_yaw, GoalId};
 use mecanum_base::MecanumGeometry;
 use params::{ParamError, Params};
+use ros_node::tf_buffer::{ServedAction, TfBufferSettings, TfError, Time};
 use ros_node::{
-    qos, ActionServer, CmdVelPublisher, GoalEnd as EndStatus, GoalHandle, Node, NodeRuntime, Publisher, RosClock,
-    RuntimeError, ServerEvent, Subscription,
+    checked_goal_pose, qos, ActionServer, CmdVelPublisher, GoalEnd as EndStatus, GoalHandle, Node, NodeRuntime,
+    Publisher, RosClock, RuntimeError, ServerEvent, Subscription, TfHandle, TfListener,
 };
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex, MutexGuard};
@@ -59,7 +60,11 @@ struct Core {
     detected_at_s: f64,
     /// The running reach_pose goal.
     active: Option<GoalHandle<ReachPose>>,
-    odom_frame_warned: bool,
+    /// The newest odometry pose and its frame (the pose when TF has no global_frame <-
+    /// robot_base_frame: it is then composed with TF global_frame <- that frame).
+    last_odom: Option<(String, [f64; 3])>,
+    /// The last reason the robot pose was unavailable (logged when it changes).
+    pose_warned: Option<String>,
 }
 
 impl Core {
@@ -118,9 +123,58 @@ struct Shared {
     plan: Publisher<Path>,
     clock: RosClock,
     frame: String,
+    /// The node's TF buffer (filled by the run's [`TfListener`]).
+    tf: TfHandle,
 }
 
 impl Shared {
+    fn tolerance_s(&self) -> f64 {
+        self.state.core().params.transform_tolerance_s
+    }
+
+    /// The robot pose `[x, y, yaw]` in `global_frame` (Nav2's `getCurrentPose`): TF
+    /// `global_frame` <- `robot_base_frame`; without that chain, the odometry pose `last_odom`
+    /// taken through TF `global_frame` <- its frame (a driver that publishes no TF).
+    fn robot_pose(
+        &self,
+        base: &str,
+        tolerance_s: f64,
+        last_odom: Option<&(String, [f64; 3])>,
+    ) -> Result<[f64; 3], String> {
+        let direct = match self.tf.lookup(&self.frame, base, Time::LATEST, tolerance_s) {
+            Ok(t) => {
+                let (x, y, yaw) = t.xy_yaw();
+                return Ok([x, y, yaw]);
+            }
+            Err(e) => e,
+        };
+        let Some((frame, p)) = last_odom else {
+            return Err(format!("no robot pose: {direct}"));
+        };
+        if frame.is_empty() || *frame == self.frame {
+            return Ok(*p);
+        }
+        match self.tf.lookup(&self.frame, frame, Time::LATEST, tolerance_s) {
+            Ok(t) => {
+                let (tx, ty, tyaw) = t.xy_yaw();
+                let (s, c) = tyaw.sin_cos();
+                Ok([tx + c * p[0] - s * p[1], ty + s * p[0] + c * p[1], tyaw + p[2]])
+            }
+            Err(e) => Err(format!("no robot pose: {direct}; odometry is in `{frame}`: {e}")),
+        }
+    }
+
+    /// `pose` checked (finite, a quaternion, not absurdly far; normalized) and in `global_frame`
+    /// as `[x, y, yaw]`; `field` names it in errors.
+    fn goal_xy_yaw(&self, pose: &PoseStamped, field: &str) -> Result<[f64; 3], GoalRefused> {
+        let pose = checked_goal_pose(pose, field).map_err(|e| GoalRefused::Invalid(e.to_string()))?;
+        let t = self
+            .tf
+            .transform_pose(&pose, &self.frame, self.tolerance_s())
+            .map_err(|e| GoalRefused::Tf(field.to_string(), e))?;
+        let (x, y, yaw) = t.pose.xy_yaw();
+        Ok([x, y, yaw])
+    }
     fn publish_zero(&self) {
         self.cmd_vel.publish_zero();
     }
@@ -168,7 +222,8 @@ impl Node for NmpcControllerNode {
                     detected: Vec::new(),
                     detected_at_s: f64::NEG_INFINITY,
                     active: None,
-                    odom_frame_warned: false,
+                    last_odom: None,
+                    pose_warned: None,
                 }),
                 planner: Mutex::new(planner),
                 plan_goals: Mutex::new(Vec::new()),
@@ -193,15 +248,17 @@ async fn serve(state: Arc<State>, mut rt: NodeRuntime, params: Params<NmpcNodePa
     let cmd_vel = CmdVelPublisher::new(&mut rt, "cmd_vel", p.enable_stamped_cmd_vel, &p.robot_base_frame)?;
     let local_plan = rt.publisher::<Path>("local_plan", qos::reliable(1))?;
     let plan = rt.publisher::<Path>("plan", qos::latched())?;
-    let odom = rt.subscription::<Odometry>("odom", qos::sensor_data())?;
+    let odom = rt.subscription::<Odometry>(&p.odom_topic, qos::sensor_data())?;
+    let tf = TfListener::new(&mut rt, TfBufferSettings::default())?;
     let obstacles = rt.subscription::<ObstacleArray>("obstacles", qos::sensor_data())?;
     let mut reach = rt.action_server::<ReachPose>("reach_pose")?;
     let mut compute = rt.action_server::<ComputePathToPose>("compute_path_to_pose")?;
     tracing::info!(
-        "nmpc_controller up: N = {}, dt = {} s, frame {}, {} known obstacles, cmd_vel {}",
+        "nmpc_controller up: N = {}, dt = {} s, frame {} (robot {}), {} known obstacles, cmd_vel {}",
         p.horizon,
         p.dt_s,
         p.global_frame,
+        p.robot_base_frame,
         p.known_obstacles.len() / 3,
         cmd_vel.type_name()
     );
@@ -212,6 +269,7 @@ async fn serve(state: Arc<State>, mut rt: NodeRuntime, params: Params<NmpcNodePa
         plan,
         clock: rt.clock(),
         frame: p.global_frame.clone(),
+        tf: tf.handle(),
     });
 
     let shutdown = rt.shutdown();
@@ -243,6 +301,7 @@ async fn serve(state: Arc<State>, mut rt: NodeRuntime, params: Params<NmpcNodePa
     }
     reach.close().await;
     compute.close().await;
+    drop(tf);
     drop(rt);
     Ok(())
 }
@@ -266,18 +325,40 @@ async fn odom_loop(shared: &Shared, sub: &Subscription<Odometry>) {
             msg.pose.pose.position.y,
             quaternion_to_yaw(&msg.pose.pose.orientation),
         ];
+        if let Some(v) = pose.iter().find(|v| !v.is_finite()) {
+            tracing::warn!("odometry rejected: pose component {v} is not finite");
+            continue;
+        }
         let now = shared.clock.now_s();
         let mut core = shared.state.core();
-        if !msg.header.frame_id.is_empty() && msg.header.frame_id != shared.frame && !core.odom_frame_warned {
-            core.odom_frame_warned = true;
-            tracing::warn!(
-                "odom is in frame `{}`, the controller's global_frame is `{}`: using it as is",
-                msg.header.frame_id,
-                shared.frame
-            );
+        core.last_odom = Some((msg.header.frame_id.clone(), pose));
+        refresh_pose(shared, &mut core, Some(now));
+    }
+}
+
+/// Feeds the executor the robot pose from TF (see [`Shared::robot_pose`]); `received_s`: an
+/// odometry message arrived then (its freshness counts), else the pose is refreshed keeping the
+/// last odometry's receipt time (a control step: a `map -> odom` jump is seen at once).
+fn refresh_pose(shared: &Shared, core: &mut Core, received_s: Option<f64>) {
+    let base = core.params.robot_base_frame.clone();
+    let tolerance_s = core.params.transform_tolerance_s;
+    let stamp_s = match (received_s, core.executor.odometry()) {
+        (Some(t), _) => t,
+        (None, Some((t, _))) => t,
+        (None, None) => return,
+    };
+    match shared.robot_pose(&base, tolerance_s, core.last_odom.as_ref()) {
+        Ok(pose) => {
+            core.pose_warned = None;
+            if let Err(e) = core.executor.on_odometry(stamp_s, pose) {
+                tracing::warn!("{e}");
+            }
         }
-        if let Err(e) = core.executor.on_odometry(now, pose) {
-            tracing::warn!("{e}");
+        Err(why) => {
+            if core.pose_warned.as_deref() != Some(why.as_str()) {
+                tracing::warn!("{why}");
+                core.pose_warned = Some(why);
+            }
         }
     }
 }
@@ -292,14 +373,6 @@ async fn obstacle_loop(shared: &Shared, sub: &Subscription<ObstacleArray>) {
                 continue;
             }
         };
-        if !msg.header.frame_id.is_empty() && msg.header.frame_id != shared.frame {
-            tracing::warn!(
-                "obstacles in frame `{}` dropped: expected `{}`",
-                msg.header.frame_id,
-                shared.frame
-            );
-            continue;
-        }
         let circles: Vec<([f64; 3], bool)> = msg
             .obstacles
             .iter()
@@ -312,6 +385,30 @@ async fn obstacle_loop(shared: &Shared, sub: &Subscription<ObstacleArray>) {
             tracing::warn!("obstacles dropped: circle {c:?} is not finite or has a negative radius");
             continue;
         }
+        // Into global_frame with the latest transform (circles are still in their frame,
+        // obstacle_layer's odom, between two messages).
+        let from = msg.header.frame_id.as_str();
+        let circles = if from.is_empty() || from == shared.frame {
+            circles
+        } else {
+            match shared
+                .tf
+                .lookup(&shared.frame, from, Time::LATEST, shared.tolerance_s())
+            {
+                Ok(t) => {
+                    let (tx, ty, tyaw) = t.xy_yaw();
+                    let (s, c) = tyaw.sin_cos();
+                    circles
+                        .into_iter()
+                        .map(|(o, sensed)| ([tx + c * o[0] - s * o[1], ty + s * o[0] + c * o[1], o[2]], sensed))
+                        .collect()
+                }
+                Err(e) => {
+                    tracing::warn!("obstacles in frame `{from}` dropped: {e}");
+                    continue;
+                }
+            }
+        };
         let now = shared.clock.now_s();
         let mut core = shared.state.core();
         core.detected = circles;
@@ -396,10 +493,21 @@ fn on_reach_goal(shared: &Shared, handle: GoalHandle<ReachPose>, goal: &ReachPos
         shared.publish_zero();
         handle.finish(EndStatus::Aborted, aborted_result(code.code(), msg));
     };
-    match goal_in_frame(goal, &shared.frame) {
-        Err((code, msg)) => refuse(core, handle, code, msg),
+    // TF and the checks take the core lock themselves: release it around them.
+    drop(core);
+    let checked = goal_in_frame(shared, goal);
+    let core = shared.state.core();
+    match checked {
+        Err(e) => {
+            let code = match e {
+                GoalRefused::Invalid(_) => ReachPoseError::InvalidGoal,
+                GoalRefused::Tf(..) => ReachPoseError::TfError,
+            };
+            refuse(core, handle, code, e.to_string())
+        }
         Ok(g) => {
             tracing::info!("reach_pose goal {:?}: {:?}", handle.id(), g.pose);
+            let mut core = core;
             let Core {
                 executor, controller, ..
             } = &mut *core;
@@ -519,6 +627,9 @@ async fn control_loop(shared: &Shared) {
         {
             let mut core = shared.state.core();
             dt_ns = (core.params.dt_s * 1e9) as i64;
+            if core.executor.is_active() {
+                refresh_pose(shared, &mut core, None);
+            }
             let circles = core.circles(now);
             let Core {
                 executor, controller, ..
@@ -556,33 +667,52 @@ async fn control_loop(shared: &Shared) {
     }
 }
 
-/// The goal's pose and path in the controller's frame, or TF_ERROR.
-fn goal_in_frame(goal: &ReachPoseGoal, frame: &str) -> Result<ReachGoal, (ReachPoseError, String)> {
-    let in_frame = |f: &str| f.is_empty() || f == frame;
-    if !in_frame(&goal.pose.header.frame_id) {
-        return Err((
-            ReachPoseError::TfError,
-            format!(
-                "goal frame `{}` is not the controller's frame `{frame}`",
-                goal.pose.header.frame_id
-            ),
-        ));
+/// Why a goal is refused on receipt: INVALID_GOAL / UNKNOWN, or TF_ERROR.
+#[derive(Debug, Error)]
+enum GoalRefused {
+    /// A NaN/inf number, a zero quaternion, a pose beyond any map (the message names the field).
+    #[error("{0}")]
+    Invalid(String),
+    /// The pose's frame cannot be transformed into global_frame.
+    #[error("{0}: {1}")]
+    Tf(String, TfError),
+}
+
+impl GoalRefused {
+    /// The ComputePathToPose error: UNKNOWN (200, Nav2 has no invalid-goal code) or TF_ERROR.
+    fn into_plan_error(self) -> PlanError {
+        match self {
+            GoalRefused::Invalid(m) => PlanError::Unknown(m),
+            GoalRefused::Tf(field, e) => {
+                debug_assert_eq!(e.error_code(ServedAction::ComputePathToPose), 202);
+                PlanError::TfError(format!("{field}: {e}"))
+            }
+        }
     }
-    if !goal.path.poses.is_empty() && !in_frame(&goal.path.header.frame_id) {
-        return Err((
-            ReachPoseError::TfError,
-            format!("path frame `{}` is not `{frame}`", goal.path.header.frame_id),
-        ));
-    }
-    let xyyaw = |p: &PoseStamped| {
-        let (x, y, yaw) = p.pose.xy_yaw();
-        [x, y, yaw]
-    };
+}
+
+/// The goal's pose and path, checked and transformed into the controller's frame (a path
+/// whose poses have empty frames takes the path header's frame).
+fn goal_in_frame(shared: &Shared, goal: &ReachPoseGoal) -> Result<ReachGoal, GoalRefused> {
+    let pose = shared.goal_xy_yaw(&goal.pose, "pose")?;
+    let path = goal
+        .path
+        .poses
+        .iter()
+        .enumerate()
+        .map(|(i, p)| {
+            let mut p = p.clone();
+            if p.header.frame_id.is_empty() {
+                p.header.frame_id.clone_from(&goal.path.header.frame_id);
+            }
+            shared.goal_xy_yaw(&p, &format!("path.poses[{i}].pose"))
+        })
+        .collect::<Result<Vec<_>, _>>()?;
     Ok(ReachGoal {
-        pose: xyyaw(&goal.pose),
+        pose,
         xy_tolerance_m: goal.xy_tolerance,
         yaw_tolerance_rad: goal.yaw_tolerance,
-        path: goal.path.poses.iter().map(xyyaw).collect(),
+        path,
     })
 }
 
@@ -651,34 +781,32 @@ async fn compute_path(
     cancel: Arc<AtomicBool>,
 ) -> Result<Vec<[f64; 3]>, PlanError> {
     let planner = Planner::from_id(&goal.planner_id)?;
-    let frame = &shared.frame;
-    let in_frame = |f: &str| f.is_empty() || f == frame;
-    if !in_frame(&goal.goal.header.frame_id) {
-        return Err(PlanError::TfError(format!(
-            "goal frame `{}` is not `{frame}`",
-            goal.goal.header.frame_id
-        )));
-    }
-    let (gx, gy, gyaw) = goal.goal.pose.xy_yaw();
+    let [gx, gy, gyaw] = shared
+        .goal_xy_yaw(&goal.goal, "goal.pose")
+        .map_err(GoalRefused::into_plan_error)?;
+    let start = if goal.use_start {
+        Some(
+            shared
+                .goal_xy_yaw(&goal.start, "start.pose")
+                .map_err(GoalRefused::into_plan_error)?,
+        )
+    } else {
+        None
+    };
     let (start, circles, settings) = {
         let core = shared.state.core();
-        let start = if goal.use_start {
-            if !in_frame(&goal.start.header.frame_id) {
-                return Err(PlanError::TfError(format!(
-                    "start frame `{}` is not `{frame}`",
-                    goal.start.header.frame_id
-                )));
-            }
-            let (x, y, yaw) = goal.start.pose.xy_yaw();
-            [x, y, yaw]
-        } else {
-            match core.executor.odometry() {
-                Some((_, pose)) => pose,
-                None => {
+        let start = match start {
+            Some(s) => s,
+            None => {
+                if core.executor.odometry().is_none() {
                     return Err(PlanError::TfError(
                         "no odometry received yet: the start pose is unknown".into(),
-                    ))
+                    ));
                 }
+                let (base, tol) = (&core.params.robot_base_frame, core.params.transform_tolerance_s);
+                shared
+                    .robot_pose(base, tol, core.last_odom.as_ref())
+                    .map_err(PlanError::TfError)?
             }
         };
         (start, core.circles(shared.clock.now_s()), core.params.plan_settings())
