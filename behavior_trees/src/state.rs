@@ -227,7 +227,8 @@ impl NavState {
 
     /// The robot pose in `global_frame` (Nav2's `getCurrentPose(global_frame, robot_base_frame)`);
     /// an empty frame means the navigator's parameter. With a TF source installed the pose is
-    /// looked up there; without one it is the odometry pose, if that is in `global_frame`.
+    /// looked up there; without one, or when it has no such chain, it is the odometry pose, if
+    /// that is in `global_frame`.
     pub fn robot_pose_in(&self, global_frame: &str, robot_base_frame: &str) -> Result<PoseStamped, PoseUnavailable> {
         let (odom, tf, params) = {
             let d = self.lock();
@@ -243,10 +244,18 @@ impl NavState {
         } else {
             robot_base_frame
         };
-        if let Some(tf) = tf {
-            return Ok(pose_of_transform(&tf.lookup_latest(global, base)?));
-        }
-        let odom = odom.ok_or(PoseUnavailable::NoOdometry)?;
+        // TF first; without the chain (a driver publishing no odom -> base TF yet), the
+        // odometry pose when it is in the asked frame.
+        let tf_error = match tf.map(|tf| tf.lookup_latest(global, base)) {
+            Some(Ok(t)) => return Ok(pose_of_transform(&t)),
+            Some(Err(e)) => Some(e),
+            None => None,
+        };
+        let odom = match (odom, tf_error) {
+            (Some(o), _) if o.header.frame_id == global => return Ok(o),
+            (_, Some(e)) => return Err(e.into()),
+            (o, None) => o.ok_or(PoseUnavailable::NoOdometry)?,
+        };
         if odom.header.frame_id == global {
             Ok(odom)
         } else {

@@ -13,13 +13,14 @@ use std::time::Duration;
 
 use behavior_trees::Navigator;
 use common::{fake_server, FakeServer, Script, Seen};
-use interfaces::geometry_msgs::{PoseStamped, Twist};
+use interfaces::geometry_msgs::{PoseStamped, TransformStamped, Twist};
 use interfaces::nav2_msgs::{
     ComputePathToPose, ComputePathToPoseResult, NavigateThroughPosesResult, NavigateToPoseFeedback,
     NavigateToPoseResult, WaypointStatus,
 };
 use interfaces::nav_msgs::Path;
 use interfaces::omninav_msgs::{ReachPose, ReachPoseResult};
+use interfaces::tf2_msgs::TFMessage;
 use interfaces::{GoalId, GoalStatusEnum, RosAction};
 use params::{NoParams, ParamValue};
 use ros_node::testing::NavClient;
@@ -542,4 +543,100 @@ async fn btlog_dir_writes_one_replayable_btlog_per_run() {
     assert!(log.tree_xml.contains("_uid"), "{}", log.tree_xml);
     assert!(!log.transitions.is_empty());
     std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn goals_in_map_reach_the_tree_in_global_frame_and_bad_goals_end_at_once() {
+    let d = 121;
+    let mut planner = planner(d, 0);
+    let mut reach = fake_server::<ReachPose, _>(d, "controller", "reach_pose", |_| {
+        Script::Succeed(Duration::from_millis(30), ReachPoseResult::default())
+    });
+    // A localization's map -> odom (transient local: the navigator gets it when it joins).
+    let (mut loc, _) = NodeRuntime::new::<NoParams>(NodeConfig::new("localization", d)).unwrap();
+    let tf = loc.publisher::<TFMessage>("/tf_static", qos::tf_static()).unwrap();
+    let t = TransformStamped::planar(Default::default(), "map", "odom", 1.5, -0.7, 0.4);
+    tf.async_publish(TFMessage { transforms: vec![t] }).await.unwrap();
+    let nav = navigator(d, "quick.xml", "quick_through.xml");
+    let user = user(d).await;
+
+    // The goal (3, 1, 1) in map reaches the planner in odom (the navigator's global_frame).
+    let goal = PoseStamped::from_xy_yaw("map", Default::default(), 3.0, 1.0, 1.0);
+    let (sn, cs) = 0.4f64.sin_cos();
+    let (dx, dy) = (3.0 - 1.5, 1.0 + 0.7);
+    let want = (cs * dx + sn * dy, -sn * dx + cs * dy, 0.6);
+    let mut done = None;
+    for _ in 0..50 {
+        let id = send(&user, goal.clone(), "").await;
+        let r = result(&user, id).await;
+        if r.1.error_code != NavigateToPoseResult::TF_ERROR {
+            done = Some(r);
+            break;
+        }
+        tokio::time::sleep(Duration::from_millis(100)).await;
+    }
+    let (status, r) = done.expect("map -> odom never arrived");
+    assert_eq!(status, GoalStatusEnum::Succeeded, "{r:?}");
+    let (_, g) = next_goal(&mut planner).await;
+    let (x, y, yaw) = g.goal.pose.xy_yaw();
+    assert_eq!(g.goal.header.frame_id, "odom");
+    assert!(
+        (x - want.0).abs() < 1e-9 && (y - want.1).abs() < 1e-9 && (yaw - want.2).abs() < 1e-9,
+        "{x} {y} {yaw}"
+    );
+    let (_, g) = next_goal(&mut reach).await;
+    assert_eq!(g.pose.header.frame_id, "odom");
+
+    // Bad goals: accepted, ABORTED at once with the code, the field named, no leaf ticked.
+    let bad = |f: &dyn Fn(&mut PoseStamped)| {
+        let mut p = pose(1.0, 0.0);
+        f(&mut p);
+        p
+    };
+    let unknown = NavigateToPoseResult::UNKNOWN;
+    let cases = [
+        (bad(&|p| p.pose.position.x = f64::NAN), unknown, "pose.position.x"),
+        (bad(&|p| p.pose.position.y = f64::INFINITY), unknown, "pose.position.y"),
+        (bad(&|p| p.pose.orientation.w = 0.0), unknown, "pose.orientation"),
+        (bad(&|p| p.pose.orientation.z = f64::NAN), unknown, "pose.orientation.z"),
+        (bad(&|p| p.pose.position.x = 1e9), unknown, "pose.position.x"),
+        (
+            bad(&|p| p.header.frame_id = "mapp".into()),
+            NavigateToPoseResult::TF_ERROR,
+            "mapp",
+        ),
+    ];
+    for (p, code, field) in cases {
+        let t0 = std::time::Instant::now();
+        let id = send(&user, p, "").await;
+        let (st, r) = result(&user, id).await;
+        assert_eq!((st, r.error_code), (GoalStatusEnum::Aborted, code), "{}", r.error_msg);
+        assert!(r.error_msg.contains(field), "`{}` does not name {field}", r.error_msg);
+        eprintln!(
+            "bad goal ({field}) ended in {:.1} ms: {}",
+            t0.elapsed().as_secs_f64() * 1e3,
+            r.error_msg
+        );
+    }
+    assert!(
+        planner.next(Duration::from_millis(300)).await.is_none(),
+        "a bad goal reached the planner"
+    );
+    // A list with one bad pose: TF_ERROR of NavigateThroughPoses, the index named.
+    let mut lost = pose(2.0, 0.0);
+    lost.header.frame_id = "mapp".into();
+    let id = send_through(&user, vec![pose(1.0, 0.0), lost]).await.unwrap();
+    let (st, r) = through_result(&user, id).await;
+    assert_eq!(
+        (st, r.error_code),
+        (GoalStatusEnum::Aborted, NavigateThroughPosesResult::TF_ERROR),
+        "{}",
+        r.error_msg
+    );
+    assert!(
+        r.error_msg.contains("poses[1]") && r.error_msg.contains("mapp"),
+        "{}",
+        r.error_msg
+    );
+    nav.stop(WAIT).await.unwrap();
 }

@@ -25,17 +25,13 @@ pub trait NavigatorAction: RosAction<Result: Default> + 'static {
     const SERVER: &'static str;
     /// The goal's poses and its `behavior_tree`.
     fn poses_and_tree(goal: Self::Goal) -> (Vec<PoseStamped>, String);
-    /// Refuses a goal before it is accepted (the reason is logged): no pose, a non-finite pose.
+    /// Refuses a goal before it is accepted (the reason is logged): a wrong number of poses.
+    /// Bad poses and frames are accepted and end ABORTED at once with their code.
     fn check(goal: &Self::Goal, params: &NavigatorParams) -> Result<(), String>;
     /// The result message.
     fn result(end: &End, waypoints: Vec<WaypointStatus>) -> Self::Result;
     /// The feedback message.
     fn feedback(progress: Progress, waypoints: Vec<WaypointStatus>) -> Self::Feedback;
-}
-
-fn finite(p: &PoseStamped) -> bool {
-    let (pos, q) = (&p.pose.position, &p.pose.orientation);
-    [pos.x, pos.y, pos.z, q.x, q.y, q.z, q.w].iter().all(|v| v.is_finite())
 }
 
 fn code_and_msg(end: &End) -> (u16, String) {
@@ -51,6 +47,7 @@ impl NavigatorAction for NavigateToPose {
         through: false,
         load_failed: NavigateToPoseResult::FAILED_TO_LOAD_BEHAVIOR_TREE,
         unknown: NavigateToPoseResult::UNKNOWN,
+        tf_error: NavigateToPoseResult::TF_ERROR,
     };
     const SERVER: &'static str = "navigate_to_pose";
 
@@ -58,10 +55,8 @@ impl NavigatorAction for NavigateToPose {
         (vec![goal.pose], goal.behavior_tree)
     }
 
-    fn check(goal: &Self::Goal, _params: &NavigatorParams) -> Result<(), String> {
-        if !finite(&goal.pose) {
-            return Err("the goal pose is not finite".into());
-        }
+    fn check(_goal: &Self::Goal, _params: &NavigatorParams) -> Result<(), String> {
+        // A bad pose or frame is accepted and ends ABORTED at once with its code (the session).
         Ok(())
     }
 
@@ -87,6 +82,7 @@ impl NavigatorAction for NavigateThroughPoses {
         through: true,
         load_failed: NavigateThroughPosesResult::FAILED_TO_LOAD_BEHAVIOR_TREE,
         unknown: NavigateThroughPosesResult::UNKNOWN,
+        tf_error: NavigateThroughPosesResult::TF_ERROR,
     };
     const SERVER: &'static str = "navigate_through_poses";
 
@@ -101,9 +97,6 @@ impl NavigatorAction for NavigateThroughPoses {
             return Err(format!(
                 "a goal with {n} poses (1..={max} allowed, parameter max_poses)"
             ));
-        }
-        if let Some(i) = goal.poses.goals.iter().position(|p| !finite(p)) {
-            return Err(format!("pose {i} is not finite"));
         }
         Ok(())
     }

@@ -33,9 +33,11 @@ use interfaces::geometry_msgs::PoseStamped;
 use interfaces::nav2_msgs::{NavigateThroughPoses, NavigateToPose, NavigateToPoseGoal};
 use interfaces::nav_msgs::Odometry;
 use interfaces::omninav_msgs::ObstacleArray;
-use ros_node::{qos, CmdVelPublisher, GoalClient, Node, NodeRuntime, RuntimeError};
+use ros_node::tf_buffer::TfBufferSettings;
+use ros_node::{qos, CmdVelPublisher, GoalClient, Node, NodeRuntime, RuntimeError, TfListener};
 use thiserror::Error;
 
+use crate::frames::TfSource;
 use crate::{register_nodes, NavContext, NavState, RosLink};
 use actions::{Incoming, NavServer};
 use groot::GrootMonitor;
@@ -133,6 +135,19 @@ impl Navigator {
         let odom_sub = rt.subscription::<Odometry>(&p.odom_topic, qos::sensor_data())?;
         let obstacles_sub = rt.subscription::<ObstacleArray>(&p.obstacles_topic, qos::sensor_data())?;
         let cmd_vel = CmdVelPublisher::new(&mut rt, &p.cmd_vel_topic, p.enable_stamped_cmd_vel, &p.robot_base_frame)?;
+        // Goals' frames, the robot pose and TransformAvailable & co. go through TF (Nav2's
+        // bt_navigator has a tf2 buffer too); the frames are the navigator's parameters.
+        let tf = TfListener::new(&mut rt, TfBufferSettings::default())?;
+        self.state.set_transform_source(Arc::new(TfSource {
+            handle: tf.handle(),
+            transform_tolerance_s: p.transform_tolerance_s,
+        }));
+        let mut tree_params = self.state.tree_node_params();
+        tree_params.global_frame.clone_from(&p.global_frame);
+        tree_params.robot_base_frame.clone_from(&p.robot_base_frame);
+        if let Err(e) = self.state.set_tree_node_params(tree_params) {
+            tracing::error!("bug: validated frames refused by the tree nodes: {e}");
+        }
         let clock = rt.clock();
         let shutdown = rt.shutdown();
         {
@@ -205,6 +220,7 @@ impl Navigator {
             }
         }
         // Leave the graph; the session and state stay for a later run.
+        drop(tf);
         drop(self.link.detach());
         Ok(())
     }

@@ -42,11 +42,17 @@ pub struct NavigatorParams {
     /// Default `server_timeout` of the action leaves (ms, discovery included), [1, 60000].
     /// Nav2's default is 20 ms; ours 1000 because it also covers DDS discovery (~0.13 s).
     pub default_server_timeout: i64,
-    /// Robot frame (for the record; poses come from `odom_topic`).
+    /// `robot_base_frame`: the robot's TF frame; its pose is TF `global_frame` <- this. Default
+    /// `base_link` (set `base_footprint` for a driver whose odometry child frame it is).
     pub robot_base_frame: String,
-    /// Frame of goals, feedback poses and obstacles (our stack has no map: `odom`).
+    /// `global_frame`: goals are transformed into it when received (a frame TF cannot
+    /// transform ends the goal TF_ERROR), feedback poses are in it. Default `odom`, the frame
+    /// nmpc_controller plans in: the tree's goal is then continuous under a localization's
+    /// `map -> odom` corrections; set `map` (Nav2's default) with a localization running.
     pub global_frame: String,
-    /// Odometry topic (nav_msgs/Odometry) giving the robot pose in `global_frame`.
+    /// `transform_tolerance` (s): how old a transform may be and still be used. Default 0.1.
+    pub transform_tolerance_s: f64,
+    /// Odometry topic (nav_msgs/Odometry): the speed, and the pose when TF has no chain.
     pub odom_topic: String,
     /// Obstacle circles topic (omninav_msgs/ObstacleArray) read by `PoseIsFeasible`.
     pub obstacles_topic: String,
@@ -85,6 +91,7 @@ impl Default for NavigatorParams {
             default_server_timeout: 1000,
             robot_base_frame: "base_link".into(),
             global_frame: "odom".into(),
+            transform_tolerance_s: 0.1,
             odom_topic: "odom".into(),
             obstacles_topic: "obstacles".into(),
             cmd_vel_topic: "cmd_vel".into(),
@@ -157,17 +164,25 @@ impl NodeParams for NavigatorParams {
             .range(1.0, 60000.0),
             Self::param(
                 "robot_base_frame",
-                "robot frame",
+                "robot TF frame (its pose: global_frame <- robot_base_frame)",
                 |p| &p.robot_base_frame,
                 |p| &mut p.robot_base_frame,
             )
             .read_only(),
             Self::param(
                 "global_frame",
-                "frame of goals and poses",
+                "frame goals are transformed into and feedback poses are in",
                 |p| &p.global_frame,
                 |p| &mut p.global_frame,
             )
+            .read_only(),
+            Self::param(
+                "transform_tolerance",
+                "how old a transform may be and still be used (s)",
+                |p| &p.transform_tolerance_s,
+                |p| &mut p.transform_tolerance_s,
+            )
+            .range(0.0, 60.0)
             .read_only(),
             Self::param("odom_topic", "odometry topic", |p| &p.odom_topic, |p| &mut p.odom_topic).read_only(),
             Self::param(

@@ -26,6 +26,7 @@ use params::Params;
 use super::groot::GrootMonitor;
 use super::params::{resolve_tree, NavigatorParams};
 use super::waypoints::{Waypoints, WAYPOINT_INDEX};
+use crate::frames::transform_pose;
 use crate::nodes::NUMBER_RECOVERIES;
 use crate::state::NavState;
 use crate::types::{planar_distance, GoalsPort, Millis, PathPort, PosePort};
@@ -43,8 +44,11 @@ pub struct GoalKind {
     pub through: bool,
     /// FAILED_TO_LOAD_BEHAVIOR_TREE of this action.
     pub load_failed: u16,
-    /// UNKNOWN of this action.
+    /// UNKNOWN of this action (also a goal pose with NaN/inf, a zero quaternion or beyond
+    /// any map: Nav2's navigators have no invalid-goal code).
     pub unknown: u16,
+    /// TF_ERROR of this action: a goal frame that cannot be transformed to `global_frame`.
+    pub tf_error: u16,
 }
 
 /// An accepted goal, as the session sees it.
@@ -192,8 +196,57 @@ impl GoalSession {
         }
     }
 
-    /// A goal was accepted at `now_ns` (node clock).
+    /// The goal's poses checked ([`ros_node::checked_goal_pose`]: finite, a quaternion,
+    /// within a map's size; normalized) and in `global_frame` (through the TF source, as Nav2's
+    /// `initializeGoalPose`), or the code and message the goal ends with at once.
+    fn checked_poses(&self, req: &GoalRequest) -> Result<Vec<PoseStamped>, (u16, String)> {
+        let global = self.params.read().global_frame.clone();
+        let tf = self.state.transform_source();
+        let name = req.kind.name;
+        let mut poses = Vec::with_capacity(req.poses.len());
+        for (i, p) in req.poses.iter().enumerate() {
+            let field = if req.kind.through {
+                format!("poses[{i}].pose")
+            } else {
+                "pose".to_string()
+            };
+            let p = ros_node::checked_goal_pose(p, &field)
+                .map_err(|e| (req.kind.unknown, format!("{name} goal refused: {e}")))?;
+            let frame = p.header.frame_id.clone();
+            let moved = match &tf {
+                Some(tf) => transform_pose(tf.as_ref(), &p, &global).map_err(|e| e.reason),
+                None if frame.is_empty() || frame == global => {
+                    let mut same = p.clone();
+                    same.header.frame_id.clone_from(&global);
+                    Ok(same)
+                }
+                None => Err("the navigator has no TF buffer".to_string()),
+            };
+            poses.push(moved.map_err(|why| {
+                (
+                    req.kind.tf_error,
+                    format!("{name} goal refused: {field} is in frame `{frame}`, which cannot be transformed to global_frame `{global}`: {why}"),
+                )
+            })?);
+        }
+        Ok(poses)
+    }
+
+    /// A goal was accepted at `now_ns` (node clock). A goal with a bad pose or frame ends at
+    /// once (no tree is ticked; a running goal goes on).
     pub fn on_goal(&mut self, req: GoalRequest, now_ns: i64) -> Vec<Output> {
+        let req = match self.checked_poses(&req) {
+            Ok(poses) => GoalRequest { poses, ..req },
+            Err((code, msg)) => {
+                tracing::warn!("{msg}");
+                let end = End::Aborted(code, msg);
+                return vec![Output::End {
+                    id: req.id,
+                    waypoints: Waypoints::new(&req.poses).finish(&end),
+                    end,
+                }];
+            }
+        };
         let mut out = Vec::new();
         let refuse = |code: u16, msg: String| {
             tracing::warn!("{msg}");
@@ -410,12 +463,12 @@ impl GoalSession {
             return None;
         }
         a.last_feedback = Some(Instant::now());
+        // The robot pose in global_frame: TF global_frame <- robot_base_frame (Nav2's
+        // getCurrentPose), else the odometry pose when it is in global_frame.
+        let robot = self.state.robot_pose_in("", "").ok();
         let tree = self.trees.get(&a.tree_file)?;
         let p = self.params.read();
-        let (robot, speed) = {
-            let d = self.state.lock();
-            (d.robot_pose.clone(), d.robot_speed_m_s)
-        };
+        let speed = self.state.lock().robot_speed_m_s;
         let goal: Option<PosePort> = tree.get(&p.goal_blackboard_id);
         let path: Option<PathPort> = tree.get(&p.path_blackboard_id);
         let mut distance = match (&robot, &goal) {
@@ -489,12 +542,14 @@ mod tests {
         through: false,
         load_failed: 9001,
         unknown: 9000,
+        tf_error: 9002,
     };
     const THROUGH: GoalKind = GoalKind {
         name: "NavigateThroughPoses",
         through: true,
         load_failed: 9101,
         unknown: 9100,
+        tf_error: 9102,
     };
 
     fn pose(x: f64, y: f64) -> PoseStamped {
