@@ -27,6 +27,7 @@ import time
 
 import rclpy
 from rclpy.action import ActionClient
+from rclpy.executors import ExternalShutdownException
 from rclpy.event_handler import PublisherEventCallbacks, SubscriptionEventCallbacks
 from rclpy.qos import QoSProfile, ReliabilityPolicy
 
@@ -243,7 +244,8 @@ def main():
             return scan(node, args[0], int(args[1]))
         print(f'unknown command {cmd}', file=sys.stderr)
         return 2
-    except KeyboardInterrupt:
+    except (KeyboardInterrupt, ExternalShutdownException):
+        # SIGINT / SIGTERM (rclpy's handler shuts the context down): the tests stop us so.
         return 0
     finally:
         node.destroy_node()
