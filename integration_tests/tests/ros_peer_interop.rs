@@ -12,7 +12,7 @@
 //! * a node process paused with SIGSTOP (2 s and 10 s; `OMNINAV_INTEROP_PAUSES_S`) serves
 //!   parameter requests and publishes again after SIGCONT (30 s does not yet: an ignored test
 //!   says why);
-//! * a 200 KB topic message arrives intact (`OMNINAV_INTEROP_TOPIC_BYTES`; 2 MB does not: a
+//! * a 200 KB topic message arrives intact (`OMNINAV_INTEROP_TOPIC_BYTES`; 2 MB only late: a
 //!   rustdds 0.15.1 repair limit, see the test).
 //!
 //! Skipped (with a printed reason) only when the peer is absent and OMNINAV_REQUIRE_PEER is not
@@ -539,8 +539,8 @@ fn pause_and_check(peer: &Peer, domain: u16, pauses: &[f64]) {
     assert!(sim.stop(), "mecanum_sim stops on SIGTERM after the pauses");
 }
 
-/// Issue 9 asks for a 2 MB topic message: rustdds 0.15.1 cannot deliver one to Fast DDS. The
-/// first burst overflows Fast DDS's receive socket, Fast DDS sends one NACK_FRAG, and rustdds
+/// Issue 9 asks for a 2 MB topic message: rustdds 0.15.1 does not repair one for Fast DDS (one
+/// trial: published every second, the 22nd copy arrived, 21.8 s after the first). The first burst overflows Fast DDS's receive socket, Fast DDS sends one NACK_FRAG, and rustdds
 /// neither resends the fragments nor sends another HEARTBEAT for that writer (its repair and
 /// heartbeat logic, not reachable from our layer; /work/scratch/dds_rca/REPORT.md, Q1). 200 KB,
 /// published once a second until it arrives, reaches rclpy intact. `OMNINAV_INTEROP_TOPIC_BYTES`
