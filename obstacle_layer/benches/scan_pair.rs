@@ -5,7 +5,7 @@
 use criterion::{criterion_group, criterion_main, Criterion};
 use mecanum_base::sim_core::{LaserSettings, SimCore};
 use obstacle_layer::baseline::one_circle_per_point;
-use obstacle_layer::{Circle, LayerSettings, ObstacleLayer, Pose2D, ScanView};
+use obstacle_layer::{Circle, LayerSettings, ObstacleLayer, Pose2D, ScanPlacement, ScanView};
 use std::hint::black_box;
 use std::time::Instant;
 
@@ -57,18 +57,18 @@ fn views(pair: &Pair, stamp_s: f64) -> Vec<ScanView<'_>> {
         .collect()
 }
 
-fn layer_for(pair: &Pair, settings: LayerSettings) -> ObstacleLayer {
-    let mut layer = ObstacleLayer::new(settings).expect("settings");
-    for (frame, mount, _) in &pair.scans {
-        layer.set_mount(frame, *mount).expect("mount");
+/// Where laser `mount` on the robot of `pair` is (as the node looks it up in TF).
+fn placement(pair: &Pair, mount: &Pose2D) -> ScanPlacement {
+    ScanPlacement {
+        sensor: pair.robot.compose(mount),
+        base: pair.robot,
     }
-    layer
 }
 
 /// One update of the layer: both scans then the published set.
 fn layer_pair(layer: &mut ObstacleLayer, pair: &Pair, t: f64) -> usize {
-    for v in views(pair, t) {
-        layer.process_scan(&v, pair.robot).expect("scan");
+    for (v, (_, mount, _)) in views(pair, t).iter().zip(&pair.scans) {
+        layer.process_scan(v, placement(pair, mount)).expect("scan");
     }
     layer.obstacles(t, pair.robot).circles.len()
 }
@@ -76,7 +76,7 @@ fn layer_pair(layer: &mut ObstacleLayer, pair: &Pair, t: f64) -> usize {
 fn naive_pair(pair: &Pair, settings: &LayerSettings, out: &mut Vec<Circle>) -> usize {
     out.clear();
     for (v, (_, mount, _)) in views(pair, 0.0).iter().zip(&pair.scans) {
-        one_circle_per_point(v, *mount, pair.robot, settings, out);
+        one_circle_per_point(v, placement(pair, mount), settings, out);
     }
     out.len()
 }
@@ -87,7 +87,7 @@ fn bench(c: &mut Criterion) {
         d_max_m: 3.0,
         ..Default::default()
     };
-    let mut layer = layer_for(&pair, settings);
+    let mut layer = ObstacleLayer::new(settings).expect("settings");
     let mut out = Vec::new();
     let mut t = 0.0;
     c.bench_function("obstacle_layer/scan_pair_1080", |b| {
@@ -102,7 +102,7 @@ fn bench(c: &mut Criterion) {
 
     // the ratios, timed here the same way for both
     let n = 2000;
-    let mut layer = layer_for(&pair, settings);
+    let mut layer = ObstacleLayer::new(settings).expect("settings");
     let t0 = Instant::now();
     let mut ours = 0;
     for i in 0..n {

@@ -1,23 +1,17 @@
-//! The naive baseline the benchmark compares against: one circle of radius R per valid point
-//! within d_max (what the layer would publish without clustering). Not used by the node.
+//! The naive baseline the benchmark compares against: one circle of radius R per return within
+//! d_max (what the layer would publish without clustering). Not used by the node.
 
-use crate::geometry::{Circle, Pose2D};
-use crate::layer::{LayerSettings, ScanView};
+use crate::geometry::Circle;
+use crate::layer::{is_return, LayerSettings, ScanPlacement, ScanView};
 
-/// One circle of radius `safety_radius_m` per valid beam within `d_max_m` of the robot, with
-/// the laser at `mount` on a robot at `robot`; appended to `out`.
-pub fn one_circle_per_point(
-    scan: &ScanView<'_>,
-    mount: Pose2D,
-    robot: Pose2D,
-    settings: &LayerSettings,
-    out: &mut Vec<Circle>,
-) {
-    let lw = robot.compose(&mount);
+/// One circle of radius `safety_radius_m` per return ([`is_return`]) within `d_max_m` of the
+/// base, with the laser and the base placed `at`; appended to `out`.
+pub fn one_circle_per_point(scan: &ScanView<'_>, at: ScanPlacement, settings: &LayerSettings, out: &mut Vec<Circle>) {
+    let (lw, robot) = (at.sensor, at.base);
     let d2 = settings.d_max_m * settings.d_max_m;
     for (k, r) in scan.ranges_m.iter().enumerate() {
         let r = *r as f64;
-        if !(r.is_finite() && r >= scan.range_min_m && r <= scan.range_max_m) {
+        if !is_return(r, scan.range_min_m, scan.range_max_m) {
             continue;
         }
         let a = lw.yaw_rad + scan.angle_min_rad + scan.angle_increment_rad * k as f64;

@@ -1,14 +1,29 @@
 //! The obstacle layer core (no ROS): laser scans -> obstacle circles of the safety radius R, as in
 //! the paper's section 3.1, plus clustering, a bound, merging of known obstacles, decay and clear.
 //!
+//! # Where a scan is placed
+//!
+//! The layer assumes no mount and no robot geometry: every scan comes with a [`ScanPlacement`],
+//! the laser's pose (`header.frame_id`) and the robot base's pose in the global frame **at the
+//! scan's stamp**, which the caller looks up (the node: TF `global_frame -> header.frame_id` and
+//! `global_frame -> robot_base_frame` at `header.stamp`). A scan the caller cannot place is not
+//! given to the layer at all. Any number of lasers (up to `max_lasers`), each with its own
+//! bookkeeping keyed by its frame.
+//!
 //! # Pipeline of one scan
 //!
-//! 1. Every beam `k` at angle `angle_min + k * angle_increment` with range `r` is **valid** when
-//!    `r` is finite and `range_min <= r <= range_max` (REP-117: `+inf` = no return, `-inf` = too
-//!    close, NaN = invalid; none of them is an obstacle; out-of-range finite values are discarded
-//!    as sensor_msgs/LaserScan says).
-//! 2. The point is brought to the world frame with `robot ∘ mount` and kept when it is within
-//!    `d_max_m` of the robot's base origin.
+//! 0. **Refused scans** change nothing and return a typed [`LayerError`]: a non-finite placement
+//!    or stamp, an unusable header field (named), more than `max_beams` beams, beams spanning more
+//!    than one turn, one laser more than `max_lasers`, or a scan older than the newest processed
+//!    scan of its laser by more than `reorder_tolerance_s` ([`LayerError::LateScan`]).
+//! 1. Beam `k < ranges.len()` is at angle `angle_min + k * angle_increment` in the laser frame
+//!    (any beam count, either sign of increment, any field of view up to a full turn; `angle_max`
+//!    is not needed, as for laser_geometry). It is a **return** (a point of an obstacle) when
+//!    [`is_return`]: finite and `range_min <= r < range_max` (REP-117: `r >= range_max` and `+inf`
+//!    are no return, `r < range_min` and `-inf` too close, NaN invalid; none of those is an
+//!    obstacle). Intensities are not used.
+//! 2. The point is brought to the global frame with the laser's pose and kept when it is within
+//!    `d_max_m` of the robot base's origin.
 //! 3. **Clustering (greedy cover along the scan order)**: consecutive kept points join the current
 //!    cluster while the axis-aligned bounding box of the cluster has half-diagonal `<= R`; the
 //!    cluster's circle is centred at the box centre with radius `R`.
@@ -18,11 +33,14 @@
 //!    (`2R` along an axis, `sqrt(2) R` at 45 degrees) instead of one per beam.
 //! 4. **Merging known obstacles**: a cluster whose every point is inside a known circle (within
 //!    `merge_tolerance_m`) is dropped: the known circle already covers it.
-//! 5. **Memory**: detections of the same laser that this scan re-observes (their centre's bearing
-//!    is inside the field of view and the beam there reached `distance - R` or had no return)
-//!    are replaced by the new ones; the others are kept until they are `decay_s` old (so a
-//!    rotation does not instantly forget what left the field of view). Memory is capped at
-//!    `max_memory` detections (oldest evicted).
+//! 5. **Memory**: detections of the same laser, stamped no later than this scan, that the scan
+//!    re-observes (their centre's bearing is within half a beam of a beam, across the wrap of a
+//!    full turn, and that beam is a return reaching `distance - R` or a no-return) are replaced by
+//!    the new ones; the others are kept until they are `decay_s` old **by their stamps** (so a
+//!    rotation does not instantly forget what left the field of view, and a late scan neither
+//!    replaces newer detections nor lives longer than its stamp allows). A late scan's own
+//!    detections stand until the next scan of that laser re-observes their place. Memory is
+//!    capped at `max_memory` detections (oldest stamp evicted).
 //!
 //! # Publishing
 //!
@@ -31,6 +49,7 @@
 //! `max_circles` of them; `truncated` says when the bound dropped some.
 
 use crate::geometry::{Circle, Pose2D};
+use std::f64::consts::TAU;
 use thiserror::Error;
 
 /// Settings of the obstacle layer (all lengths in m, times in s).
@@ -42,7 +61,7 @@ pub struct LayerSettings {
     pub safety_radius_m: f64,
     /// At most this many scan circles are published, in [1, 10000].
     pub max_circles: usize,
-    /// A detection not renewed for this long is forgotten (s), > 0.
+    /// A detection whose scan stamp is this much older than now is forgotten (s), > 0.
     pub decay_s: f64,
     /// A cluster with fewer points is noise and dropped, in [1, 1000].
     pub min_points_per_circle: usize,
@@ -50,6 +69,13 @@ pub struct LayerSettings {
     pub merge_tolerance_m: f64,
     /// At most this many detections kept in memory, >= max_circles.
     pub max_memory: usize,
+    /// A scan stamped more than this before the newest processed scan of its laser is dropped
+    /// (s), in [0, 3600]; within it a scan that arrives late or out of order is used by its stamp.
+    pub reorder_tolerance_s: f64,
+    /// A scan with more beams is refused before anything is allocated for it, in [1, 1000000].
+    pub max_beams: usize,
+    /// At most this many lasers (frames) are tracked; a scan from one more is refused, in [1, 1024].
+    pub max_lasers: usize,
 }
 
 impl Default for LayerSettings {
@@ -62,6 +88,9 @@ impl Default for LayerSettings {
             min_points_per_circle: 1,
             merge_tolerance_m: 0.05,
             max_memory: 512,
+            reorder_tolerance_s: 0.5,
+            max_beams: 20_000,
+            max_lasers: 16,
         }
     }
 }
@@ -109,6 +138,18 @@ impl LayerSettings {
                 ),
             );
         }
+        if !(0.0..=3600.0).contains(&self.reorder_tolerance_s) {
+            return bad(
+                "reorder_tolerance_s",
+                format!("must be in [0, 3600] (got {})", self.reorder_tolerance_s),
+            );
+        }
+        if !(1..=1_000_000).contains(&self.max_beams) {
+            return bad("max_beams", format!("must be in [1, 1000000] (got {})", self.max_beams));
+        }
+        if !(1..=1024).contains(&self.max_lasers) {
+            return bad("max_lasers", format!("must be in [1, 1024] (got {})", self.max_lasers));
+        }
         Ok(())
     }
 }
@@ -124,9 +165,6 @@ pub enum LayerError {
         /// What is wrong, with the allowed range.
         message: String,
     },
-    /// A scan in a frame with no known mounting pose: dropped.
-    #[error("scan in unknown frame `{0}` (no mounting pose known): dropped")]
-    UnknownFrame(String),
     /// A scan whose header fields are unusable: dropped.
     #[error("scan in `{frame}` dropped: {field} = {value} ({why})")]
     BadScan {
@@ -139,7 +177,41 @@ pub enum LayerError {
         /// What is wrong.
         why: &'static str,
     },
-    /// A robot pose, mount or stamp with a NaN or infinite value: not used.
+    /// A scan with more beams than the `max_beams` setting: dropped.
+    #[error("scan in `{frame}` dropped: {beams} beams, more than max_beams = {max_beams}")]
+    TooManyBeams {
+        /// The laser frame.
+        frame: String,
+        /// Beams in the scan.
+        beams: usize,
+        /// The setting.
+        max_beams: usize,
+    },
+    /// A scan from one laser more than the `max_lasers` setting: dropped.
+    #[error("scan in `{frame}` dropped: {max_lasers} lasers are tracked already (max_lasers)")]
+    TooManyLasers {
+        /// The laser frame.
+        frame: String,
+        /// The setting.
+        max_lasers: usize,
+    },
+    /// A scan stamped more than `reorder_tolerance_s` before the newest processed scan of its
+    /// laser: dropped.
+    #[error(
+        "scan in `{frame}` dropped: stamped {stamp_s} s, {} s before the newest processed one \
+         ({newest_s} s), more than reorder_tolerance_s = {tolerance_s}", newest_s - stamp_s
+    )]
+    LateScan {
+        /// The laser frame.
+        frame: String,
+        /// The scan's stamp (s).
+        stamp_s: f64,
+        /// The newest processed stamp of that laser (s).
+        newest_s: f64,
+        /// The setting (s).
+        tolerance_s: f64,
+    },
+    /// A placement pose or stamp with a NaN or infinite value: not used.
     #[error("non-finite {what}: {value:?}")]
     NonFinite {
         /// What it was.
@@ -157,23 +229,48 @@ pub enum LayerError {
     },
 }
 
-/// A laser scan as the layer reads it (the fields of sensor_msgs/LaserScan it needs).
+/// A laser scan as the layer reads it (the fields of sensor_msgs/LaserScan it needs; `angle_max`,
+/// `time_increment`, `scan_time` and `intensities` are not used).
 #[derive(Debug, Clone, Copy)]
 pub struct ScanView<'a> {
-    /// Laser frame (header.frame_id).
+    /// Laser frame (`header.frame_id`): the key of the laser's bookkeeping.
     pub frame_id: &'a str,
-    /// Receive or header time (s), on the clock given to [`ObstacleLayer::obstacles`].
+    /// `header.stamp` (s), on the clock of the `now_s` given to [`ObstacleLayer::obstacles`].
     pub stamp_s: f64,
     /// First beam angle (rad).
     pub angle_min_rad: f64,
-    /// Angle between beams (rad), non-zero (may be negative).
+    /// Angle between beams (rad), non-zero (negative: clockwise beams).
     pub angle_increment_rad: f64,
     /// Minimum valid range (m).
     pub range_min_m: f64,
-    /// Maximum valid range (m).
+    /// Maximum range (m): a range at or beyond it is no return.
     pub range_max_m: f64,
     /// Ranges (m).
     pub ranges_m: &'a [f32],
+}
+
+/// Where a scan was taken: poses in the global frame at the scan's stamp, given by the caller.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct ScanPlacement {
+    /// The laser frame (`header.frame_id`) in the global frame (TF `global_frame ->
+    /// header.frame_id` at `header.stamp`).
+    pub sensor: Pose2D,
+    /// The robot base in the global frame (TF `global_frame -> robot_base_frame` at
+    /// `header.stamp`): `d_max_m` is measured from its origin.
+    pub base: Pose2D,
+}
+
+/// REP-117: true when the range `r` (m) is a return, a point on an obstacle: finite and
+/// `range_min <= r < range_max`. `+inf` and `r >= range_max` are no return, `-inf` and
+/// `r < range_min` too close, NaN invalid.
+pub fn is_return(range_m: f64, range_min_m: f64, range_max_m: f64) -> bool {
+    range_m >= range_min_m && range_m < range_max_m
+}
+
+/// REP-117: true when the range `r` (m) says "no return up to range_max": `+inf` or a finite
+/// `r >= range_max`.
+pub fn is_no_return(range_m: f64, range_max_m: f64) -> bool {
+    range_m >= range_max_m
 }
 
 /// Counters of one processed scan.
@@ -181,9 +278,9 @@ pub struct ScanView<'a> {
 pub struct ScanStats {
     /// Beams in the scan.
     pub beams: usize,
-    /// Beams with no obstacle: NaN, +-inf or outside [range_min, range_max].
+    /// Beams that are not a return: NaN, +-inf or outside [range_min, range_max).
     pub invalid: usize,
-    /// Valid beams farther than d_max from the robot.
+    /// Returns farther than d_max from the robot.
     pub beyond_d_max: usize,
     /// Points kept.
     pub kept: usize,
@@ -205,8 +302,7 @@ pub struct ObstacleSet {
     /// Per circle: a stable id (known: its index; scan: unique while the detection lives,
     /// from [`FIRST_SCAN_ID`] up).
     pub ids: Vec<u32>,
-    /// Per circle: when a scan last produced it (known: when the list was set), on the clock of
-    /// the stamps given.
+    /// Per circle: the stamp of the scan that last produced it (known: when the list was set).
     pub last_seen_s: Vec<f64>,
     /// How many leading entries are known obstacles.
     pub known: usize,
@@ -216,11 +312,13 @@ pub struct ObstacleSet {
     pub live: usize,
 }
 
+/// The bookkeeping of one laser (one frame).
 #[derive(Debug, Clone)]
 struct Laser {
     frame_id: String,
-    mount: Pose2D,
-    // (angle_min, increment, n) bits -> cos/sin of each beam angle in the laser frame
+    /// The newest stamp processed (s); `None` after a clock reset.
+    newest_s: Option<f64>,
+    // (angle_min, increment, n) bits -> sin/cos of each beam angle in the laser frame
     trig_key: (u64, u64, usize),
     trig: Vec<(f64, f64)>,
 }
@@ -236,7 +334,7 @@ struct Detection {
 /// Ids of scan circles start here (known obstacles use their index below it).
 pub const FIRST_SCAN_ID: u32 = 1_000_000;
 
-/// The obstacle layer: laser mounts, known obstacles, the memory of detections.
+/// The obstacle layer: the lasers seen so far, known obstacles, the memory of detections.
 #[derive(Debug, Clone)]
 pub struct ObstacleLayer {
     settings: LayerSettings,
@@ -268,36 +366,12 @@ impl ObstacleLayer {
         &self.settings
     }
 
-    /// Replaces the settings (a parameter set); on error the old ones stay.
+    /// Replaces the settings (a parameter set); on error the old ones stay. Lasers tracked
+    /// already stay tracked when `max_lasers` is lowered below their number.
     pub fn set_settings(&mut self, settings: LayerSettings) -> Result<(), LayerError> {
         settings.validate()?;
         self.settings = settings;
         Ok(())
-    }
-
-    /// Declares (or moves) the laser `frame_id` mounted at `mount` (`base_link -> laser`).
-    pub fn set_mount(&mut self, frame_id: &str, mount: Pose2D) -> Result<(), LayerError> {
-        if !mount.is_finite() {
-            return Err(LayerError::NonFinite {
-                what: "laser mount",
-                value: vec![mount.x_m, mount.y_m, mount.yaw_rad],
-            });
-        }
-        match self.lasers.iter_mut().find(|l| l.frame_id == frame_id) {
-            Some(l) => l.mount = mount,
-            None => self.lasers.push(Laser {
-                frame_id: frame_id.to_string(),
-                mount,
-                trig_key: (0, 0, 0),
-                trig: Vec::new(),
-            }),
-        }
-        Ok(())
-    }
-
-    /// The mounting pose of a laser, when known.
-    pub fn mount(&self, frame_id: &str) -> Option<Pose2D> {
-        self.lasers.iter().find(|l| l.frame_id == frame_id).map(|l| l.mount)
     }
 
     /// Replaces the known obstacles `[x, y, radius]` (m); on error nothing changes.
@@ -326,7 +400,8 @@ impl ObstacleLayer {
         &self.known
     }
 
-    /// Forgets every scan detection (the clear service); known obstacles stay.
+    /// Forgets every scan detection (the clear service); known obstacles and the lasers' newest
+    /// stamps stay.
     pub fn clear_scan_obstacles(&mut self) -> usize {
         let n = self.memory.len();
         self.memory.clear();
@@ -338,49 +413,47 @@ impl ObstacleLayer {
         self.memory.len()
     }
 
-    /// Processes one scan taken with the robot (`base_link`) at `robot` in the world frame.
-    pub fn process_scan(&mut self, scan: &ScanView<'_>, robot: Pose2D) -> Result<ScanStats, LayerError> {
-        if !robot.is_finite() {
-            return Err(LayerError::NonFinite {
-                what: "robot pose",
-                value: vec![robot.x_m, robot.y_m, robot.yaw_rad],
-            });
-        }
-        let bad = |field, value: f64, why| {
-            Err(LayerError::BadScan {
-                frame: scan.frame_id.to_string(),
-                field,
-                value,
-                why,
-            })
-        };
-        if !scan.stamp_s.is_finite() {
-            return bad("header.stamp", scan.stamp_s, "not finite");
-        }
-        if !scan.angle_min_rad.is_finite() {
-            return bad("angle_min", scan.angle_min_rad, "not finite");
-        }
-        if !(scan.angle_increment_rad.is_finite() && scan.angle_increment_rad != 0.0) {
-            return bad(
-                "angle_increment",
-                scan.angle_increment_rad,
-                "must be finite and non-zero",
-            );
-        }
-        if !(scan.range_min_m.is_finite() && scan.range_min_m >= 0.0) {
-            return bad("range_min", scan.range_min_m, "must be finite and >= 0");
-        }
-        if !(scan.range_max_m.is_finite() && scan.range_max_m >= scan.range_min_m) {
-            return bad("range_max", scan.range_max_m, "must be finite and >= range_min");
-        }
-        let li = self
-            .lasers
+    /// The frames of the lasers tracked, in the order first seen.
+    pub fn laser_frames(&self) -> impl Iterator<Item = &str> {
+        self.lasers.iter().map(|l| l.frame_id.as_str())
+    }
+
+    /// The newest stamp processed for the laser `frame_id` (s), when it has one.
+    pub fn newest_stamp_s(&self, frame_id: &str) -> Option<f64> {
+        self.lasers
             .iter()
-            .position(|l| l.frame_id == scan.frame_id)
-            .ok_or_else(|| LayerError::UnknownFrame(scan.frame_id.to_string()))?;
+            .find(|l| l.frame_id == frame_id)
+            .and_then(|l| l.newest_s)
+    }
+
+    /// Processes one scan taken with the laser and the robot base `at` the given poses in the
+    /// global frame (at the scan's stamp). On error nothing changes.
+    pub fn process_scan(&mut self, scan: &ScanView<'_>, at: ScanPlacement) -> Result<ScanStats, LayerError> {
+        for (what, p) in [("sensor pose", at.sensor), ("base pose", at.base)] {
+            if !p.is_finite() {
+                return Err(LayerError::NonFinite {
+                    what,
+                    value: vec![p.x_m, p.y_m, p.yaw_rad],
+                });
+            }
+        }
+        let li = self.check_scan(scan)?;
         let s = self.settings;
         let r_safe = s.safety_radius_m;
+        let li = match li {
+            Some(li) => li,
+            None => {
+                self.lasers.push(Laser {
+                    frame_id: scan.frame_id.to_string(),
+                    newest_s: None,
+                    trig_key: (0, 0, 0),
+                    trig: Vec::new(),
+                });
+                self.lasers.len() - 1
+            }
+        };
         let laser = &mut self.lasers[li];
+        laser.newest_s = Some(laser.newest_s.map_or(scan.stamp_s, |t| t.max(scan.stamp_s)));
         let n = scan.ranges_m.len();
         let key = (scan.angle_min_rad.to_bits(), scan.angle_increment_rad.to_bits(), n);
         if laser.trig_key != key {
@@ -390,30 +463,30 @@ impl ObstacleLayer {
                 .extend((0..n).map(|k| (scan.angle_min_rad + scan.angle_increment_rad * k as f64).sin_cos()));
             laser.trig_key = key;
         }
-        let lw = robot.compose(&laser.mount);
+        let lw = at.sensor;
+        let robot = at.base;
         let (ls, lc) = lw.yaw_rad.sin_cos();
         let mut stats = ScanStats {
             beams: n,
             ..Default::default()
         };
 
-        // 5 (first part): replace this laser's detections that the scan sees again.
+        // 5 (first part): replace this laser's detections, not newer than the scan, that it sees again.
         let before = self.memory.len();
-        let trig = &laser.trig;
         self.memory.retain(|d| {
-            if d.laser != li {
+            if d.laser != li || d.stamp_s > scan.stamp_s {
                 return true;
             }
-            !observed(scan, trig, &lw, d.circle, r_safe)
+            !observed(scan, &lw, d.circle, r_safe)
         });
         stats.replaced = before - self.memory.len();
 
-        // 1-2: valid points in the world frame within d_max.
+        // 1-2: returns in the global frame within d_max of the base.
         let d2max = s.d_max_m * s.d_max_m;
         self.scratch.clear();
-        for (r, (sa, ca)) in scan.ranges_m.iter().zip(trig.iter()) {
+        for (r, (sa, ca)) in scan.ranges_m.iter().zip(laser.trig.iter()) {
             let r = *r as f64;
-            if !(r.is_finite() && r >= scan.range_min_m && r <= scan.range_max_m) {
+            if !is_return(r, scan.range_min_m, scan.range_max_m) {
                 stats.invalid += 1;
                 continue;
             }
@@ -485,11 +558,86 @@ impl ObstacleLayer {
         Ok(stats)
     }
 
-    /// The obstacles to publish at `now_s` with the robot at `robot`: prunes detections older
-    /// than `decay_s` (or from the future by more than `decay_s`, e.g. a sim-time reset).
+    /// Checks a scan's stamp and header against the settings and its laser's newest stamp;
+    /// returns its laser's index, `None` for a laser not seen yet (and room for it).
+    fn check_scan(&self, scan: &ScanView<'_>) -> Result<Option<usize>, LayerError> {
+        let bad = |field, value: f64, why| {
+            Err(LayerError::BadScan {
+                frame: scan.frame_id.to_string(),
+                field,
+                value,
+                why,
+            })
+        };
+        if !scan.stamp_s.is_finite() {
+            return bad("header.stamp", scan.stamp_s, "not finite");
+        }
+        if !scan.angle_min_rad.is_finite() {
+            return bad("angle_min", scan.angle_min_rad, "not finite");
+        }
+        if !(scan.angle_increment_rad.is_finite() && scan.angle_increment_rad != 0.0) {
+            return bad(
+                "angle_increment",
+                scan.angle_increment_rad,
+                "must be finite and non-zero",
+            );
+        }
+        if !(scan.range_min_m.is_finite() && scan.range_min_m >= 0.0) {
+            return bad("range_min", scan.range_min_m, "must be finite and >= 0");
+        }
+        if !(scan.range_max_m.is_finite() && scan.range_max_m > scan.range_min_m) {
+            return bad("range_max", scan.range_max_m, "must be finite and > range_min");
+        }
+        let n = scan.ranges_m.len();
+        if n > self.settings.max_beams {
+            return Err(LayerError::TooManyBeams {
+                frame: scan.frame_id.to_string(),
+                beams: n,
+                max_beams: self.settings.max_beams,
+            });
+        }
+        // one beam of overlap is allowed: a full turn given with its first angle repeated last
+        let span = n.saturating_sub(1) as f64 * scan.angle_increment_rad.abs();
+        if span > TAU + scan.angle_increment_rad.abs() {
+            return bad(
+                "angle_increment",
+                scan.angle_increment_rad,
+                "the beams span more than one turn",
+            );
+        }
+        match self.lasers.iter().position(|l| l.frame_id == scan.frame_id) {
+            Some(li) => {
+                let tolerance_s = self.settings.reorder_tolerance_s;
+                match self.lasers[li].newest_s {
+                    Some(newest_s) if scan.stamp_s < newest_s - tolerance_s => Err(LayerError::LateScan {
+                        frame: scan.frame_id.to_string(),
+                        stamp_s: scan.stamp_s,
+                        newest_s,
+                        tolerance_s,
+                    }),
+                    _ => Ok(Some(li)),
+                }
+            }
+            None if self.lasers.len() >= self.settings.max_lasers => Err(LayerError::TooManyLasers {
+                frame: scan.frame_id.to_string(),
+                max_lasers: self.settings.max_lasers,
+            }),
+            None => Ok(None),
+        }
+    }
+
+    /// The obstacles to publish at `now_s` with the robot at `robot`: prunes detections whose
+    /// stamp is more than `decay_s` before `now_s` (or after it, e.g. a sim-time reset). A laser
+    /// whose newest stamp is more than `decay_s` after `now_s` starts over (the clock went back),
+    /// so its next scans are not refused as late.
     pub fn obstacles(&mut self, now_s: f64, robot: Pose2D) -> ObstacleSet {
         let decay = self.settings.decay_s;
         self.memory.retain(|d| (now_s - d.stamp_s).abs() <= decay);
+        for l in &mut self.lasers {
+            if l.newest_s.is_some_and(|t| t - now_s > decay) {
+                l.newest_s = None;
+            }
+        }
         let reach = self.settings.d_max_m + self.settings.safety_radius_m;
         let mut live: Vec<(f64, Detection)> = self
             .memory
@@ -527,37 +675,48 @@ impl ObstacleLayer {
     }
 }
 
-/// True when the scan re-observes the place of `c`: its centre's bearing is inside the field of
-/// view, and the beam there reached `distance - R` or had no return (+inf) while `distance - R`
-/// is within range_max. NaN, -inf and shorter beams (an occluder in front) keep it.
-fn observed(scan: &ScanView<'_>, trig: &[(f64, f64)], laser_world: &Pose2D, c: Circle, r_safe: f64) -> bool {
-    let n = trig.len();
+/// The beam whose angle is within half a beam of `bearing_rad` (laser frame), across the wrap of a
+/// full turn; `None` outside the field of view.
+fn beam_index(bearing_rad: f64, angle_min_rad: f64, angle_increment_rad: f64, n: usize) -> Option<usize> {
     if n == 0 {
-        return false;
+        return None;
     }
+    // beams per turn, and the bearing's position in beams from the first one, in [0, period)
+    let period = TAU / angle_increment_rad.abs();
+    let rel = ((bearing_rad - angle_min_rad) / angle_increment_rad).rem_euclid(period);
+    let k = rel.round();
+    if k < n as f64 {
+        Some(k as usize)
+    } else if rel - period >= -0.5 {
+        // less than half a beam before the first beam
+        Some(0)
+    } else {
+        None
+    }
+}
+
+/// True when the scan, taken by the laser at `laser_world`, re-observes the place of `c`: the
+/// beam at its centre's bearing is a return reaching `distance - R` or a no-return, while
+/// `distance - R` is short of range_max. NaN, too-close and shorter returns (an occluder in front)
+/// keep it.
+fn observed(scan: &ScanView<'_>, laser_world: &Pose2D, c: Circle, r_safe: f64) -> bool {
     let (s, co) = laser_world.yaw_rad.sin_cos();
     let (dx, dy) = (c.x_m - laser_world.x_m, c.y_m - laser_world.y_m);
     let (lx, ly) = (co * dx + s * dy, -s * dx + co * dy);
-    let dist = lx.hypot(ly);
-    let bearing = ly.atan2(lx);
-    // beam index of that bearing, allowing for a fov given in any 2 pi window
-    let two_pi = 2.0 * std::f64::consts::PI;
-    let rel = (bearing - scan.angle_min_rad) / scan.angle_increment_rad;
-    let period = two_pi / scan.angle_increment_rad.abs();
-    let rel = rel.rem_euclid(period);
-    let k = rel.round();
-    if k < 0.0 || k as usize >= n {
+    let Some(k) = beam_index(
+        ly.atan2(lx),
+        scan.angle_min_rad,
+        scan.angle_increment_rad,
+        scan.ranges_m.len(),
+    ) else {
+        return false;
+    };
+    let near = (lx.hypot(ly) - r_safe).max(0.0);
+    if near >= scan.range_max_m {
         return false;
     }
-    let near = (dist - r_safe).max(0.0);
-    if near > scan.range_max_m {
-        return false;
-    }
-    let r = scan.ranges_m[k as usize] as f64;
-    if r == f64::INFINITY {
-        return true;
-    }
-    r.is_finite() && r >= near
+    let r = scan.ranges_m[k] as f64;
+    is_no_return(r, scan.range_max_m) || (is_return(r, scan.range_min_m, scan.range_max_m) && r >= near)
 }
 
 fn self_merged(known: &[Circle], pts: &[(f64, f64)], c: Circle, tol: f64) -> bool {
@@ -577,9 +736,16 @@ mod tests {
     use std::f64::consts::PI;
 
     fn layer() -> ObstacleLayer {
-        let mut l = ObstacleLayer::new(LayerSettings::default()).expect("valid");
-        l.set_mount("front", Pose2D::new(0.0, 0.0, 0.0)).expect("finite");
-        l
+        ObstacleLayer::new(LayerSettings::default()).expect("valid")
+    }
+
+    /// Laser and base both at `p`.
+    fn at(p: Pose2D) -> ScanPlacement {
+        ScanPlacement { sensor: p, base: p }
+    }
+
+    fn origin() -> ScanPlacement {
+        at(Pose2D::default())
     }
 
     fn scan<'a>(ranges: &'a [f32], stamp_s: f64) -> ScanView<'a> {
@@ -591,6 +757,15 @@ mod tests {
             range_min_m: 0.05,
             range_max_m: 10.0,
             ranges_m: ranges,
+        }
+    }
+
+    /// `sv` with other ranges and stamp.
+    fn again<'a>(sv: ScanView<'a>, ranges: &'a [f32], stamp_s: f64) -> ScanView<'a> {
+        ScanView {
+            ranges_m: ranges,
+            stamp_s,
+            ..sv
         }
     }
 
@@ -612,7 +787,7 @@ mod tests {
     fn a_wall_is_few_circles_that_cover_it() {
         let mut l = layer();
         let r = wall(1.0, 1080);
-        let st = l.process_scan(&scan(&r, 0.0), Pose2D::default()).expect("ok");
+        let st = l.process_scan(&scan(&r, 0.0), origin()).expect("ok");
         let set = l.obstacles(0.0, Pose2D::default());
         // the wall within d_max = 3: y in [-2.83, 2.83], 5.66 m; circles every ~2R = 0.4 m
         assert!(st.kept > 500, "{st:?}");
@@ -644,58 +819,330 @@ mod tests {
     #[test]
     fn rep117_values_are_not_obstacles() {
         let mut l = layer();
-        let r = [f32::NAN, f32::INFINITY, f32::NEG_INFINITY, 0.01, 11.0, 1.0, f32::NAN];
-        let st = l.process_scan(&scan(&r, 0.0), Pose2D::default()).expect("ok");
-        assert_eq!(st.invalid, 6);
+        // NaN, +inf, -inf, below range_min, beyond range_max, exactly range_max: no obstacle
+        let r = [
+            f32::NAN,
+            f32::INFINITY,
+            f32::NEG_INFINITY,
+            0.01,
+            11.0,
+            10.0,
+            1.0,
+            f32::NAN,
+        ];
+        let st = l.process_scan(&scan(&r, 0.0), origin()).expect("ok");
+        assert_eq!(st.invalid, 7);
         assert_eq!(st.kept, 1);
         assert_eq!(l.obstacles(0.0, Pose2D::default()).circles.len(), 1);
     }
 
     #[test]
+    fn the_range_bounds_are_half_open() {
+        assert!(is_return(0.05, 0.05, 3.0), "range_min is a return");
+        assert!(!is_return(0.049, 0.05, 3.0));
+        assert!(is_return(2.999, 0.05, 3.0));
+        assert!(!is_return(3.0, 0.05, 3.0), "range_max is no return (REP-117)");
+        assert!(is_no_return(3.0, 3.0) && is_no_return(f64::INFINITY, 3.0));
+        for v in [f64::NAN, f64::NEG_INFINITY] {
+            assert!(!is_return(v, 0.05, 3.0) && !is_no_return(v, 3.0));
+        }
+        // a laser whose range_max lies within d_max: a range_max reading adds nothing and clears
+        // the place, as +inf does
+        let mut l = layer();
+        let mut sv = scan(&[2.0; 181], 0.0);
+        sv.range_max_m = 2.5;
+        l.process_scan(&sv, origin()).expect("ok");
+        assert!(!l.obstacles(0.0, Pose2D::default()).circles.is_empty());
+        let maxed = [2.5f32; 181];
+        let st = l.process_scan(&again(sv, &maxed, 0.1), origin()).expect("ok");
+        assert_eq!((st.kept, st.invalid), (0, 181));
+        assert!(st.replaced > 0);
+        assert!(l.obstacles(0.1, Pose2D::default()).circles.is_empty());
+    }
+
+    #[test]
     fn points_beyond_d_max_are_ignored() {
         let mut l = layer();
-        let st = l
-            .process_scan(&scan(&wall(3.5, 181), 0.0), Pose2D::default())
-            .expect("ok");
+        let st = l.process_scan(&scan(&wall(3.5, 181), 0.0), origin()).expect("ok");
         assert_eq!(st.kept, 0);
         assert_eq!(st.beyond_d_max + st.invalid, 181);
     }
 
     #[test]
-    fn robot_pose_and_mount_place_points_in_the_world() {
+    fn the_sensor_pose_places_points_and_d_max_is_from_the_base() {
         let mut l = layer();
-        l.set_mount("front", Pose2D::new(0.5, 0.0, PI / 2.0)).expect("finite");
-        // one beam straight ahead of a laser that looks left of a robot at (1, 2) facing -y
+        // a robot at (1, 2) facing -y, its laser 0.5 m ahead looking to the robot's left: the laser
+        // is at (1, 1.5) facing +x, and its beam straight ahead at 1 m hits (2, 1.5)
+        let base = Pose2D::new(1.0, 2.0, -PI / 2.0);
+        let sensor = base.compose(&Pose2D::new(0.5, 0.0, PI / 2.0));
         let r = [1.0f32];
         let sv = ScanView {
             angle_min_rad: 0.0,
             angle_increment_rad: 0.01,
             ..scan(&r, 0.0)
         };
-        let robot = Pose2D::new(1.0, 2.0, -PI / 2.0);
-        l.process_scan(&sv, robot).expect("ok");
-        let set = l.obstacles(0.0, robot);
-        // laser at (1, 1.5) facing +x (yaw 0): the point is at (2, 1.5)
+        l.process_scan(&sv, ScanPlacement { sensor, base }).expect("ok");
+        let set = l.obstacles(0.0, base);
         assert_eq!(set.circles.len(), 1);
         assert!(set.circles[0].distance_to(2.0, 1.5) < 1e-9, "{:?}", set.circles[0]);
+        // a laser 2 m ahead of the base: a point 2.5 m ahead of it is 4.5 m from the base, beyond
+        // d_max = 3, though within 3 m of the laser
+        let mut l = layer();
+        let r = [2.5f32];
+        let sv = ScanView {
+            angle_min_rad: 0.0,
+            angle_increment_rad: 0.01,
+            ..scan(&r, 0.0)
+        };
+        let st = l
+            .process_scan(
+                &sv,
+                ScanPlacement {
+                    sensor: Pose2D::new(2.0, 0.0, 0.0),
+                    base: Pose2D::default(),
+                },
+            )
+            .expect("ok");
+        assert_eq!((st.kept, st.beyond_d_max), (0, 1));
     }
 
     #[test]
-    fn unknown_frame_and_bad_header_are_rejected() {
+    fn negative_increments_place_beams_clockwise() {
+        let mut l = layer();
+        // three beams from +90 degrees clockwise to -90: left, ahead, right; only the last returns
+        let r = [f32::INFINITY, f32::INFINITY, 1.5];
+        let sv = ScanView {
+            angle_min_rad: PI / 2.0,
+            angle_increment_rad: -PI / 2.0,
+            ..scan(&r, 0.0)
+        };
+        l.process_scan(&sv, origin()).expect("ok");
+        let set = l.obstacles(0.0, Pose2D::default());
+        assert_eq!(set.circles.len(), 1);
+        assert!(set.circles[0].distance_to(0.0, -1.5) < 1e-9, "{:?}", set.circles[0]);
+        // the next scan sees the place free: the detection is replaced
+        let free = [f32::INFINITY; 3];
+        let st = l.process_scan(&again(sv, &free, 0.1), origin()).expect("ok");
+        assert_eq!(st.replaced, 1);
+    }
+
+    #[test]
+    fn beam_index_covers_a_full_turn_and_its_wrap() {
+        let deg = |d: f64| d.to_radians();
+        // 360 beams of 1 degree from -180: beam k at -180 + k degrees
+        assert_eq!(beam_index(deg(-180.0), deg(-180.0), deg(1.0), 360), Some(0));
+        assert_eq!(beam_index(deg(0.3), deg(-180.0), deg(1.0), 360), Some(180));
+        assert_eq!(beam_index(deg(179.3), deg(-180.0), deg(1.0), 360), Some(359));
+        // between the last beam (179) and the first (-180 = 180): the nearer one
+        assert_eq!(beam_index(deg(179.6), deg(-180.0), deg(1.0), 360), Some(0));
+        assert_eq!(beam_index(deg(540.0), deg(-180.0), deg(1.0), 360), Some(0));
+        // clockwise: beam k at 90 - k degrees
+        assert_eq!(beam_index(deg(-89.8), deg(90.0), deg(-1.0), 181), Some(180));
+        assert_eq!(beam_index(deg(90.4), deg(90.0), deg(-1.0), 181), Some(0));
+        assert_eq!(beam_index(deg(-90.6), deg(90.0), deg(-1.0), 181), None);
+        // a 180-degree scan does not see behind; half a beam either side of it is still its own
+        assert_eq!(beam_index(deg(180.0), deg(-90.0), deg(1.0), 181), None);
+        assert_eq!(beam_index(deg(-90.4), deg(-90.0), deg(1.0), 181), Some(0));
+        assert_eq!(beam_index(deg(90.4), deg(-90.0), deg(1.0), 181), Some(180));
+        assert_eq!(beam_index(0.0, 0.0, 1.0, 0), None);
+    }
+
+    #[test]
+    fn a_full_turn_re_observes_across_its_wrap() {
+        let mut l = layer();
+        let inc = 1f64.to_radians();
+        // 360 beams from -180 degrees; only the first beam (straight behind) returns, at 1 m
+        let mut r = vec![f32::INFINITY; 360];
+        r[0] = 1.0;
+        let sv = ScanView {
+            angle_min_rad: -PI,
+            angle_increment_rad: inc,
+            ..scan(&r, 0.0)
+        };
+        l.process_scan(&sv, origin()).expect("ok");
+        assert_eq!(l.obstacles(0.0, Pose2D::default()).circles.len(), 1);
+        // the next turn starts 0.4 degrees later: the detection at 180 degrees is 0.6 degrees past
+        // the last beam and 0.4 before the first; the free first beam clears it
+        let free = vec![f32::INFINITY; 360];
+        let st = l
+            .process_scan(
+                &again(
+                    ScanView {
+                        angle_min_rad: -PI + 0.4 * inc,
+                        ..sv
+                    },
+                    &free,
+                    0.1,
+                ),
+                origin(),
+            )
+            .expect("ok");
+        assert_eq!(st.replaced, 1);
+        assert!(l.obstacles(0.1, Pose2D::default()).circles.is_empty());
+    }
+
+    #[test]
+    fn bad_scans_and_placements_are_rejected_and_change_nothing() {
         let mut l = layer();
         let r = [1.0f32; 4];
         let mut sv = scan(&r, 0.0);
-        sv.frame_id = "mystery";
-        assert_eq!(
-            l.process_scan(&sv, Pose2D::default()),
-            Err(LayerError::UnknownFrame("mystery".into()))
-        );
-        let mut sv = scan(&r, 0.0);
         sv.angle_increment_rad = f64::NAN;
-        let e = l.process_scan(&sv, Pose2D::default()).expect_err("bad");
+        let e = l.process_scan(&sv, origin()).expect_err("bad");
         assert!(e.to_string().contains("angle_increment"), "{e}");
-        assert!(l.process_scan(&scan(&r, 0.0), Pose2D::new(f64::NAN, 0.0, 0.0)).is_err());
-        assert_eq!(l.memory_len(), 0);
+        let mut sv = scan(&r, 0.0);
+        sv.range_max_m = sv.range_min_m;
+        let e = l.process_scan(&sv, origin()).expect_err("bad");
+        assert!(e.to_string().contains("range_max"), "{e}");
+        assert!(l.process_scan(&scan(&r, f64::INFINITY), origin()).is_err());
+        let nan = Pose2D::new(f64::NAN, 0.0, 0.0);
+        for placement in [
+            ScanPlacement {
+                sensor: nan,
+                base: Pose2D::default(),
+            },
+            ScanPlacement {
+                sensor: Pose2D::default(),
+                base: nan,
+            },
+        ] {
+            assert!(matches!(
+                l.process_scan(&scan(&r, 0.0), placement),
+                Err(LayerError::NonFinite { .. })
+            ));
+        }
+        // 400 beams of 1 degree overlap themselves
+        let many = [1.0f32; 400];
+        let sv = ScanView {
+            angle_increment_rad: 1f64.to_radians(),
+            ..scan(&many, 0.0)
+        };
+        let e = l.process_scan(&sv, origin()).expect_err("more than a turn");
+        assert!(e.to_string().contains("more than one turn"), "{e}");
+        // a full turn with its first angle repeated last is fine
+        let turn = [1.0f32; 361];
+        let sv = ScanView {
+            angle_increment_rad: 1f64.to_radians(),
+            ..scan(&turn, 0.0)
+        };
+        assert!(l.process_scan(&sv, origin()).is_ok());
+        l.clear_scan_obstacles();
+        assert_eq!(l.laser_frames().count(), 1, "only the accepted scan made a laser");
+    }
+
+    #[test]
+    fn a_peer_cannot_make_it_allocate_beyond_the_limits() {
+        let mut l = ObstacleLayer::new(LayerSettings {
+            max_beams: 100,
+            max_lasers: 2,
+            ..Default::default()
+        })
+        .expect("valid");
+        let big = vec![1.0f32; 101];
+        let e = l.process_scan(&scan(&big, 0.0), origin()).expect_err("too many");
+        assert_eq!(
+            e,
+            LayerError::TooManyBeams {
+                frame: "front".into(),
+                beams: 101,
+                max_beams: 100
+            }
+        );
+        assert!(e.to_string().contains("max_beams = 100"), "{e}");
+        assert_eq!(l.laser_frames().count(), 0);
+        let ok = vec![1.0f32; 100];
+        for frame in ["a", "b"] {
+            let sv = ScanView {
+                frame_id: frame,
+                ..scan(&ok, 0.0)
+            };
+            l.process_scan(&sv, origin()).expect("room");
+        }
+        let n = l.memory_len();
+        let sv = ScanView {
+            frame_id: "c",
+            ..scan(&ok, 0.0)
+        };
+        let e = l.process_scan(&sv, origin()).expect_err("third laser");
+        assert!(e.to_string().contains("max_lasers"), "{e}");
+        assert_eq!(l.memory_len(), n);
+        assert_eq!(l.laser_frames().collect::<Vec<_>>(), ["a", "b"]);
+        let sv = ScanView {
+            frame_id: "a",
+            ..scan(&ok, 0.1)
+        };
+        assert!(l.process_scan(&sv, origin()).is_ok(), "known lasers go on");
+    }
+
+    #[test]
+    fn each_laser_keeps_its_own_memory() {
+        let mut l = layer();
+        let r = wall(1.0, 361);
+        l.process_scan(&scan(&r, 0.0), origin()).expect("ok");
+        let n = l.obstacles(0.0, Pose2D::default()).circles.len();
+        // a second laser at the same place sees nothing there: it does not clear the first's
+        let empty = vec![f32::INFINITY; 361];
+        let sv = ScanView {
+            frame_id: "other",
+            ..scan(&empty, 0.1)
+        };
+        let st = l.process_scan(&sv, origin()).expect("ok");
+        assert_eq!(st.replaced, 0);
+        assert_eq!(l.obstacles(0.1, Pose2D::default()).circles.len(), n);
+        assert_eq!(l.newest_stamp_s("front"), Some(0.0));
+        assert_eq!(l.newest_stamp_s("other"), Some(0.1));
+        assert_eq!(l.newest_stamp_s("nobody"), None);
+    }
+
+    #[test]
+    fn late_scans_are_used_by_their_stamp_or_dropped() {
+        let mut l = layer();
+        let r = wall(1.0, 361);
+        let empty = vec![f32::INFINITY; 361];
+        l.process_scan(&scan(&r, 10.0), origin()).expect("ok");
+        let n = l.obstacles(10.0, Pose2D::default()).circles.len();
+        // an older scan (within reorder_tolerance_s = 0.5) that saw the place free does not
+        // replace the newer detections
+        let st = l
+            .process_scan(&scan(&empty, 9.7), origin())
+            .expect("within the tolerance");
+        assert_eq!(st.replaced, 0);
+        assert_eq!(l.obstacles(10.0, Pose2D::default()).circles.len(), n);
+        assert_eq!(l.newest_stamp_s("front"), Some(10.0));
+        // one older than the tolerance is dropped with its reason, and changes nothing
+        let e = l.process_scan(&scan(&r, 9.4), origin()).expect_err("late");
+        assert!(
+            matches!(e, LayerError::LateScan { stamp_s, newest_s, tolerance_s, .. }
+                if stamp_s == 9.4 && newest_s == 10.0 && tolerance_s == 0.5),
+            "{e:?}"
+        );
+        assert!(e.to_string().contains("reorder_tolerance_s"), "{e}");
+        assert_eq!(l.memory_len(), n);
+        // a late scan's detections decay by its stamp, not by when it came
+        let near_wall = wall(0.5, 361);
+        l.process_scan(&scan(&near_wall, 9.6), origin()).expect("ok");
+        let set = l.obstacles(11.5, Pose2D::default());
+        assert!(set.last_seen_s.contains(&9.6) && set.last_seen_s.contains(&10.0));
+        let set = l.obstacles(11.7, Pose2D::default());
+        assert!(!set.last_seen_s.contains(&9.6), "9.6 + decay 2 < 11.7");
+        assert_eq!(set.circles.len(), n);
+        // the next newer scan re-observes every place, late detections included
+        l.process_scan(&scan(&near_wall, 9.65), origin()).expect("ok");
+        let st = l.process_scan(&scan(&empty, 10.1), origin()).expect("ok");
+        assert!(st.replaced > n);
+        assert!(l.obstacles(10.1, Pose2D::default()).circles.is_empty());
+    }
+
+    #[test]
+    fn a_clock_reset_starts_a_laser_over() {
+        let mut l = layer();
+        let r = wall(1.0, 361);
+        l.process_scan(&scan(&r, 100.0), origin()).expect("ok");
+        assert!(l.process_scan(&scan(&r, 1.0), origin()).is_err(), "late");
+        // the clock went back to 1 s: old detections go, and the laser starts over
+        assert!(l.obstacles(1.0, Pose2D::default()).circles.is_empty());
+        assert_eq!(l.newest_stamp_s("front"), None);
+        l.process_scan(&scan(&r, 1.05), origin()).expect("starts over");
+        assert!(!l.obstacles(1.05, Pose2D::default()).circles.is_empty());
     }
 
     #[test]
@@ -718,7 +1165,7 @@ mod tests {
                 }
             })
             .collect();
-        let st = l.process_scan(&scan(&r, 0.0), Pose2D::default()).expect("ok");
+        let st = l.process_scan(&scan(&r, 0.0), origin()).expect("ok");
         assert!(st.merged > 0 && st.circles == 0, "{st:?}");
         let set = l.obstacles(0.0, Pose2D::default());
         assert_eq!(set.known, 1);
@@ -730,12 +1177,10 @@ mod tests {
     #[test]
     fn detections_decay_and_clear() {
         let mut l = layer();
-        l.process_scan(&scan(&wall(1.0, 361), 10.0), Pose2D::default())
-            .expect("ok");
+        l.process_scan(&scan(&wall(1.0, 361), 10.0), origin()).expect("ok");
         assert!(!l.obstacles(11.9, Pose2D::default()).circles.is_empty());
         assert!(l.obstacles(12.1, Pose2D::default()).circles.is_empty(), "decayed");
-        l.process_scan(&scan(&wall(1.0, 361), 20.0), Pose2D::default())
-            .expect("ok");
+        l.process_scan(&scan(&wall(1.0, 361), 20.0), origin()).expect("ok");
         assert!(l.clear_scan_obstacles() > 0);
         assert!(l.obstacles(20.0, Pose2D::default()).circles.is_empty());
     }
@@ -744,27 +1189,26 @@ mod tests {
     fn a_re_observed_place_is_replaced_not_duplicated() {
         let mut l = layer();
         let r = wall(1.0, 361);
-        l.process_scan(&scan(&r, 0.0), Pose2D::default()).expect("ok");
+        l.process_scan(&scan(&r, 0.0), origin()).expect("ok");
         let n1 = l.obstacles(0.0, Pose2D::default()).circles.len();
-        let st = l.process_scan(&scan(&r, 0.1), Pose2D::default()).expect("ok");
+        let st = l.process_scan(&scan(&r, 0.1), origin()).expect("ok");
         assert_eq!(st.replaced, n1);
         assert_eq!(l.obstacles(0.1, Pose2D::default()).circles.len(), n1);
         // the wall vanishes (no return): its circles are cleared at once, not after decay
         let empty = vec![f32::INFINITY; 361];
-        l.process_scan(&scan(&empty, 0.2), Pose2D::default()).expect("ok");
+        l.process_scan(&scan(&empty, 0.2), origin()).expect("ok");
         assert!(l.obstacles(0.2, Pose2D::default()).circles.is_empty());
     }
 
     #[test]
     fn out_of_view_detections_are_kept_until_decay() {
         let mut l = layer();
-        l.process_scan(&scan(&wall(1.0, 361), 0.0), Pose2D::default())
-            .expect("ok");
+        l.process_scan(&scan(&wall(1.0, 361), 0.0), origin()).expect("ok");
         let n1 = l.obstacles(0.0, Pose2D::default()).circles.len();
         // the robot turned around: the wall is behind the 180-degree laser now
         let turned = Pose2D::new(0.0, 0.0, PI);
         let empty = vec![f32::INFINITY; 361];
-        l.process_scan(&scan(&empty, 0.5), turned).expect("ok");
+        l.process_scan(&scan(&empty, 0.5), at(turned)).expect("ok");
         assert_eq!(l.obstacles(0.5, turned).circles.len(), n1);
         assert!(l.obstacles(2.1, turned).circles.is_empty());
     }
@@ -776,9 +1220,7 @@ mod tests {
             ..Default::default()
         })
         .expect("valid");
-        l.set_mount("front", Pose2D::default()).expect("finite");
-        l.process_scan(&scan(&wall(1.0, 1080), 0.0), Pose2D::default())
-            .expect("ok");
+        l.process_scan(&scan(&wall(1.0, 1080), 0.0), origin()).expect("ok");
         let set = l.obstacles(0.0, Pose2D::default());
         assert!(set.truncated && set.live > 3);
         assert_eq!(set.circles.len(), 3);
@@ -791,13 +1233,39 @@ mod tests {
 
     #[test]
     fn settings_name_the_bad_field() {
-        let e = LayerSettings {
-            max_memory: 1,
-            ..Default::default()
+        for (settings, field) in [
+            (
+                LayerSettings {
+                    max_memory: 1,
+                    ..Default::default()
+                },
+                "max_memory",
+            ),
+            (
+                LayerSettings {
+                    reorder_tolerance_s: -0.1,
+                    ..Default::default()
+                },
+                "reorder_tolerance_s",
+            ),
+            (
+                LayerSettings {
+                    max_beams: 0,
+                    ..Default::default()
+                },
+                "max_beams",
+            ),
+            (
+                LayerSettings {
+                    max_lasers: 0,
+                    ..Default::default()
+                },
+                "max_lasers",
+            ),
+        ] {
+            let e = settings.validate().expect_err("bad");
+            assert!(e.to_string().contains(field), "{e}");
         }
-        .validate()
-        .expect_err("bad");
-        assert!(e.to_string().contains("max_memory"), "{e}");
         let mut l = layer();
         assert!(l
             .set_settings(LayerSettings {
