@@ -1,16 +1,34 @@
 //! Kinematic simulator core (no ROS): integrates wheel commands with the forward kinematics in the
-//! world frame and ray-casts simulated lasers against the circles and wall segments of a scenario.
+//! map frame, keeps an odometry frame that sits in the map with an offset and an optional drift
+//! (and, for tests, a localization error that a relocalization removes at a given time), and
+//! ray-casts simulated lasers against the circles and wall segments of a scenario at exactly the
+//! configured scan rate.
 //!
 //! # Conventions
 //!
-//! World frame = the `odom` frame of the node (x, y in m, yaw in rad, counter-clockwise). Poses
-//! are `base_link` in the world. A laser's mounting pose is `base_link -> laser frame`. Beams are
+//! Ground truth lives in the **map** frame (x, y in m, yaw in rad, counter-clockwise):
+//! [`SimCore::pose`] is `base_link` in `map`, and the scenario's coordinates are map coordinates.
+//! The **odometry** frame sits in the map at `D(t) = (x0 + vx t, y0 + vy t, yaw0 + wz t)` (the
+//! [`FrameSettings`] offset and drift); odometry is `odom -> base_link = D(t)^-1 ∘ pose`,
+//! continuous while the robot moves. The published `map -> odom` ([`SimCore::map_to_odom`]) is
+//! `E ∘ D(t)`, where the localization error `E` is the identity unless a [`Relocalization`] is set:
+//! then `E` is its `error_before` until `at_s` and the identity from then on, so `map -> base_link`
+//! through the published tree is `E ∘ pose` (the pose a localizer believes) and jumps to the truth
+//! at `at_s`. A laser's mounting pose is `base_link -> laser frame`. Beams are
 //! numbered from `angle_min = -fov/2` to `angle_max = +fov/2` in the laser frame, `n` beams,
 //! `angle_increment = fov / (n - 1)` (as sensor_msgs/LaserScan: `angle_max = angle_min + (n-1) inc`).
 //!
-//! Ranges follow REP-117: a beam with no hit up to `range_max_m` is `+inf`; a hit closer than
+//! Ranges follow REP-117: a beam with no hit below `range_max_m` is `+inf`; a hit closer than
 //! `range_min_m` (including a laser inside an obstacle) is `-inf`. Gaussian noise (seeded, so a
 //! run is reproducible) is added to hits before that classification.
+//!
+//! # Scan timing
+//!
+//! [`SimCore::advance`] integrates a physics step and casts every laser at each time of the scan
+//! schedule `origin + k / scan_rate_hz` inside the step (splitting the step there: the pose of a
+//! scan is the exact pose at its time), so the scans come at exactly the configured rate whatever
+//! the physics step, each with its own stamp; a scan is returned by the step that covers its time,
+//! so it is at most one step late.
 
 use crate::kinematics::{saturate_uniform, BodyTwist, MecanumGeometry, WheelSpeeds};
 use rand::rngs::StdRng;
@@ -419,7 +437,162 @@ pub fn ray_segment(ox: f64, oy: f64, dx: f64, dy: f64, w: &WallSegment) -> Optio
     (t >= 0.0 && (-1e-12..=1.0 + 1e-12).contains(&s)).then_some(t)
 }
 
-/// The kinematic simulator: pose, last wheel command, world, lasers.
+/// Default scan rate of a new simulator (Hz of sim time), as the `mecanum_sim` node's default.
+pub const DEFAULT_SCAN_RATE_HZ: f64 = 20.0;
+
+/// Highest scan rate accepted (Hz of sim time).
+pub const MAX_SCAN_RATE_HZ: f64 = 1000.0;
+
+/// A relocalization for tests: the localizer is wrong by `error_before` until `at_s`, then right.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Relocalization {
+    /// Sim time of the jump of `map -> odom` (s), finite and >= 0.
+    pub at_s: f64,
+    /// The localization error before the jump (in `map`): the published `map -> odom` is
+    /// `error_before ∘ D(t)`, so the believed base pose is `error_before ∘ pose`. Finite.
+    pub error_before: Pose2D,
+}
+
+/// The frames the simulator publishes and where its odometry frame sits in the map.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FrameSettings {
+    /// The map frame, where the ground truth lives, default `map`.
+    pub map_frame: String,
+    /// The odometry frame, default `odom`.
+    pub odom_frame: String,
+    /// The robot base frame (parent of the laser frames), default `base_link`.
+    pub base_frame: String,
+    /// `map -> odom` at sim time 0 (m, m, rad), finite; default the identity.
+    pub map_to_odom: Pose2D,
+    /// Drift of `map -> odom` along map x (m/s), finite; default 0.
+    pub drift_x_m_s: f64,
+    /// Drift of `map -> odom` along map y (m/s), finite; default 0.
+    pub drift_y_m_s: f64,
+    /// Drift of the yaw of `map -> odom` (rad/s), finite; default 0.
+    pub drift_yaw_rad_s: f64,
+    /// An optional jump of the published `map -> odom` (tests); default none.
+    pub relocalization: Option<Relocalization>,
+}
+
+impl Default for FrameSettings {
+    fn default() -> Self {
+        Self {
+            map_frame: "map".into(),
+            odom_frame: "odom".into(),
+            base_frame: "base_link".into(),
+            map_to_odom: Pose2D::default(),
+            drift_x_m_s: 0.0,
+            drift_y_m_s: 0.0,
+            drift_yaw_rad_s: 0.0,
+            relocalization: None,
+        }
+    }
+}
+
+impl FrameSettings {
+    /// Checks every field, and that the frame names differ from each other and from the laser
+    /// frames; the error names the field (prefix `frames.`) and the allowed range.
+    pub fn validate(&self, lasers: &[LaserSettings]) -> Result<(), SimError> {
+        let bad = |field: &str, message: String| {
+            Err(SimError::Invalid {
+                field: format!("frames.{field}"),
+                message,
+            })
+        };
+        let names = [
+            ("map_frame", &self.map_frame),
+            ("odom_frame", &self.odom_frame),
+            ("base_frame", &self.base_frame),
+        ];
+        for (i, (field, name)) in names.iter().enumerate() {
+            if name.is_empty() {
+                return bad(field, "must not be empty".into());
+            }
+            if let Some((other, _)) = names[..i].iter().find(|(_, n)| n == name) {
+                return bad(field, format!("`{name}` is the {other} too"));
+            }
+            if lasers.iter().any(|l| &l.frame_id == *name) {
+                return bad(field, format!("`{name}` is the frame of a laser too"));
+            }
+        }
+        if !self.map_to_odom.is_finite() {
+            return bad("map_to_odom", format!("must be finite (got {:?})", self.map_to_odom));
+        }
+        for (field, v) in [
+            ("drift_x_m_s", self.drift_x_m_s),
+            ("drift_y_m_s", self.drift_y_m_s),
+            ("drift_yaw_rad_s", self.drift_yaw_rad_s),
+        ] {
+            if !v.is_finite() {
+                return bad(field, format!("must be finite (got {v})"));
+            }
+        }
+        if let Some(r) = &self.relocalization {
+            if !(r.at_s.is_finite() && r.at_s >= 0.0) {
+                return bad(
+                    "relocalization.at_s",
+                    format!("must be finite and >= 0 (got {})", r.at_s),
+                );
+            }
+            if !r.error_before.is_finite() {
+                return bad(
+                    "relocalization.error_before",
+                    format!("must be finite (got {:?})", r.error_before),
+                );
+            }
+        }
+        Ok(())
+    }
+
+    /// Where the odometry frame truly is in the map at sim time `t_s`: `D(t)`.
+    pub fn odom_in_map(&self, t_s: f64) -> Pose2D {
+        Pose2D::new(
+            self.map_to_odom.x_m + self.drift_x_m_s * t_s,
+            self.map_to_odom.y_m + self.drift_y_m_s * t_s,
+            wrap_angle(self.map_to_odom.yaw_rad + self.drift_yaw_rad_s * t_s),
+        )
+    }
+
+    /// The `map -> odom` published at sim time `t_s`: `E ∘ D(t)`.
+    pub fn map_to_odom_at(&self, t_s: f64) -> Pose2D {
+        let d = self.odom_in_map(t_s);
+        match &self.relocalization {
+            Some(r) if t_s < r.at_s => r.error_before.compose(&d),
+            _ => d,
+        }
+    }
+}
+
+/// One edge of the frame tree the simulator publishes: `child` in `parent`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FrameEdge<'a> {
+    /// Parent frame.
+    pub parent: &'a str,
+    /// Child frame.
+    pub child: &'a str,
+    /// The child's pose in the parent (m, m, rad).
+    pub pose: Pose2D,
+}
+
+/// One laser's scan, cast at a time of the scan schedule.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TimedScan {
+    /// Index of the laser in [`SimSettings::lasers`].
+    pub laser: usize,
+    /// Sim time of the scan (s): exactly a time of the schedule.
+    pub stamp_s: f64,
+    /// The scan.
+    pub scan: SimScan,
+}
+
+/// `p^-1`: the parent frame seen from `p`'s frame.
+fn inverse(p: &Pose2D) -> Pose2D {
+    let (s, c) = p.yaw_rad.sin_cos();
+    Pose2D::new(-c * p.x_m - s * p.y_m, s * p.x_m - c * p.y_m, wrap_angle(-p.yaw_rad))
+}
+
+/// The kinematic simulator: ground-truth pose, last wheel command, world, lasers, frames and the
+/// scan schedule.
 #[derive(Debug)]
 pub struct SimCore {
     settings: SimSettings,
@@ -429,12 +602,19 @@ pub struct SimCore {
     /// The scene; tests and the node edit it at run time.
     pub world: World,
     rngs: Vec<StdRng>,
+    frames: FrameSettings,
+    scan_period_s: f64,
+    scan_origin_s: f64,
+    next_scan: u64,
 }
 
 impl SimCore {
-    /// A simulator at `start` with the given world; validates the settings.
+    /// A simulator with its base at `start` (in `map`) in the given world, the default
+    /// [`FrameSettings`] and scans at [`DEFAULT_SCAN_RATE_HZ`] from time 0; validates the settings.
     pub fn new(settings: SimSettings, start: Pose2D, world: World) -> Result<Self, SimError> {
         settings.validate()?;
+        let frames = FrameSettings::default();
+        frames.validate(&settings.lasers)?;
         if !start.is_finite() {
             return Err(SimError::NonFinite {
                 what: "start pose",
@@ -449,6 +629,10 @@ impl SimCore {
             time_s: 0.0,
             world,
             rngs,
+            frames,
+            scan_period_s: 1.0 / DEFAULT_SCAN_RATE_HZ,
+            scan_origin_s: 0.0,
+            next_scan: 0,
         })
     }
 
@@ -477,12 +661,12 @@ impl SimCore {
         &self.settings
     }
 
-    /// The pose of `base_link` in the world.
+    /// The ground truth: the pose of the base in the map frame.
     pub fn pose(&self) -> Pose2D {
         self.pose
     }
 
-    /// Teleports the base (tests, resets).
+    /// Teleports the base (ground truth, in the map frame; tests, resets).
     pub fn set_pose(&mut self, pose: Pose2D) -> Result<(), SimError> {
         if !pose.is_finite() {
             return Err(SimError::NonFinite {
@@ -523,11 +707,138 @@ impl SimCore {
         Ok(s)
     }
 
+    /// The frames and the odometry frame's placement.
+    pub fn frames(&self) -> &FrameSettings {
+        &self.frames
+    }
+
+    /// Replaces the frames (names, `map -> odom` offset and drift, relocalization); on error
+    /// (named field) the old ones stay.
+    pub fn set_frames(&mut self, frames: FrameSettings) -> Result<(), SimError> {
+        frames.validate(&self.settings.lasers)?;
+        self.frames = frames;
+        Ok(())
+    }
+
+    /// The `map -> odom` published now: the odometry frame in the map, with the localization
+    /// error of a [`Relocalization`] before its time.
+    pub fn map_to_odom(&self) -> Pose2D {
+        self.frames.map_to_odom_at(self.time_s)
+    }
+
+    /// Odometry: the base in the odometry frame now (`D(t)^-1 ∘ pose`), what the odometry topic
+    /// and `odom -> base_link` carry. Continuous in time (the relocalization does not move it).
+    pub fn odom_pose(&self) -> Pose2D {
+        inverse(&self.frames.odom_in_map(self.time_s)).compose(&self.pose)
+    }
+
+    /// The moving edges of the frame tree now: `map -> odom` ([`SimCore::map_to_odom`]) and
+    /// `odom -> base` ([`SimCore::odom_pose`]).
+    pub fn transforms(&self) -> [FrameEdge<'_>; 2] {
+        let f = &self.frames;
+        [
+            FrameEdge {
+                parent: &f.map_frame,
+                child: &f.odom_frame,
+                pose: self.map_to_odom(),
+            },
+            FrameEdge {
+                parent: &f.odom_frame,
+                child: &f.base_frame,
+                pose: self.odom_pose(),
+            },
+        ]
+    }
+
+    /// The static edges: `base -> laser frame` for every laser, at its mount.
+    pub fn static_transforms(&self) -> Vec<FrameEdge<'_>> {
+        self.settings
+            .lasers
+            .iter()
+            .map(|l| FrameEdge {
+                parent: &self.frames.base_frame,
+                child: &l.frame_id,
+                pose: l.mount,
+            })
+            .collect()
+    }
+
+    /// The scan rate (Hz of sim time).
+    pub fn scan_rate_hz(&self) -> f64 {
+        1.0 / self.scan_period_s
+    }
+
+    /// Scans every laser at `rate_hz` (Hz of sim time), in (0, [`MAX_SCAN_RATE_HZ`]], the first
+    /// at the current time; on error (naming `scan_rate_hz`) the schedule is unchanged.
+    pub fn set_scan_rate(&mut self, rate_hz: f64) -> Result<(), SimError> {
+        if !(rate_hz.is_finite() && rate_hz > 0.0 && rate_hz <= MAX_SCAN_RATE_HZ) {
+            return Err(SimError::Invalid {
+                field: "scan_rate_hz".into(),
+                message: format!("must be in (0, {MAX_SCAN_RATE_HZ}] Hz (got {rate_hz})"),
+            });
+        }
+        self.scan_period_s = 1.0 / rate_hz;
+        self.scan_origin_s = self.time_s;
+        self.next_scan = 0;
+        Ok(())
+    }
+
+    /// Advances by `dt_s` as [`SimCore::step`] does, and casts every laser at each scheduled scan
+    /// time in `[time, time + dt)` (integrating up to that time first), returning the scans in
+    /// time order, lasers in their order. Scheduled times before the current time (the simulator
+    /// was advanced with `step`) are skipped.
+    pub fn advance(&mut self, dt_s: f64) -> Result<Vec<TimedScan>, SimError> {
+        if !(dt_s.is_finite() && dt_s >= 0.0) {
+            return Err(SimError::BadStep(dt_s));
+        }
+        let (t0, t1) = (self.time_s, self.time_s + dt_s);
+        let period = self.scan_period_s;
+        if self.scan_time(self.next_scan) < t0 - 1e-9 * period {
+            self.next_scan = ((t0 - self.scan_origin_s) / period - 1e-9).ceil().max(0.0) as u64;
+        }
+        let mut out = Vec::new();
+        loop {
+            let t = self.scan_time(self.next_scan);
+            if t >= t1 {
+                break;
+            }
+            self.integrate(t - self.time_s);
+            self.time_s = t.max(self.time_s);
+            for laser in 0..self.settings.lasers.len() {
+                out.push(TimedScan {
+                    laser,
+                    stamp_s: t,
+                    scan: self.scan(laser)?,
+                });
+            }
+            self.next_scan += 1;
+        }
+        self.integrate(t1 - self.time_s);
+        self.time_s = t1;
+        Ok(out)
+    }
+
+    /// The time of scan `k` of the schedule (s).
+    fn scan_time(&self, k: u64) -> f64 {
+        self.scan_origin_s + k as f64 * self.scan_period_s
+    }
+
     /// Advances by `dt_s` with the current wheel speeds, integrating the body twist exactly
-    /// (constant twist over the step: the SE(2) exponential).
+    /// (constant twist over the step: the SE(2) exponential). Casts no scan (see
+    /// [`SimCore::advance`]).
     pub fn step(&mut self, dt_s: f64) -> Result<(), SimError> {
         if !(dt_s.is_finite() && dt_s >= 0.0) {
             return Err(SimError::BadStep(dt_s));
+        }
+        self.integrate(dt_s);
+        self.time_s += dt_s;
+        Ok(())
+    }
+
+    /// Moves the base by the current twist over `dt_s` (nothing unless finite and > 0).
+    fn integrate(&mut self, dt_s: f64) {
+        if !(dt_s.is_finite() && dt_s > 0.0) {
+            return;
         }
         let v = self.body_twist();
         let th = v.wz_rad_s * dt_s;
@@ -541,17 +852,15 @@ impl SimCore {
             (a * v.vx_m_s - b * v.vy_m_s, b * v.vx_m_s + a * v.vy_m_s)
         };
         self.pose = self.pose.compose(&Pose2D::new(dx, dy, th));
-        self.time_s += dt_s;
-        Ok(())
     }
 
-    /// The world pose of laser `i`.
+    /// The ground-truth pose of laser `i` in the map frame.
     pub fn laser_pose(&self, i: usize) -> Result<Pose2D, SimError> {
         let l = self.settings.lasers.get(i).ok_or(SimError::NoSuchLaser(i))?;
         Ok(self.pose.compose(&l.mount))
     }
 
-    /// Ray-casts laser `i` at the current pose.
+    /// Ray-casts laser `i` at the current (ground-truth) pose.
     pub fn scan(&mut self, i: usize) -> Result<SimScan, SimError> {
         let origin = self.laser_pose(i)?;
         let l = &self.settings.lasers[i];
@@ -572,7 +881,7 @@ impl SimCore {
                     let t = t + noise.map_or(0.0, |n| n.sample(rng));
                     if t < l.range_min_m {
                         f64::NEG_INFINITY
-                    } else if t > l.range_max_m {
+                    } else if t >= l.range_max_m {
                         f64::INFINITY
                     } else {
                         t
@@ -746,6 +1055,255 @@ mod tests {
         settings.lasers[1].range_max_m = 0.0;
         let e = SimCore::new(settings, Pose2D::default(), World::default()).expect_err("bad");
         assert!(e.to_string().contains("lasers[1].range_max_m"), "{e}");
+    }
+
+    fn moving(vx_m_s: f64, wz_rad_s: f64) -> SimCore {
+        let mut s = sim(World::default());
+        let g = s.settings().geometry;
+        s.set_wheel_command(g.inverse(BodyTwist {
+            vx_m_s,
+            vy_m_s: 0.0,
+            wz_rad_s,
+        }))
+        .expect("finite");
+        s
+    }
+
+    fn close(a: Pose2D, b: Pose2D, tol: f64) -> bool {
+        (a.x_m - b.x_m).abs() < tol && (a.y_m - b.y_m).abs() < tol && wrap_angle(a.yaw_rad - b.yaw_rad).abs() < tol
+    }
+
+    #[test]
+    fn scans_come_at_exactly_the_configured_rate() {
+        // physics at 50 Hz; 20 Hz used to come out as 16.7 Hz (every third tick)
+        for rate_hz in [20.0, 7.0, 25.0, 100.0, 33.0, 60.0] {
+            let mut s = sim(World::default());
+            s.set_scan_rate(rate_hz).expect("valid");
+            let mut stamps = Vec::new();
+            for _ in 0..500 {
+                let t0 = s.time_s();
+                let scans = s.advance(0.02).expect("step");
+                for sc in &scans {
+                    assert!(
+                        sc.stamp_s >= t0 && sc.stamp_s < s.time_s(),
+                        "{} in [{t0}, {})",
+                        sc.stamp_s,
+                        s.time_s()
+                    );
+                }
+                let front: Vec<f64> = scans.iter().filter(|sc| sc.laser == 0).map(|sc| sc.stamp_s).collect();
+                let rear: Vec<f64> = scans.iter().filter(|sc| sc.laser == 1).map(|sc| sc.stamp_s).collect();
+                assert_eq!(front, rear, "both lasers at every scan time");
+                stamps.extend(front);
+            }
+            // scan k at exactly k / rate, none missing up to the end of the 10 s
+            for (k, t) in stamps.iter().enumerate() {
+                assert!((t - k as f64 / rate_hz).abs() < 1e-9, "{rate_hz} Hz: scan {k} at {t}");
+            }
+            let last = stamps.last().copied().expect("scans");
+            assert!(last < s.time_s() && s.time_s() - last <= 1.0 / rate_hz + 1e-9);
+            let measured_hz = (stamps.len() - 1) as f64 / last;
+            assert!((measured_hz - rate_hz).abs() < 1e-6, "{measured_hz} Hz for {rate_hz}");
+        }
+    }
+
+    #[test]
+    fn a_scan_sees_the_pose_at_its_own_time() {
+        let mut w = World::default();
+        w.walls.push(WallSegment {
+            a: (3.0, -5.0),
+            b: (3.0, 5.0),
+        });
+        let mut a = moving(0.5, 0.3);
+        a.world = w.clone();
+        // 0.05 s lies between the 50 Hz ticks 0.04 and 0.06
+        let mut at_005 = Vec::new();
+        for _ in 0..3 {
+            at_005.extend(a.advance(0.02).expect("step").into_iter().filter(|s| s.stamp_s == 0.05));
+        }
+        assert_eq!(at_005.len(), 2);
+        let mut b = moving(0.5, 0.3);
+        b.world = w;
+        b.step(0.05).expect("step");
+        assert_eq!(at_005[0].scan, b.scan(0).expect("scan"));
+        assert_eq!(at_005[1].scan, b.scan(1).expect("scan"));
+        // splitting the step there does not change the trajectory
+        let mut c = moving(0.5, 0.3);
+        c.step(0.06).expect("step");
+        assert!(close(a.pose(), c.pose(), 1e-12), "{:?} {:?}", a.pose(), c.pose());
+    }
+
+    #[test]
+    fn the_scan_schedule_refuses_bad_rates_and_skips_what_step_passed() {
+        let mut s = sim(World::default());
+        for bad in [0.0, -1.0, f64::NAN, f64::INFINITY, 1001.0] {
+            let e = s.set_scan_rate(bad).expect_err("bad rate");
+            assert!(e.to_string().contains("scan_rate_hz"), "{e}");
+        }
+        assert_eq!(s.scan_rate_hz(), DEFAULT_SCAN_RATE_HZ);
+        // step casts nothing; advance then resumes at the next time of the schedule
+        s.step(0.33).expect("step");
+        let scans = s.advance(0.1).expect("step");
+        let stamps: Vec<f64> = scans.iter().filter(|sc| sc.laser == 0).map(|sc| sc.stamp_s).collect();
+        assert_eq!(stamps.len(), 2);
+        assert!(
+            (stamps[0] - 0.35).abs() < 1e-12 && (stamps[1] - 0.4).abs() < 1e-12,
+            "{stamps:?}"
+        );
+        // a new rate starts at the current time
+        s.set_scan_rate(4.0).expect("valid");
+        let t = s.time_s();
+        let scans = s.advance(0.6).expect("step");
+        let stamps: Vec<f64> = scans.iter().filter(|sc| sc.laser == 0).map(|sc| sc.stamp_s).collect();
+        assert_eq!(stamps, vec![t, t + 0.25, t + 0.5]);
+        assert!(s.advance(f64::NAN).is_err());
+    }
+
+    #[test]
+    fn odometry_is_the_truth_seen_from_the_drifting_odom_frame() {
+        let mut s = moving(0.4, 0.2);
+        let frames = FrameSettings {
+            map_to_odom: Pose2D::new(1.0, -2.0, 0.5),
+            drift_x_m_s: 0.01,
+            drift_y_m_s: -0.02,
+            drift_yaw_rad_s: 0.001,
+            ..Default::default()
+        };
+        s.set_frames(frames.clone()).expect("valid");
+        let mut last_odom = s.odom_pose();
+        for _ in 0..200 {
+            s.advance(0.02).expect("step");
+            let t = s.time_s();
+            let want = Pose2D::new(1.0 + 0.01 * t, -2.0 - 0.02 * t, 0.5 + 0.001 * t);
+            assert!(close(s.map_to_odom(), want, 1e-12));
+            assert!(close(s.map_to_odom().compose(&s.odom_pose()), s.pose(), 1e-12));
+            let o = s.odom_pose();
+            assert!(
+                (o.x_m - last_odom.x_m).hypot(o.y_m - last_odom.y_m) < 0.02,
+                "continuous"
+            );
+            last_odom = o;
+        }
+        // the published tree: map -> odom -> base -> laser is the laser's true pose
+        let [m_o, o_b] = s.transforms();
+        assert_eq!(
+            (m_o.parent, m_o.child, o_b.parent, o_b.child),
+            ("map", "odom", "odom", "base_link")
+        );
+        let statics = s.static_transforms();
+        assert_eq!(statics.len(), 2);
+        for (i, e) in statics.iter().enumerate() {
+            assert_eq!(
+                (e.parent, e.child),
+                ("base_link", s.settings().lasers[i].frame_id.as_str())
+            );
+            let chain = m_o.pose.compose(&o_b.pose).compose(&e.pose);
+            assert!(close(chain, s.laser_pose(i).expect("laser"), 1e-12));
+        }
+        // the default frames leave odometry equal to the truth
+        let d = moving(0.4, 0.2);
+        assert_eq!(d.odom_pose(), d.pose());
+    }
+
+    #[test]
+    fn a_relocalization_jumps_map_to_odom_not_odometry() {
+        let mut s = moving(0.5, 0.0);
+        let error = Pose2D::new(0.3, -0.2, 0.1);
+        s.set_frames(FrameSettings {
+            map_to_odom: Pose2D::new(0.5, 0.5, 0.0),
+            relocalization: Some(Relocalization {
+                at_s: 1.0,
+                error_before: error,
+            }),
+            ..Default::default()
+        })
+        .expect("valid");
+        let mut last = (s.map_to_odom(), s.odom_pose());
+        let mut jumps = 0;
+        for _ in 0..100 {
+            s.advance(0.02).expect("step");
+            let believed = s.map_to_odom().compose(&s.odom_pose());
+            if s.time_s() < 1.0 {
+                assert!(close(believed, error.compose(&s.pose()), 1e-12));
+            } else {
+                assert!(close(believed, s.pose(), 1e-12));
+            }
+            let (m, o) = (s.map_to_odom(), s.odom_pose());
+            assert!((o.x_m - last.1.x_m).abs() < 0.011 && (o.y_m - last.1.y_m).abs() < 1e-12);
+            if !close(m, last.0, 1e-9) {
+                jumps += 1;
+                assert!(
+                    close(m, inverse(&error).compose(&last.0), 1e-12),
+                    "the jump removes the error"
+                );
+            }
+            last = (m, o);
+        }
+        assert_eq!(jumps, 1);
+    }
+
+    #[test]
+    fn bad_frames_name_the_field_and_keep_the_old() {
+        let mut s = sim(World::default());
+        let cases = [
+            (
+                FrameSettings {
+                    odom_frame: String::new(),
+                    ..Default::default()
+                },
+                "frames.odom_frame",
+            ),
+            (
+                FrameSettings {
+                    base_frame: "odom".into(),
+                    ..Default::default()
+                },
+                "frames.base_frame",
+            ),
+            (
+                FrameSettings {
+                    base_frame: "laser_front".into(),
+                    ..Default::default()
+                },
+                "frames.base_frame",
+            ),
+            (
+                FrameSettings {
+                    drift_yaw_rad_s: f64::NAN,
+                    ..Default::default()
+                },
+                "frames.drift_yaw_rad_s",
+            ),
+            (
+                FrameSettings {
+                    map_to_odom: Pose2D::new(f64::INFINITY, 0.0, 0.0),
+                    ..Default::default()
+                },
+                "frames.map_to_odom",
+            ),
+            (
+                FrameSettings {
+                    relocalization: Some(Relocalization {
+                        at_s: -1.0,
+                        error_before: Pose2D::default(),
+                    }),
+                    ..Default::default()
+                },
+                "frames.relocalization.at_s",
+            ),
+        ];
+        for (frames, field) in cases {
+            let e = s.set_frames(frames).expect_err("bad");
+            assert!(e.to_string().contains(field), "{e} (want {field})");
+        }
+        assert_eq!(s.frames(), &FrameSettings::default());
+    }
+
+    #[test]
+    fn inverse_undoes_compose() {
+        let p = Pose2D::new(1.5, -0.7, 2.9);
+        assert!(close(inverse(&p).compose(&p), Pose2D::default(), 1e-12));
+        assert!(close(p.compose(&inverse(&p)), Pose2D::default(), 1e-12));
     }
 
     #[cfg(feature = "scenario")]
