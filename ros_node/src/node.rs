@@ -22,6 +22,9 @@ use tokio::task::JoinHandle;
 pub trait Node: Sized + Send + 'static {
     /// Default node name (`-r __node:=` renames it; the stack's section name in parameter files).
     const NAME: &'static str;
+    /// What `--help` says besides the parameters: the topics, services and actions the node
+    /// uses, one per line (`sub  scan_front  sensor_msgs/LaserScan`, ...).
+    const INTERFACES: &'static str = "";
     /// Its parameters.
     type Params: NodeParams;
     /// Why it could not start or stopped.
@@ -63,14 +66,62 @@ pub fn main<N: Node>() -> ExitCode {
     }
 }
 
-/// [`main`]'s body: `args` with the program name first. Arguments outside `--ros-args` are refused.
+/// [`main`]'s body: `args` with the program name first. `--help` or `-h` before any
+/// `--ros-args` prints [`help_text`] and returns (no DDS); other arguments outside `--ros-args`
+/// are refused.
 pub async fn run_from_args<N: Node>(args: impl IntoIterator<Item = String>) -> Result<(), N::Error> {
+    let args: Vec<String> = args.into_iter().collect();
+    if args
+        .iter()
+        .skip(1)
+        .take_while(|a| *a != "--ros-args")
+        .any(|a| a == "--help" || a == "-h")
+    {
+        print!("{}", help_text::<N>());
+        return Ok(());
+    }
     let (rt, params, user) = NodeRuntime::from_args::<N::Params>(N::NAME, args)?;
     if let Some(a) = user.first() {
         return Err(RuntimeError::UnexpectedArgument(a.clone()).into());
     }
     let mut node = N::configure(&params)?;
     node.run(rt, params).await
+}
+
+/// The `--help` text of node `N`: usage, [`Node::INTERFACES`], and every parameter with its
+/// type, default, range and whether it is read-only.
+pub fn help_text<N: Node>() -> String {
+    use std::fmt::Write as _;
+    let mut out = format!(
+        "{name}: an omninav ROS 2 node\n\nusage: {name} [--ros-args [-p NAME:=VALUE] [--params-file FILE] \
+         [-r FROM:=TO] [-r __node:=NAME] [-r __ns:=NS]]\n",
+        name = N::NAME
+    );
+    if !N::INTERFACES.is_empty() {
+        out.push_str("\ninterfaces (names relative to the node's namespace; `~/` = the node's own):\n");
+        for line in N::INTERFACES.lines() {
+            let _ = writeln!(out, "  {}", line.trim());
+        }
+    }
+    out.push_str("\nparameters (name  type  default  range  description):\n");
+    let defaults = N::Params::default();
+    for spec in N::Params::specs() {
+        let _ = writeln!(
+            out,
+            "  {}  {}  {}  {}{}  {}",
+            spec.name,
+            spec.type_name,
+            spec.get(&defaults).describe(),
+            if spec.range.is_some() {
+                spec.range_text()
+            } else {
+                "-".into()
+            },
+            if spec.read_only { "  read-only" } else { "" },
+            spec.description
+        );
+    }
+    out
 }
 
 /// A node that stopped with an error (or panicked, or did not stop in time).
