@@ -1,5 +1,6 @@
-//! The `obstacle_layer` node (feature `node`): both laser scans and the robot pose (odometry) in,
-//! [`ObstacleLayer`] in the middle, `obstacles` (omninav_msgs/ObstacleArray) and
+//! The `obstacle_layer` node (feature `node`): the scans of `scan_topics`, each placed by TF
+//! (`global_frame <- header.frame_id` and `global_frame <- robot_base_frame` at its stamp), into
+//! [`ObstacleLayer`], `obstacles` (omninav_msgs/ObstacleArray) and
 //! `obstacle_markers` (visualization_msgs/MarkerArray) and `~/published_footprint`
 //! (geometry_msgs/PolygonStamped, as Nav2's `<costmap>/published_footprint`) out, and a Nav2-style
 //! clear service `~/clear_entirely_obstacle_layer` (nav2_msgs/srv/ClearEntireCostmap, as Nav2's
@@ -14,22 +15,22 @@
 //! # Ok(()) }
 //! ```
 
-use crate::layer::{LayerError, LayerSettings, ObstacleLayer, ScanView};
+use crate::layer::{LayerError, LayerSettings, ObstacleLayer, ScanPlacement, ScanView};
 use crate::{Footprint, ObstacleSet, Pose2D, CIRCLE_VERTICES};
 use futures::StreamExt;
 use interfaces::builtin_interfaces::{Duration as RosDuration, Time};
 use interfaces::geometry_msgs::{Point32, Polygon, PolygonStamped, Pose, Vector3};
 use interfaces::nav2_msgs::{ClearEntireCostmap, ClearEntireCostmapResponse};
-use interfaces::nav_msgs::Odometry;
 use interfaces::omninav_msgs::{Obstacle, ObstacleArray};
 use interfaces::sensor_msgs::LaserScan;
 use interfaces::std_msgs::{ColorRGBA, Header};
-use interfaces::tf2_msgs::TFMessage;
 use interfaces::visualization_msgs::{Marker, MarkerArray};
 use params::{NodeParams, ParamError, ParamSpec, Params};
+use ros_node::tf::{tf_time, TfHandle, TfListener};
 use ros_node::{qos, Node, NodeRuntime};
 use std::collections::HashMap;
 use std::time::{Duration, Instant};
+use tf_buffer::{TfBufferSettings, TfError, Time as TfTime};
 use thiserror::Error;
 
 /// Why the node stopped with an error.
@@ -64,16 +65,24 @@ pub struct ObstacleLayerParams {
     pub known_obstacles: Vec<f64>,
     /// `publish_rate_hz`: rate of `obstacles` and `obstacle_markers` (Hz), [0.5, 200], default 20.
     pub publish_rate_hz: f64,
-    /// `global_frame`: frame of the odometry pose and of the output, default `odom`.
+    /// `reorder_tolerance_s`: a scan this much older than its laser's newest is dropped (s),
+    /// [0, 3600], default 0.5.
+    pub reorder_tolerance_s: f64,
+    /// `max_beams`: a scan with more beams is refused, [1, 1000000], default 20000.
+    pub max_beams: usize,
+    /// `max_lasers`: lasers (frames) tracked at most, [1, 1024], default 16.
+    pub max_lasers: usize,
+    /// `scan_topics`: the LaserScan topics (read-only), default `[scan_front, scan_rear]` (our
+    /// simulator's two lasers).
+    pub scan_topics: Vec<String>,
+    /// `global_frame`: frame the scans are placed in and the obstacles published in (read-only),
+    /// default `odom`.
     pub global_frame: String,
-    /// `base_frame`: robot frame of the laser mounts, default `base_link`.
-    pub base_frame: String,
-    /// `laser_frames`: lasers whose mount is known without tf (read-only).
-    pub laser_frames: Vec<String>,
-    /// `laser_poses`: their mounts base_frame -> laser, flat [x, y, yaw, ...] (read-only).
-    pub laser_poses: Vec<f64>,
-    /// `use_tf_static`: learn or update mounts from `/tf_static` base_frame -> laser (read-only), default true.
-    pub use_tf_static: bool,
+    /// `robot_base_frame`: the robot's frame in TF (read-only), default `base_link`.
+    pub robot_base_frame: String,
+    /// `transform_tolerance`: TF data up to this old is used for a scan or the robot pose (s),
+    /// [0, 10], default 0.3 (Nav2's costmap default).
+    pub transform_tolerance_s: f64,
     /// `publish_markers`: publish the MarkerArray, default true.
     pub publish_markers: bool,
     /// `robot_radius`: radius of the circular footprint published as `~/published_footprint` (m),
@@ -95,13 +104,15 @@ impl Default for ObstacleLayerParams {
             min_points_per_circle: s.min_points_per_circle,
             merge_tolerance_m: s.merge_tolerance_m,
             max_memory: s.max_memory,
+            reorder_tolerance_s: s.reorder_tolerance_s,
+            max_beams: s.max_beams,
+            max_lasers: s.max_lasers,
             known_obstacles: Vec::new(),
             publish_rate_hz: 20.0,
+            scan_topics: vec!["scan_front".into(), "scan_rear".into()],
             global_frame: "odom".into(),
-            base_frame: "base_link".into(),
-            laser_frames: vec!["laser_front".into(), "laser_rear".into()],
-            laser_poses: vec![0.35, 0.0, 0.0, -0.35, 0.0, std::f64::consts::PI],
-            use_tf_static: true,
+            robot_base_frame: "base_link".into(),
+            transform_tolerance_s: 0.3,
             publish_markers: true,
             robot_radius_m: 0.2,
             footprint_points: Vec::new(),
@@ -176,39 +187,54 @@ impl NodeParams for ObstacleLayerParams {
             )
             .range(0.5, 200.0),
             Self::param(
+                "reorder_tolerance_s",
+                "drop a scan this much older than the newest of its laser (s)",
+                |p| &p.reorder_tolerance_s,
+                |p| &mut p.reorder_tolerance_s,
+            )
+            .range(0.0, 3600.0),
+            Self::param(
+                "max_beams",
+                "refuse a scan with more beams",
+                |p| &p.max_beams,
+                |p| &mut p.max_beams,
+            )
+            .range(1.0, 1e6),
+            Self::param(
+                "max_lasers",
+                "lasers (frames) tracked at most",
+                |p| &p.max_lasers,
+                |p| &mut p.max_lasers,
+            )
+            .range(1.0, 1024.0),
+            Self::param(
+                "scan_topics",
+                "sensor_msgs/LaserScan topics, each scan placed by TF from its header.frame_id",
+                |p| &p.scan_topics,
+                |p| &mut p.scan_topics,
+            )
+            .read_only(),
+            Self::param(
                 "global_frame",
-                "frame of the odometry pose and the output",
+                "frame the scans are placed in and the obstacles published in",
                 |p| &p.global_frame,
                 |p| &mut p.global_frame,
-            ),
-            Self::param(
-                "base_frame",
-                "robot frame of the laser mounts",
-                |p| &p.base_frame,
-                |p| &mut p.base_frame,
-            ),
-            Self::param(
-                "laser_frames",
-                "lasers with a mount known without tf",
-                |p| &p.laser_frames,
-                |p| &mut p.laser_frames,
             )
             .read_only(),
             Self::param(
-                "laser_poses",
-                "their mounts base_frame -> laser, flat [x m, y m, yaw rad, ...]",
-                |p| &p.laser_poses,
-                |p| &mut p.laser_poses,
+                "robot_base_frame",
+                "the robot's frame in TF (d_max_m and the footprint are around it)",
+                |p| &p.robot_base_frame,
+                |p| &mut p.robot_base_frame,
             )
-            .range(-100.0, 100.0)
             .read_only(),
             Self::param(
-                "use_tf_static",
-                "learn or update laser mounts from /tf_static",
-                |p| &p.use_tf_static,
-                |p| &mut p.use_tf_static,
+                "transform_tolerance",
+                "use TF data up to this old for a scan or the robot pose (s)",
+                |p| &p.transform_tolerance_s,
+                |p| &mut p.transform_tolerance_s,
             )
-            .read_only(),
+            .range(0.0, 10.0),
             Self::param(
                 "publish_markers",
                 "publish obstacle_markers",
@@ -224,7 +250,7 @@ impl NodeParams for ObstacleLayerParams {
             .range(0.0, 10.0),
             Self::param(
                 "footprint_points",
-                "footprint polygon in base_frame, flat [x m, y m, ...]; empty = circle of robot_radius",
+                "footprint polygon in robot_base_frame, flat [x m, y m, ...]; empty = circle of robot_radius",
                 |p| &p.footprint_points,
                 |p| &mut p.footprint_points,
             )
@@ -232,18 +258,41 @@ impl NodeParams for ObstacleLayerParams {
         ]
     }
 
+    fn renamed() -> &'static [(&'static str, &'static str)] {
+        &[("base_frame", "robot_base_frame")]
+    }
+
     fn validate(&self) -> Result<(), ParamError> {
         self.settings().validate().map_err(|e| match e {
             LayerError::Invalid { field, message } => ParamError::invalid(field, message),
             other => ParamError::invalid("d_max_m", other.to_string()),
         })?;
-        if self.laser_poses.len() != 3 * self.laser_frames.len() {
+        if self.scan_topics.is_empty() || self.scan_topics.iter().any(String::is_empty) {
             return Err(ParamError::invalid(
-                "laser_poses",
-                format!(
-                    "must hold 3 values per laser_frames entry ({} frames)",
-                    self.laser_frames.len()
-                ),
+                "scan_topics",
+                "must name at least one topic, none empty",
+            ));
+        }
+        if let Some(t) = self
+            .scan_topics
+            .iter()
+            .enumerate()
+            .find_map(|(i, t)| self.scan_topics[..i].contains(t).then_some(t))
+        {
+            return Err(ParamError::invalid("scan_topics", format!("`{t}` is listed twice")));
+        }
+        for (key, frame) in [
+            ("global_frame", &self.global_frame),
+            ("robot_base_frame", &self.robot_base_frame),
+        ] {
+            if frame.is_empty() {
+                return Err(ParamError::invalid(key, "must not be empty"));
+            }
+        }
+        if self.global_frame == self.robot_base_frame {
+            return Err(ParamError::invalid(
+                "robot_base_frame",
+                format!("must differ from global_frame `{}`", self.global_frame),
             ));
         }
         if !self.known_obstacles.len().is_multiple_of(3) {
@@ -274,10 +323,13 @@ impl ObstacleLayerParams {
             min_points_per_circle: self.min_points_per_circle,
             merge_tolerance_m: self.merge_tolerance_m,
             max_memory: self.max_memory,
+            reorder_tolerance_s: self.reorder_tolerance_s,
+            max_beams: self.max_beams,
+            max_lasers: self.max_lasers,
         }
     }
 
-    /// The footprint in `base_frame`: `footprint_points` when given, else the circle of
+    /// The footprint in `robot_base_frame`: `footprint_points` when given, else the circle of
     /// `robot_radius` ([`CIRCLE_VERTICES`] vertices, as Nav2's).
     pub fn footprint(&self) -> Result<Footprint, LayerError> {
         if self.footprint_points.is_empty() {
@@ -379,22 +431,55 @@ pub fn to_markers(set: &ObstacleSet, frame: &str, stamp: Time) -> MarkerArray {
     MarkerArray { markers }
 }
 
-struct Warn(HashMap<String, Instant>);
+/// How long a warning about one key (a frame, an endpoint) stays quiet after it was given.
+const WARN_EVERY: Duration = Duration::from_secs(10);
+
+/// Rate-limited warnings: one per key, then at most one per [`WARN_EVERY`], saying how many
+/// were suppressed since.
+#[derive(Default)]
+struct Warn(HashMap<String, (Instant, u64)>);
 
 impl Warn {
-    fn ready(&mut self, key: &str) -> bool {
+    /// Logs `message` for `key` unless one was logged less than [`WARN_EVERY`] ago.
+    fn warn(&mut self, key: &str, message: impl FnOnce() -> String) {
         let now = Instant::now();
-        match self.0.get(key) {
-            Some(t) if now.duration_since(*t) < Duration::from_secs(5) => false,
-            _ => {
-                self.0.insert(key.to_string(), now);
-                true
+        match self.0.get_mut(key) {
+            Some((t, quiet)) if now.duration_since(*t) < WARN_EVERY => *quiet += 1,
+            Some((t, quiet)) => {
+                tracing::warn!(
+                    "{} ({} more like it in the last {:?})",
+                    message(),
+                    quiet,
+                    now.duration_since(*t)
+                );
+                *t = now;
+                *quiet = 0;
+            }
+            None => {
+                tracing::warn!("{}", message());
+                self.0.insert(key.to_string(), (now, 0));
             }
         }
     }
 }
 
-/// The `obstacle_layer` node: the layer (its detections and mounts) outlives one participant.
+/// Where a scan stamped `time` in `frame` is: the laser's and the base's poses in `global_frame`
+/// from TF (each with data up to `transform_tolerance` old). Never an assumed mount.
+fn placement(tf: &TfHandle, p: &ObstacleLayerParams, frame: &str, time: TfTime) -> Result<ScanPlacement, TfError> {
+    let pose = |source: &str| {
+        tf.lookup(&p.global_frame, source, time, p.transform_tolerance_s)
+            .map(|t| {
+                let (x, y, yaw) = t.xy_yaw();
+                Pose2D::new(x, y, yaw)
+            })
+    };
+    Ok(ScanPlacement {
+        sensor: pose(frame)?,
+        base: pose(&p.robot_base_frame)?,
+    })
+}
+
+/// The `obstacle_layer` node: the layer (its detections per laser) outlives one participant.
 #[derive(Debug)]
 pub struct ObstacleLayerNode {
     layer: ObstacleLayer,
@@ -402,17 +487,21 @@ pub struct ObstacleLayerNode {
 
 impl Node for ObstacleLayerNode {
     const NAME: &'static str = "obstacle_layer";
+    const INTERFACES: &'static str =
+        "sub  <each of scan_topics>  sensor_msgs/LaserScan, best effort 5, placed by TF at its stamp
+        sub  /tf, /tf_static        tf2_msgs/TFMessage (global_frame <- robot_base_frame, <- each scan frame)
+        sub  known_obstacles        omninav_msgs/ObstacleArray, reliable 10
+        pub  obstacles              omninav_msgs/ObstacleArray in global_frame at publish_rate_hz, reliable 10
+        pub  obstacle_markers       visualization_msgs/MarkerArray (publish_markers), reliable 10
+        pub  ~/published_footprint  geometry_msgs/PolygonStamped in global_frame, reliable 10
+        srv  ~/clear_entirely_obstacle_layer  nav2_msgs/srv/ClearEntireCostmap";
     type Params = ObstacleLayerParams;
     type Error = NodeError;
 
     fn configure(params: &Params<ObstacleLayerParams>) -> Result<Self, NodeError> {
-        let p = params.get();
-        let mut layer = ObstacleLayer::new(p.settings())?;
-        for (i, f) in p.laser_frames.iter().enumerate() {
-            let m = &p.laser_poses[3 * i..3 * i + 3];
-            layer.set_mount(f, Pose2D::new(m[0], m[1], m[2]))?;
-        }
-        Ok(ObstacleLayerNode { layer })
+        Ok(ObstacleLayerNode {
+            layer: ObstacleLayer::new(params.get().settings())?,
+        })
     }
 
     fn run(
@@ -426,17 +515,17 @@ impl Node for ObstacleLayerNode {
 
 /// Runs `obstacle_layer` on `rt` until `rt.shutdown()` fires.
 ///
-/// Topics: subscribes `scan_front` and `scan_rear` (LaserScan, best effort 5), `odom`
-/// (nav_msgs/Odometry, best effort 5: the robot pose in `global_frame`), `known_obstacles` (ObstacleArray:
-/// replaces the topic part of the known list; the parameter part stays) and `/tf_static`
-/// (laser mounts); publishes `obstacles` (ObstacleArray in `global_frame`, reliable 10),
-/// `obstacle_markers` (MarkerArray) and `~/published_footprint` (PolygonStamped: the footprint at
-/// the latest odometry pose, in `global_frame`, reliable 10) at `publish_rate_hz`, from the first
-/// odometry on; serves
-/// `~/clear_entirely_obstacle_layer` (nav2_msgs/srv/ClearEntireCostmap): forgets every scan
-/// detection and publishes at once. Scans are stamped with the node clock at arrival (so decay
-/// works whatever the sender's clock); a scan before any odometry, or in a frame with no known
-/// mount, is dropped with a (throttled) warning.
+/// Topics: subscribes every topic of `scan_topics` (sensor_msgs/LaserScan, best effort 5),
+/// `/tf` and `/tf_static` (the robot pose `global_frame <- robot_base_frame` and each scan's
+/// `global_frame <- header.frame_id` at its `header.stamp`; stamp 0 = the latest TF and the
+/// node's clock), `known_obstacles` (ObstacleArray: replaces the topic part of the known list;
+/// the parameter part stays); publishes `obstacles` (ObstacleArray in `global_frame`, reliable
+/// 10), `obstacle_markers` (MarkerArray) and `~/published_footprint` (PolygonStamped: the
+/// footprint at the latest robot pose, in `global_frame`, reliable 10) at `publish_rate_hz`,
+/// once TF gives the robot pose; serves `~/clear_entirely_obstacle_layer`
+/// (nav2_msgs/srv/ClearEntireCostmap): forgets every scan detection and publishes at once.
+/// A scan TF cannot place (unknown frame, no data at its stamp within `transform_tolerance`)
+/// or the core refuses is dropped, never integrated, with a warning per frame (rate-limited).
 async fn run_obstacle_layer(
     layer: &mut ObstacleLayer,
     mut rt: NodeRuntime,
@@ -452,146 +541,95 @@ async fn run_obstacle_layer(
     let markers_pub = rt.publisher::<MarkerArray>("obstacle_markers", qos::reliable(10))?;
     let footprint_pub = rt.publisher::<PolygonStamped>("~/published_footprint", qos::reliable(10))?;
     let mut footprint = p.footprint()?;
-    let front = rt.subscription::<LaserScan>("scan_front", qos::sensor_data())?;
-    let rear = rt.subscription::<LaserScan>("scan_rear", qos::sensor_data())?;
-    // Best effort: matches reliable and best-effort odometry publishers alike (a reliable reader
-    // would never connect to a best-effort source); only the latest pose matters here.
-    let odom = rt.subscription::<Odometry>("odom", qos::sensor_data())?;
+    let mut scan_subs = Vec::with_capacity(p.scan_topics.len());
+    for topic in &p.scan_topics {
+        scan_subs.push(rt.subscription::<LaserScan>(topic, qos::sensor_data())?);
+    }
     let known_sub = rt.subscription::<ObstacleArray>("known_obstacles", qos::reliable(10))?;
-    let tf_static = if p.use_tf_static {
-        Some(rt.subscription::<TFMessage>("/tf_static", qos::tf_static())?)
-    } else {
-        None
-    };
+    let listener = TfListener::new(&mut rt, TfBufferSettings::default())?;
+    let tf = listener.handle();
     let clear = rt.service_server::<ClearEntireCostmap>("~/clear_entirely_obstacle_layer")?;
+    let resolved: Vec<String> = p.scan_topics.iter().map(|t| rt.resolve(t)).collect::<Result<_, _>>()?;
     tracing::info!(
-        "obstacle_layer: {} + {} -> {}; footprint {}; clear service {}",
-        rt.resolve("scan_front")?,
-        rt.resolve("scan_rear")?,
+        "obstacle_layer: {} placed by TF in `{}` (robot `{}`) -> {}; footprint {}; clear service {}",
+        resolved.join(", "),
+        p.global_frame,
+        p.robot_base_frame,
         rt.resolve("obstacles")?,
         rt.resolve("~/published_footprint")?,
         rt.resolve("~/clear_entirely_obstacle_layer")?
     );
 
     let shutdown = rt.shutdown();
-    let mut warn = Warn(HashMap::new());
-    let mut pose: Option<Pose2D> = None;
-    let mut front_s = std::pin::pin!(front.async_stream());
-    let mut rear_s = std::pin::pin!(rear.async_stream());
-    let mut odom_s = std::pin::pin!(odom.async_stream());
+    let mut warn = Warn::default();
+    let mut scans = futures::stream::select_all(
+        scan_subs
+            .iter()
+            .enumerate()
+            .map(|(i, s)| s.async_stream().map(move |m| (i, m)).boxed()),
+    );
     let mut known_s = std::pin::pin!(known_sub.async_stream());
-    let mut tf_s = match &tf_static {
-        Some(s) => s.async_stream().boxed(),
-        None => futures::stream::pending().boxed(),
-    };
     let mut clear_s = std::pin::pin!(clear.requests());
     let mut rate = clock.rate(Duration::from_secs_f64(1.0 / p.publish_rate_hz));
     let mut version = params.version();
 
     loop {
         let mut publish = false;
-        let scan = tokio::select! {
+        tokio::select! {
             _ = shutdown.wait() => break,
-            _ = rate.tick() => { publish = true; None }
-            m = front_s.next() => m,
-            m = rear_s.next() => m,
-            m = odom_s.next() => {
-                match m {
-                    Some(Ok((o, _))) => {
-                        let (x, y, yaw) = o.pose.pose.xy_yaw();
-                        if o.header.frame_id != p.global_frame {
-                            if warn.ready("odom frame") {
-                                tracing::warn!(
-                                    "odom in frame `{}` but global_frame is `{}`: ignored",
-                                    o.header.frame_id, p.global_frame
-                                );
-                            }
-                        } else if !(x.is_finite() && y.is_finite() && yaw.is_finite()) {
-                            if warn.ready("odom nan") {
-                                tracing::warn!("odom pose is not finite: ignored");
-                            }
-                        } else {
-                            pose = Some(Pose2D::new(x, y, yaw));
-                        }
-                    }
-                    Some(Err(e)) => tracing::warn!("odom: {e}"),
-                    None => break,
-                }
-                None
-            }
-            m = known_s.next() => {
-                match m {
-                    Some(Ok((a, _))) if a.header.frame_id == p.global_frame || a.header.frame_id.is_empty() => {
-                        known_topic = a.obstacles.iter().map(|o| [o.x, o.y, o.radius]).collect();
-                        let all: Vec<[f64; 3]> = known_param.iter().chain(known_topic.iter()).copied().collect();
-                        if let Err(e) = layer.set_known_at(&all, clock.now_s()) {
-                            tracing::warn!("known_obstacles refused: {e}");
-                        }
-                    }
-                    Some(Ok((a, _))) => tracing::warn!(
-                        "known_obstacles in frame `{}`, not `{}`: ignored", a.header.frame_id, p.global_frame
-                    ),
-                    Some(Err(e)) => tracing::warn!("known_obstacles: {e}"),
-                    None => break,
-                }
-                None
-            }
-            m = tf_s.next() => {
-                if let Some(Ok((tf, _))) = m {
-                    for t in &tf.transforms {
-                        if t.header.frame_id == p.base_frame {
-                            let tr = &t.transform.translation;
-                            let yaw = interfaces::quaternion_to_yaw(&t.transform.rotation);
-                            match layer.set_mount(&t.child_frame_id, Pose2D::new(tr.x, tr.y, yaw)) {
-                                Ok(()) => tracing::debug!("mount of {} from /tf_static", t.child_frame_id),
-                                Err(e) => tracing::warn!("/tf_static {}: {e}", t.child_frame_id),
+            _ = rate.tick() => publish = true,
+            m = scans.next() => match m {
+                Some((i, Ok((s, _)))) => {
+                    let frame = s.header.frame_id.as_str();
+                    let stamp = tf_time(&s.header.stamp);
+                    let stamp_s = if stamp == TfTime::LATEST { clock.now_s() } else { stamp.as_nanos() as f64 * 1e-9 };
+                    match placement(&tf, &p, frame, stamp) {
+                        Err(e) => warn.warn(frame, || format!(
+                            "scan on {} in `{frame}` dropped: no transform to `{}`: {e}",
+                            resolved[i], p.global_frame
+                        )),
+                        Ok(at) => {
+                            let view = ScanView {
+                                frame_id: frame,
+                                stamp_s,
+                                angle_min_rad: f64::from(s.angle_min),
+                                angle_increment_rad: f64::from(s.angle_increment),
+                                range_min_m: f64::from(s.range_min),
+                                range_max_m: f64::from(s.range_max),
+                                ranges_m: &s.ranges,
+                            };
+                            if let Err(e) = layer.process_scan(&view, at) {
+                                warn.warn(frame, || format!("{} : {e}", resolved[i]));
                             }
                         }
                     }
                 }
-                None
-            }
-            r = clear_s.next() => {
-                match r {
-                    Some((id, _req)) => {
-                        let n = layer.clear_scan_obstacles();
-                        tracing::info!("clear_entirely_obstacle_layer: {n} detections forgotten");
-                        clear.reply(id, ClearEntireCostmapResponse::default());
-                        publish = true;
+                Some((i, Err(e))) => warn.warn(&resolved[i], || format!("{}: unreadable scan: {e}", resolved[i])),
+                None => break,
+            },
+            m = known_s.next() => match m {
+                Some(Ok((a, _))) if a.header.frame_id == p.global_frame || a.header.frame_id.is_empty() => {
+                    known_topic = a.obstacles.iter().map(|o| [o.x, o.y, o.radius]).collect();
+                    let all: Vec<[f64; 3]> = known_param.iter().chain(known_topic.iter()).copied().collect();
+                    if let Err(e) = layer.set_known_at(&all, clock.now_s()) {
+                        tracing::warn!("known_obstacles refused: {e}");
                     }
-                    None => break,
                 }
-                None
-            }
-        };
-
-        if let Some(m) = scan {
-            match m {
-                Ok((s, _)) => match pose {
-                    None => {
-                        if warn.ready("no pose") {
-                            tracing::warn!("scan in `{}` dropped: no odometry yet", s.header.frame_id);
-                        }
-                    }
-                    Some(robot) => {
-                        let view = ScanView {
-                            frame_id: &s.header.frame_id,
-                            stamp_s: clock.now_s(),
-                            angle_min_rad: s.angle_min as f64,
-                            angle_increment_rad: s.angle_increment as f64,
-                            range_min_m: s.range_min as f64,
-                            range_max_m: s.range_max as f64,
-                            ranges_m: &s.ranges,
-                        };
-                        if let Err(e) = layer.process_scan(&view, robot) {
-                            if warn.ready(&s.header.frame_id) {
-                                tracing::warn!("{e}");
-                            }
-                        }
-                    }
-                },
-                Err(e) => tracing::warn!("scan: {e}"),
-            }
+                Some(Ok((a, _))) => tracing::warn!(
+                    "known_obstacles in frame `{}`, not `{}`: ignored", a.header.frame_id, p.global_frame
+                ),
+                Some(Err(e)) => tracing::warn!("known_obstacles: {e}"),
+                None => break,
+            },
+            r = clear_s.next() => match r {
+                Some((id, _req)) => {
+                    let n = layer.clear_scan_obstacles();
+                    tracing::info!("clear_entirely_obstacle_layer: {n} detections forgotten");
+                    clear.reply(id, ClearEntireCostmapResponse::default());
+                    publish = true;
+                }
+                None => break,
+            },
         }
 
         if params.version() != version {
@@ -620,16 +658,33 @@ async fn run_obstacle_layer(
         }
 
         if publish {
-            let Some(robot) = pose else { continue };
+            let robot = match tf.lookup(
+                &p.global_frame,
+                &p.robot_base_frame,
+                TfTime::LATEST,
+                p.transform_tolerance_s,
+            ) {
+                Ok(t) => {
+                    let (x, y, yaw) = t.xy_yaw();
+                    Pose2D::new(x, y, yaw)
+                }
+                Err(e) => {
+                    warn.warn("robot pose", || {
+                        format!(
+                            "nothing published: no robot pose `{}` in `{}`: {e}",
+                            p.robot_base_frame, p.global_frame
+                        )
+                    });
+                    continue;
+                }
+            };
             let set = layer.obstacles(clock.now_s(), robot);
             let stamp = clock.now();
             if let Err(e) = obstacles_pub
                 .async_publish(to_obstacle_array(&set, &p.global_frame, stamp))
                 .await
             {
-                if warn.ready("publish") {
-                    tracing::warn!("obstacles: {e}");
-                }
+                warn.warn("publish", || format!("obstacles: {e}"));
             }
             if p.publish_markers {
                 let _ = markers_pub
@@ -638,12 +693,11 @@ async fn run_obstacle_layer(
             }
             let polygon = to_polygon_stamped(&footprint.at(robot), &p.global_frame, stamp);
             if let Err(e) = footprint_pub.async_publish(polygon).await {
-                if warn.ready("footprint") {
-                    tracing::warn!("published_footprint: {e}");
-                }
+                warn.warn("footprint", || format!("published_footprint: {e}"));
             }
         }
     }
+    drop(listener);
     tracing::info!("obstacle_layer: shut down");
     Ok(())
 }

@@ -2,17 +2,18 @@
 //! node its own Context): on the paper's corridor its circles cover every in-range scan point of
 //! both lasers within R + 1e-3 m (known circles: within merge_tolerance_m + 1e-3 m) and every scan
 //! circle lies within R + 1e-3 m of a wall or obstacle of the scenario; the clear service empties
-//! the scan obstacles, and a scan in an unknown frame adds nothing; `~/published_footprint` is the
-//! footprint polygon at the odometry pose in `global_frame`, only once a pose came, and follows a
-//! `robot_radius` set at run time. Domains 32, 33 and 60.
+//! the scan obstacles, and a scan in a frame TF does not know adds nothing; `~/published_footprint`
+//! is the footprint polygon at the TF pose `global_frame <- robot_base_frame`, only once TF has
+//! it, and follows a `robot_radius` set at run time. Domains 100, 101 and 102.
 
 use futures::StreamExt;
-use interfaces::geometry_msgs::{PolygonStamped, Pose};
+use interfaces::geometry_msgs::{PolygonStamped, TransformStamped};
 use interfaces::nav2_msgs::{ClearEntireCostmap, ClearEntireCostmapRequest};
 use interfaces::nav_msgs::Odometry;
 use interfaces::omninav_msgs::{Obstacle, ObstacleArray};
 use interfaces::sensor_msgs::LaserScan;
 use interfaces::std_msgs::Header;
+use interfaces::tf2_msgs::TFMessage;
 use interfaces::visualization_msgs::{Marker, MarkerArray};
 use mecanum_base::node::{MecanumSim, MecanumSimParams};
 use obstacle_layer::node::{ObstacleLayerNode, ObstacleLayerParams};
@@ -39,16 +40,13 @@ where
     .unwrap_or_else(|_| panic!("timed out waiting for {what}"))
 }
 
-/// Odometry of a robot standing at (x m, y m, yaw rad) in `frame`.
-fn odom_at(frame: &str, x: f64, y: f64, yaw: f64) -> Odometry {
-    Odometry {
-        header: Header::new(Default::default(), frame),
-        child_frame_id: "base_link".into(),
-        pose: interfaces::geometry_msgs::PoseWithCovariance {
-            pose: Pose::from_xy_yaw(x, y, yaw),
-            ..Default::default()
-        },
-        ..Default::default()
+/// Static transforms `(parent, child, x m, y m, yaw rad)` as one `/tf_static` message.
+fn statics(edges: &[(&str, &str, f64, f64, f64)]) -> TFMessage {
+    TFMessage {
+        transforms: edges
+            .iter()
+            .map(|(p, c, x, y, yaw)| TransformStamped::planar(Default::default(), p, c, *x, *y, *yaw))
+            .collect(),
     }
 }
 
@@ -91,7 +89,7 @@ fn scan_points(s: &LaserScan, mount: (f64, f64, f64), robot: (f64, f64, f64), d_
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn circles_cover_the_corridor_scans() {
-    const D: u16 = 32;
+    const D: u16 = 100;
     let scenario_path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../scenarios/paper_corridor.yaml");
     let sc = Scenario::load(&scenario_path).expect("corridor");
     let known: Vec<f64> = sc.obstacles.iter().flatten().copied().collect();
@@ -215,17 +213,17 @@ async fn circles_cover_the_corridor_scans() {
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn clear_service_empties_and_unknown_frames_add_nothing() {
-    const D: u16 = 33;
+    const D: u16 = 101;
     let (layer_rt, layer_p) = NodeRuntime::new::<ObstacleLayerParams>(
-        NodeConfig::new("obstacle_layer", D)
-            .param("decay_s", ParamValue::Double(60.0))
-            .param("use_tf_static", ParamValue::Boolean(false)),
+        NodeConfig::new("obstacle_layer", D).param("decay_s", ParamValue::Double(60.0)),
     )
     .expect("layer");
     let stop = layer_rt.shutdown();
     let layer = ros_node::spawn_on::<ObstacleLayerNode>(layer_rt, layer_p).expect("layer");
     let (mut probe, _) = NodeRuntime::new::<NoParams>(NodeConfig::new("probe", D)).expect("probe");
-    let odom_pub = probe.publisher::<Odometry>("odom", qos::reliable(10)).expect("pub");
+    let tf_pub = probe
+        .publisher::<TFMessage>("/tf_static", qos::tf_static())
+        .expect("pub");
     let scan_pub = probe
         .publisher::<LaserScan>("scan_front", qos::sensor_data())
         .expect("pub");
@@ -253,13 +251,17 @@ async fn clear_service_empties_and_unknown_frames_add_nothing() {
         ranges: wall.clone(),
         ..Default::default()
     };
-    let odom = odom_at("odom", 0.0, 0.0, 0.0);
+    // the robot and its front laser in TF only (stamp 0 scans: the latest transforms)
+    let tf = statics(&[
+        ("odom", "base_link", 0.0, 0.0, 0.0),
+        ("base_link", "laser_front", 0.35, 0.0, 0.0),
+    ]);
+    let _ = tf_pub.async_publish(tf).await;
     let n_scan = |a: &ObstacleArray| a.obstacles.iter().filter(|o| o.source == Obstacle::SOURCE_SCAN).count();
 
-    // odometry and a wall scan until the wall shows up
+    // a wall scan until the wall shows up
     tokio::time::timeout(T, async {
         loop {
-            let _ = odom_pub.async_publish(odom.clone()).await;
             let _ = scan_pub.async_publish(scan("laser_front")).await;
             if let Ok(Some(Ok((a, _)))) = tokio::time::timeout(Duration::from_millis(200), obstacles.next()).await {
                 if n_scan(&a) > 0 {
@@ -287,7 +289,7 @@ async fn clear_service_empties_and_unknown_frames_add_nothing() {
     .await
     .expect("not cleared");
 
-    // scans in a frame with no known mount are dropped
+    // scans in a frame TF does not know are dropped
     for _ in 0..10 {
         let _ = scan_pub.async_publish(scan("mystery_laser")).await;
         tokio::time::sleep(Duration::from_millis(30)).await;
@@ -300,21 +302,22 @@ async fn clear_service_empties_and_unknown_frames_add_nothing() {
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn published_footprint_is_the_radius_polygon_at_the_odometry_pose() {
-    const D: u16 = 60;
+async fn published_footprint_is_the_radius_polygon_at_the_tf_pose() {
+    const D: u16 = 102;
     let (layer_rt, layer_p) = NodeRuntime::new::<ObstacleLayerParams>(
         NodeConfig::new("obstacle_layer", D)
             .param("robot_radius", ParamValue::Double(0.3))
             .param("global_frame", ParamValue::String("world".into()))
-            .param("use_tf_static", ParamValue::Boolean(false)),
+            .param("robot_base_frame", ParamValue::String("base_footprint".into())),
     )
     .expect("layer");
     let tune = layer_p.clone();
     let stop = layer_rt.shutdown();
     let layer = ros_node::spawn_on::<ObstacleLayerNode>(layer_rt, layer_p).expect("layer");
     let (mut probe, _) = NodeRuntime::new::<NoParams>(NodeConfig::new("probe", D)).expect("probe");
-    // A best-effort odometry source (as some drivers publish): the layer's reader must match it.
-    let odom_pub = probe.publisher::<Odometry>("odom", qos::sensor_data()).expect("pub");
+    let tf_pub = probe
+        .publisher::<TFMessage>("/tf_static", qos::tf_static())
+        .expect("pub");
     let footprint = probe
         .subscription::<PolygonStamped>("/obstacle_layer/published_footprint", qos::reliable(10))
         .expect("sub");
@@ -322,21 +325,14 @@ async fn published_footprint_is_the_radius_polygon_at_the_odometry_pose() {
 
     // no pose yet: nothing (the layer publishes at 20 Hz once it has one)
     let early = tokio::time::timeout(Duration::from_millis(600), footprint.next()).await;
-    assert!(early.is_err(), "footprint published before any odometry: {early:?}");
+    assert!(early.is_err(), "footprint published before TF had the robot: {early:?}");
 
     let (x, y, yaw) = (1.0, -2.0, 0.5);
-    let odom = odom_at("world", x, y, yaw);
-    // odometry until the first polygon arrives
-    let poly = tokio::time::timeout(T, async {
-        loop {
-            let _ = odom_pub.async_publish(odom.clone()).await;
-            if let Ok(Some(Ok((p, _)))) = tokio::time::timeout(Duration::from_millis(200), footprint.next()).await {
-                return p;
-            }
-        }
-    })
-    .await
-    .expect("footprint never published");
+    // the robot in TF (transient local: the layer gets it whenever it matches)
+    let _ = tf_pub
+        .async_publish(statics(&[("world", "base_footprint", x, y, yaw)]))
+        .await;
+    let poly = next(&mut footprint, "footprint").await;
     assert_eq!(poly.header.frame_id, "world");
     assert!(poly.header.stamp.sec > 0, "unstamped: {:?}", poly.header.stamp);
     let pts = &poly.polygon.points;

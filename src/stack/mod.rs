@@ -13,8 +13,9 @@
 //! # Ok(()) }
 //! ```
 //!
-//! Wiring (all names relative, root namespace): `mecanum_sim` publishes `odom`, `/tf`,
-//! `/tf_static`, `scan_front`, `scan_rear` and `/clock`; `obstacle_layer` turns scans + odom into
+//! Wiring (all names relative, root namespace): `mecanum_sim` publishes `odom`, `/tf` (identity
+//! `map -> odom`, `odom -> base_link`), `/tf_static`, `scan_front`, `scan_rear` and `/clock`;
+//! `obstacle_layer` turns scans placed by TF into
 //! `obstacles` (the scenario's `obstacles` are its known circles, its walls are seen by the
 //! lasers only); `nmpc_controller` serves `compute_path_to_pose` and `reach_pose` and publishes
 //! `cmd_vel`; `base_controller` turns `cmd_vel` into `wheel_commands` (saturated at the
