@@ -80,7 +80,16 @@
     rear_laser_frame: laser_rear
     # Mount base_link -> rear laser [x (m), y (m), yaw (rad)], each in [-100, 100], read-only.
     rear_laser_pose: [-0.35, 0.0, 3.141592653589793]
-    # World (odometry) frame id, REP-105 `odom` (read-only).
+    # Frame of the ground truth and of the scenario's coordinates, REP-105 `map` (read-only).
+    map_frame: map
+    # Publish map_frame -> odom_frame on /tf; set false when a localizer (AMCL, slam_toolbox) publishes it (bool, read-only).
+    publish_map_to_odom: true
+    # Where odom_frame starts in map_frame [x (m), y (m), yaw (rad)], each in [-1e6, 1e6], read-only.
+    # Identity by default: nmpc_controller and bt_navigator still plan in odom (issue 10).
+    map_to_odom: [0.0, 0.0, 0.0]
+    # Drift of odom_frame in map_frame [x (m/s), y (m/s), yaw (rad/s)], each in [-100, 100], read-only.
+    map_to_odom_drift: [0.0, 0.0, 0.0]
+    # Odometry frame id, REP-105 `odom` (read-only).
     odom_frame: odom
     # Robot base frame id, REP-105 `base_link` (read-only).
     base_frame: base_link
@@ -118,16 +127,21 @@
     # known_obstacles: [1.0, 0.0, 1.0]
     # Rate of obstacles and obstacle_markers (Hz), [0.5, 200].
     publish_rate_hz: 20.0
-    # Frame of the odometry pose and of the published circles (frame id, REP-105 odom).
+    # A scan stamped this much before the newest of its laser is dropped (s), [0, 3600].
+    reorder_tolerance_s: 0.5
+    # A scan with more beams is refused (count), [1, 1000000].
+    max_beams: 20000
+    # Lasers (frames) tracked at most (count), [1, 1024].
+    max_lasers: 16
+    # sensor_msgs/LaserScan topics; each scan is placed by TF from its header.frame_id at its stamp
+    # (no transform: dropped with a warning, never integrated) (topic names, read-only).
+    scan_topics: [scan_front, scan_rear]
+    # Frame the scans are placed in and the circles published in (frame id, read-only).
     global_frame: odom
-    # Robot frame the laser mounts are given in (frame id).
-    base_frame: base_link
-    # Lasers whose mount is known without tf (frame ids, read-only).
-    laser_frames: [laser_front, laser_rear]
-    # Their mounts base_frame -> laser, flat [x (m), y (m), yaw (rad), ...], 3 per laser_frames entry, each in [-100, 100], read-only.
-    laser_poses: [0.35, 0.0, 0.0, -0.35, 0.0, 3.141592653589793]
-    # Learn or update the laser mounts from /tf_static base_frame -> laser (bool, read-only).
-    use_tf_static: true
+    # The robot's frame in TF; d_max_m and the footprint are around it (frame id, read-only).
+    robot_base_frame: base_link
+    # TF data up to this old is used for a scan or the robot pose, Nav2's transform_tolerance (s), [0, 10].
+    transform_tolerance: 0.3
     # Publish obstacle_markers (visualization_msgs/MarkerArray for RViz) (bool).
     publish_markers: true
     # Radius of the robot footprint published on ~/published_footprint: 16 vertices on the circle,

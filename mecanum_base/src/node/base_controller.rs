@@ -172,6 +172,9 @@ pub struct BaseController {
 
 impl Node for BaseController {
     const NAME: &'static str = "base_controller";
+    const INTERFACES: &'static str =
+        "sub  cmd_vel         geometry_msgs/Twist (or TwistStamped: enable_stamped_cmd_vel), reliable 10
+        pub  wheel_commands  sensor_msgs/JointState (wheel velocities rad/s), reliable 10";
     type Params = BaseControllerParams;
     type Error = NodeError;
 

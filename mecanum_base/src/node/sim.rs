@@ -1,12 +1,13 @@
 //! The `mecanum_sim` node: a kinematic simulator of the base ([`SimCore`]) on the wire. It
-//! follows `wheel_commands` (JointState velocities), publishes `odom`, `/tf` odom->base_link,
-//! `/tf_static` base_link->laser frames, `scan_front`/`scan_rear` and, in sim-time mode, `/clock`
-//! (optionally faster than real time). Obstacles are added/moved at run time through the
+//! follows `wheel_commands` (JointState velocities), publishes `odom`, `/tf` map->odom and
+//! odom->base_link, `/tf_static` base_link->laser frames, `scan_front`/`scan_rear` (each scan at
+//! exactly its time of the `scan_rate_hz` schedule, stamped with it) and, in sim-time mode,
+//! `/clock` (optionally faster than real time). Obstacles are added/moved at run time through the
 //! `obstacles` parameter or the `~/set_obstacles` topic.
 
 use super::{check_joint_names, NodeError, Throttle};
 use crate::kinematics::MecanumGeometry;
-use crate::sim_core::{LaserSettings, Pose2D, SimCore, SimScan, SimSettings, World};
+use crate::sim_core::{FrameEdge, FrameSettings, LaserSettings, Pose2D, SimCore, SimScan, SimSettings, World};
 use futures::StreamExt;
 use interfaces::builtin_interfaces::Time;
 use interfaces::geometry_msgs::{Pose, PoseWithCovariance, TransformStamped, Twist, TwistWithCovariance};
@@ -60,6 +61,17 @@ pub struct MecanumSimParams {
     pub rear_laser_frame: String,
     /// `rear_laser_pose`: base_link -> rear laser [x m, y m, yaw rad] (read-only).
     pub rear_laser_pose: Vec<f64>,
+    /// `map_frame`: frame of the ground truth and the scenario (read-only), default `map`.
+    pub map_frame: String,
+    /// `publish_map_to_odom`: publish `map_frame -> odom_frame` on `/tf` (read-only; off when a
+    /// localizer publishes it), default true.
+    pub publish_map_to_odom: bool,
+    /// `map_to_odom`: where `odom_frame` starts in `map_frame` [x m, y m, yaw rad] (read-only),
+    /// default the identity.
+    pub map_to_odom: Vec<f64>,
+    /// `map_to_odom_drift`: drift of `odom_frame` in `map_frame` [x m/s, y m/s, yaw rad/s]
+    /// (read-only), default none.
+    pub map_to_odom_drift: Vec<f64>,
     /// `odom_frame` (read-only), default `odom`.
     pub odom_frame: String,
     /// `base_frame` (read-only), default `base_link`.
@@ -99,6 +111,10 @@ impl Default for MecanumSimParams {
             front_laser_pose: vec![f.mount.x_m, f.mount.y_m, f.mount.yaw_rad],
             rear_laser_frame: r.frame_id,
             rear_laser_pose: vec![r.mount.x_m, r.mount.y_m, r.mount.yaw_rad],
+            map_frame: "map".into(),
+            publish_map_to_odom: true,
+            map_to_odom: vec![0.0; 3],
+            map_to_odom_drift: vec![0.0; 3],
             odom_frame: "odom".into(),
             base_frame: "base_link".into(),
             joint_names: super::default_joint_names(),
@@ -247,8 +263,38 @@ impl NodeParams for MecanumSimParams {
             .range(-100.0, 100.0)
             .read_only(),
             Self::param(
+                "map_frame",
+                "frame of the ground truth and of the scenario",
+                |p| &p.map_frame,
+                |p| &mut p.map_frame,
+            )
+            .read_only(),
+            Self::param(
+                "publish_map_to_odom",
+                "publish map_frame -> odom_frame on /tf (off when a localizer does)",
+                |p| &p.publish_map_to_odom,
+                |p| &mut p.publish_map_to_odom,
+            )
+            .read_only(),
+            Self::param(
+                "map_to_odom",
+                "odom_frame in map_frame at time 0 [x m, y m, yaw rad]",
+                |p| &p.map_to_odom,
+                |p| &mut p.map_to_odom,
+            )
+            .range(-1e6, 1e6)
+            .read_only(),
+            Self::param(
+                "map_to_odom_drift",
+                "drift of odom_frame in map_frame [x m/s, y m/s, yaw rad/s]",
+                |p| &p.map_to_odom_drift,
+                |p| &mut p.map_to_odom_drift,
+            )
+            .range(-100.0, 100.0)
+            .read_only(),
+            Self::param(
                 "odom_frame",
-                "world (odometry) frame id",
+                "odometry frame id",
                 |p| &p.odom_frame,
                 |p| &mut p.odom_frame,
             )
@@ -305,6 +351,8 @@ impl NodeParams for MecanumSimParams {
         for (key, v) in [
             ("front_laser_pose", &self.front_laser_pose),
             ("rear_laser_pose", &self.rear_laser_pose),
+            ("map_to_odom", &self.map_to_odom),
+            ("map_to_odom_drift", &self.map_to_odom_drift),
         ] {
             if v.len() != 3 {
                 return Err(ParamError::invalid(
@@ -327,6 +375,14 @@ impl NodeParams for MecanumSimParams {
                 "front_laser_frame",
                 "laser frames must be non-empty and different",
             ));
+        }
+        if let Err(crate::sim_core::SimError::Invalid { field, message }) = self.frames().validate(&self.lasers()) {
+            let key = match field.trim_start_matches("frames.") {
+                k @ ("map_frame" | "odom_frame" | "base_frame" | "map_to_odom") => k.to_string(),
+                k if k.starts_with("drift_") => "map_to_odom_drift".to_string(),
+                k => k.to_string(),
+            };
+            return Err(ParamError::invalid(key, message));
         }
         if !self.obstacles.len().is_multiple_of(3) {
             return Err(ParamError::invalid(
@@ -364,6 +420,25 @@ impl MecanumSimParams {
         ]
     }
 
+    /// The frames: names, and `map -> odom` with its drift.
+    pub fn frames(&self) -> FrameSettings {
+        let at = |v: &[f64], i: usize| v.get(i).copied().unwrap_or(0.0);
+        FrameSettings {
+            map_frame: self.map_frame.clone(),
+            odom_frame: self.odom_frame.clone(),
+            base_frame: self.base_frame.clone(),
+            map_to_odom: Pose2D::new(
+                at(&self.map_to_odom, 0),
+                at(&self.map_to_odom, 1),
+                at(&self.map_to_odom, 2),
+            ),
+            drift_x_m_s: at(&self.map_to_odom_drift, 0),
+            drift_y_m_s: at(&self.map_to_odom_drift, 1),
+            drift_yaw_rad_s: at(&self.map_to_odom_drift, 2),
+            relocalization: None,
+        }
+    }
+
     /// The simulator these parameters describe (loads the scenario file when given).
     pub fn build_core(&self) -> Result<SimCore, NodeError> {
         let settings_err = |e: crate::sim_core::SimError| NodeError::Settings(e.to_string());
@@ -385,6 +460,8 @@ impl MecanumSimParams {
         if let [x, y, yaw] = self.start_pose[..] {
             core.set_pose(Pose2D::new(x, y, yaw)).map_err(settings_err)?;
         }
+        core.set_frames(self.frames()).map_err(settings_err)?;
+        core.set_scan_rate(self.scan_rate_hz).map_err(settings_err)?;
         sync_param_obstacles(&mut core, &self.obstacles, 0);
         Ok(core)
     }
@@ -402,6 +479,11 @@ fn sync_param_obstacles(core: &mut SimCore, flat: &[f64], had: usize) -> usize {
         core.world.remove_circle(&format!("param_{i}"));
     }
     n
+}
+
+/// A frame edge as a planar TransformStamped at `stamp`.
+fn to_transform(e: &FrameEdge<'_>, stamp: Time) -> TransformStamped {
+    TransformStamped::planar(stamp, e.parent, e.child, e.pose.x_m, e.pose.y_m, e.pose.yaw_rad)
 }
 
 fn to_laser_scan(s: SimScan, stamp: Time, scan_time_s: f64) -> LaserScan {
@@ -452,6 +534,14 @@ pub struct MecanumSim {
 
 impl Node for MecanumSim {
     const NAME: &'static str = "mecanum_sim";
+    const INTERFACES: &'static str = "sub  wheel_commands    sensor_msgs/JointState, reliable 10
+        sub  ~/set_obstacles  omninav_msgs/ObstacleArray (add/move circles; radius <= 0 removes), reliable 10
+        pub  odom             nav_msgs/Odometry (pose in odom_frame, twist in base_frame), reliable 10
+        pub  /tf              tf2_msgs/TFMessage: map_frame -> odom_frame (publish_map_to_odom), odom_frame -> base_frame
+        pub  /tf_static       tf2_msgs/TFMessage: base_frame -> front/rear laser frames, transient local
+        pub  scan_front       sensor_msgs/LaserScan at scan_rate_hz, best effort 5
+        pub  scan_rear        sensor_msgs/LaserScan at scan_rate_hz, best effort 5
+        pub  /clock           rosgraph_msgs/Clock (publish_clock only)";
     type Params = MecanumSimParams;
     type Error = NodeError;
 
@@ -475,8 +565,9 @@ impl Node for MecanumSim {
 /// Topics: subscribes `wheel_commands` (JointState, reliable 10) and `~/set_obstacles`
 /// (omninav_msgs/ObstacleArray: each entry adds or moves the circle `topic_<id>`; radius <= 0
 /// removes it); publishes `odom` (nav_msgs/Odometry, pose in `odom_frame`, twist in
-/// `base_frame`; reliable 10), `/tf` (odom->base_link), `/tf_static` (base_link->laser frames,
-/// transient local), `scan_front`/`scan_rear` (LaserScan, best effort 5) and, when
+/// `base_frame`; reliable 10), `/tf` (map->odom when `publish_map_to_odom`, odom->base_link),
+/// `/tf_static` (base_link->laser frames, transient local), `scan_front`/`scan_rear` (LaserScan,
+/// best effort 5, each stamped with its own time of the scan schedule) and, when
 /// `publish_clock`, `/clock` (rosgraph_msgs/Clock) with sim time starting at 0.
 async fn run_mecanum_sim(
     core: &mut SimCore,
@@ -511,21 +602,7 @@ async fn run_mecanum_sim(
     };
     // static transforms, once (transient local: late joiners get them)
     let t0 = stamp(core, p.publish_clock);
-    let statics = core
-        .settings()
-        .lasers
-        .iter()
-        .map(|l| {
-            TransformStamped::planar(
-                t0,
-                &p.base_frame,
-                &l.frame_id,
-                l.mount.x_m,
-                l.mount.y_m,
-                l.mount.yaw_rad,
-            )
-        })
-        .collect();
+    let statics = core.static_transforms().iter().map(|e| to_transform(e, t0)).collect();
     if let Err(e) = tf_static_pub.async_publish(TFMessage { transforms: statics }).await {
         tracing::warn!("/tf_static: {e}");
     }
@@ -539,7 +616,6 @@ async fn run_mecanum_sim(
     let mut ticker = tokio::time::interval(wall_period(&p));
     ticker.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Delay);
     let mut last_wheel_cmd_s: Option<f64> = None;
-    let mut next_scan_s = 0.0;
     let mut last_wall = Instant::now();
     let mut version = params.version();
     tracing::info!(
@@ -598,6 +674,11 @@ async fn run_mecanum_sim(
             if np.obstacles != p.obstacles {
                 n_param_obstacles = sync_param_obstacles(core, &np.obstacles, n_param_obstacles);
             }
+            if np.scan_rate_hz != p.scan_rate_hz {
+                if let Err(e) = core.set_scan_rate(np.scan_rate_hz) {
+                    tracing::warn!("scan_rate_hz not applied: {e}");
+                }
+            }
             if wall_period(&np) != wall_period(&p) {
                 ticker = tokio::time::interval(wall_period(&np));
                 ticker.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Delay);
@@ -618,14 +699,26 @@ async fn run_mecanum_sim(
             last_wheel_cmd_s = None;
             tracing::info!("no wheel command for {} s: wheels stopped", p.wheel_cmd_timeout_s);
         }
-        if let Err(e) = core.step(dt) {
-            tracing::warn!("step: {e}");
-        }
+        let scans = match core.advance(dt) {
+            Ok(scans) => scans,
+            Err(e) => {
+                tracing::warn!("step: {e}");
+                Vec::new()
+            }
+        };
         let t = stamp(core, p.publish_clock);
+        // A scan's stamp is its own time of the schedule (at most one step before `t`).
+        let scan_stamp = |stamp_s: f64| {
+            if p.publish_clock {
+                Time::from_secs_f64(stamp_s)
+            } else {
+                Time::from_secs_f64((t.to_secs_f64() - (core.time_s() - stamp_s)).max(0.0))
+            }
+        };
         if let Some(c) = &clock_pub {
             let _ = c.async_publish(Clock { clock: t }).await;
         }
-        let pose = core.pose();
+        let pose = core.odom_pose();
         let v = core.body_twist();
         let odom = Odometry {
             header: Header::new(t, p.odom_frame.clone()),
@@ -644,21 +737,22 @@ async fn run_mecanum_sim(
                 tracing::warn!("odom: {e}");
             }
         }
-        let tf = TransformStamped::planar(t, &p.odom_frame, &p.base_frame, pose.x_m, pose.y_m, pose.yaw_rad);
-        let _ = tf_pub.async_publish(TFMessage { transforms: vec![tf] }).await;
+        let [map_to_odom, odom_to_base] = core.transforms();
+        let mut transforms = vec![to_transform(&odom_to_base, t)];
+        if p.publish_map_to_odom {
+            transforms.push(to_transform(&map_to_odom, t));
+        }
+        let _ = tf_pub.async_publish(TFMessage { transforms }).await;
 
-        if core.time_s() + 1e-9 >= next_scan_s {
-            next_scan_s = core.time_s() + 1.0 / p.scan_rate_hz;
-            for (i, publisher) in scan_pubs.iter().enumerate() {
-                match core.scan(i) {
-                    Ok(s) => {
-                        if let Err(e) = publisher.async_publish(to_laser_scan(s, t, 1.0 / p.scan_rate_hz)).await {
-                            if throttle.ready("scan", 5.0) {
-                                tracing::warn!("scan: {e}");
-                            }
-                        }
-                    }
-                    Err(e) => tracing::warn!("scan {i}: {e}"),
+        let scan_time_s = 1.0 / core.scan_rate_hz();
+        for s in scans {
+            let Some(publisher) = scan_pubs.get(s.laser) else {
+                continue;
+            };
+            let msg = to_laser_scan(s.scan, scan_stamp(s.stamp_s), scan_time_s);
+            if let Err(e) = publisher.async_publish(msg).await {
+                if throttle.ready("scan", 5.0) {
+                    tracing::warn!("scan: {e}");
                 }
             }
         }
