@@ -30,6 +30,7 @@
 //! the physics step, each with its own stamp; a scan is returned by the step that covers its time,
 //! so it is at most one step late.
 
+use crate::geometry::wrap_angle;
 use crate::kinematics::{saturate_uniform, BodyTwist, MecanumGeometry, WheelSpeeds};
 use rand::rngs::StdRng;
 use rand::SeedableRng;

@@ -382,7 +382,7 @@ impl NodeParams for MecanumSimParams {
                 k if k.starts_with("drift_") => "map_to_odom_drift".to_string(),
                 k => k.to_string(),
             };
-            return Err(ParamError::invalid(key, message));
+            return Err(ParamError::invalid(&key, message));
         }
         if !self.obstacles.len().is_multiple_of(3) {
             return Err(ParamError::invalid(
