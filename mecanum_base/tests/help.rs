@@ -10,7 +10,13 @@ fn help(exe: &str) -> String {
 #[test]
 fn every_node_binary_answers_help() {
     let sim = help(env!("CARGO_BIN_EXE_mecanum_sim"));
-    for word in ["scan_rate_hz", "map_to_odom", "map_to_odom_drift", "/clock", "rosgraph_msgs/Clock"] {
+    for word in [
+        "scan_rate_hz",
+        "map_to_odom",
+        "map_to_odom_drift",
+        "/clock",
+        "rosgraph_msgs/Clock",
+    ] {
         assert!(sim.contains(word), "`{word}` missing from:\n{sim}");
     }
     let base = help(env!("CARGO_BIN_EXE_base_controller"));
