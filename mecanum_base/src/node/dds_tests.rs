@@ -169,10 +169,18 @@ async fn sim_scans_and_odometry_match_the_geometry() {
         vec![("base_link", "laser_front", 0.35), ("base_link", "laser_rear", -0.35)]
     );
 
-    // /tf carries odom -> base_link at the pose (the origin, standing)
+    // /tf carries odom -> base_link at the pose (the origin, standing), then the default
+    // identity map -> odom
     let tf = probe.subscription::<TFMessage>("/tf", qos::tf()).expect("sub");
     let t = until(&mut Box::pin(tf.async_stream()), "/tf", |_: &TFMessage| true).await;
-    assert_eq!(t.transforms.len(), 1);
+    assert_eq!(t.transforms.len(), 2);
+    assert_eq!(
+        (
+            t.transforms[1].header.frame_id.as_str(),
+            t.transforms[1].child_frame_id.as_str()
+        ),
+        ("map", "odom")
+    );
     assert_eq!(
         (
             t.transforms[0].header.frame_id.as_str(),
@@ -242,14 +250,21 @@ async fn sim_scans_and_odometry_match_the_geometry() {
     assert_eq!(moving.header.frame_id, "odom");
     assert_eq!(moving.child_frame_id, "base_link");
     assert!(moving.twist.twist.linear.y.abs() < 1e-12 && moving.twist.twist.angular.z.abs() < 1e-12);
-    let mut by_stamp = std::collections::HashMap::new();
+    // a scan is stamped with its own schedule time, between two odometry stamps: the pose there
+    // is interpolated (constant speed, so exact)
+    let mut odom_xs: Vec<(f64, f64)> = Vec::new();
     let mut checked = 0;
     tokio::time::timeout(T, async {
         while checked < 3 {
             tokio::select! {
-                Some(Ok((o, _))) = odoms.next() => { by_stamp.insert(o.header.stamp, o.pose.pose.position.x); }
+                Some(Ok((o, _))) = odoms.next() => odom_xs.push((o.header.stamp.to_secs_f64(), o.pose.pose.position.x)),
                 Some(Ok((s, _))) = scans.next() => {
-                    if let Some(x) = by_stamp.get(&s.header.stamp) {
+                    let ts = s.header.stamp.to_secs_f64();
+                    let x = odom_xs.windows(2).find(|w| w[0].0 <= ts && ts <= w[1].0).map(|w| {
+                        let f = if w[1].0 > w[0].0 { (ts - w[0].0) / (w[1].0 - w[0].0) } else { 0.0 };
+                        w[0].1 + f * (w[1].1 - w[0].1)
+                    });
+                    if let Some(x) = x.filter(|x| *x > 0.05) {
                         let a = beam(&s, 540);
                         let expect = ray_circle(x + 0.35, 0.0, a.cos(), a.sin(), 3.0, 0.0, 0.5).expect("hits");
                         assert!((s.ranges[540] as f64 - expect).abs() < 2e-4, "scan {} vs odom x {x}", s.ranges[540]);
