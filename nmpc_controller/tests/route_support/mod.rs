@@ -13,7 +13,7 @@ use nmpc_controller::point_segment_distance;
 use nmpc_controller::route::{
     plan_route, replan_route, MemorySettings, ObstacleMemory, Route, RouteError, RouteSettings,
 };
-use obstacle_layer::{LayerSettings, ObstacleLayer, ScanView};
+use obstacle_layer::{LayerSettings, ObstacleLayer, ScanPlacement, ScanView};
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 
@@ -309,14 +309,7 @@ impl LaserView {
     /// The default lasers and layer settings of the stack, on `world`.
     pub fn new(world: &TrueWorld, layer: LayerSettings) -> Self {
         let lasers = vec![LaserSettings::front(), LaserSettings::rear()];
-        let mut l = ObstacleLayer::new(layer).expect("layer settings");
-        for ls in &lasers {
-            l.set_mount(
-                &ls.frame_id,
-                obstacle_layer::Pose2D::new(ls.mount.x_m, ls.mount.y_m, ls.mount.yaw_rad),
-            )
-            .expect("mount");
-        }
+        let l = ObstacleLayer::new(layer).expect("layer settings");
         let settings = SimSettings {
             lasers,
             ..SimSettings::default()
@@ -333,6 +326,9 @@ impl LaserView {
         let robot = obstacle_layer::Pose2D::new(pose[0], pose[1], pose[2]);
         for i in 0..self.sim.settings().lasers.len() {
             let s = self.sim.scan(i).expect("laser");
+            // Each scan placed as the node does from TF: the laser's mount composed on the base.
+            let m = &self.sim.settings().lasers[i].mount;
+            let sensor = robot.compose(&obstacle_layer::Pose2D::new(m.x_m, m.y_m, m.yaw_rad));
             let view = ScanView {
                 frame_id: &s.frame_id,
                 stamp_s: t_s,
@@ -342,7 +338,9 @@ impl LaserView {
                 range_max_m: s.range_max_m,
                 ranges_m: &s.ranges_m,
             };
-            self.layer.process_scan(&view, robot).expect("scan");
+            self.layer
+                .process_scan(&view, ScanPlacement { sensor, base: robot })
+                .expect("scan");
         }
         self.layer
             .obstacles(t_s, robot)
