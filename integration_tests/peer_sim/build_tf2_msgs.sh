@@ -5,7 +5,7 @@
 set -euo pipefail
 HERE="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 # The PyPI wheels export include paths of the machine that built them: the project's fix for that.
-FIX="$HERE/../../params/tests/ros_peer/pypi_wheel_includes.cmake"
+FIX="$HERE/../../ros_node/tests/ros_peer/pypi_wheel_includes.cmake"
 VENV="$(realpath -m "${1:?usage: build_tf2_msgs.sh VENV}")"
 [ -x "$VENV/bin/python" ] || { echo "build_tf2_msgs.sh: $VENV is not a venv (run ros-peer/setup.sh first)" >&2; exit 2; }
 export AMENT_PREFIX_PATH="$VENV" CMAKE_PREFIX_PATH="$VENV" PATH="$VENV/bin:$PATH"
