@@ -43,7 +43,17 @@ impl Drop for Launch {
 
 fn launch() -> Launch {
     let mut child = Command::new(env!("CARGO_BIN_EXE_omninav"))
-        .args(["launch", "--real-time-factor", "4"])
+        // The shipped params file says `scenario: ""`, `publish_clock: false`, `use_sim_time:
+        // false`; the command line's scenario (and the sim time it needs) must win.
+        .args([
+            "launch",
+            "--params",
+            "omninav_bringup/params/omninav.yaml",
+            "--scenario",
+            "scenarios/paper_sim1.yaml",
+            "--real-time-factor",
+            "4",
+        ])
         .current_dir(workspace())
         .env("ROS_DOMAIN_ID", DOMAIN.to_string())
         .env("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")

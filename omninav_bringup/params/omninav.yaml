@@ -202,14 +202,22 @@
     # known_obstacles: [1.0, 0.0, 1.0]
     # Ignore an obstacles message older than this (s), [0.001, 3600].
     obstacle_timeout: 2.0
-    # Frame of odometry, obstacles and goals (frame id, REP-105 odom; read-only).
+    # Frame the NMPC plans and tracks in; goals and obstacles are transformed into it by TF
+    # (frame id, read-only; odom by default: continuous, a relocalization never jumps the state).
     global_frame: odom
     # Publish cmd_vel as geometry_msgs/TwistStamped (header frame robot_base_frame, node clock stamp)
     # instead of Twist, Nav2 Kilted's controller_server parameter (bool, read-only after start-up).
     # Set it alike on every node that publishes or reads cmd_vel.
     enable_stamped_cmd_vel: false
-    # Header frame of stamped cmd_vel (frame id, read-only).
+    # The robot's frame in TF (the robot pose is TF global_frame <- robot_base_frame, re-read every
+    # control step) and the header frame of stamped cmd_vel (frame id, read-only).
     robot_base_frame: base_link
+    # Odometry topic (nav_msgs/Odometry): freshness and velocity; the pose when TF has no
+    # global_frame <- robot_base_frame chain (topic, read-only).
+    odom_topic: odom
+    # TF data up to this old is used for goals, obstacles and the robot pose, Nav2's
+    # transform_tolerance (s), [0, 60].
+    transform_tolerance: 0.1
     # Wall-time budget of one compute_path_to_pose (s), [0.001, 600].
     planner_time_budget: 5.0
     # Simulated time a planning rollout may take to reach the goal (s), [0.01, 3600].
@@ -247,8 +255,12 @@
     default_server_timeout: 1000
     # Robot frame (frame id, REP-105 base_link; read-only).
     robot_base_frame: base_link
-    # Frame of goals, feedback poses and obstacles (frame id; odom: this stack has no map; read-only).
+    # Frame goals are transformed into by TF when received, and of feedback poses and obstacles
+    # (frame id, read-only; odom by default, map with a localization).
     global_frame: odom
+    # TF data up to this old is used for goals and the robot pose, Nav2's transform_tolerance
+    # (s), [0, 60]; read-only.
+    transform_tolerance: 0.1
     # Odometry topic (nav_msgs/Odometry) giving the robot pose in global_frame (topic, read-only).
     odom_topic: odom
     # Obstacle circles topic (omninav_msgs/ObstacleArray) read by PoseIsFeasible (topic, read-only).

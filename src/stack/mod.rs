@@ -197,6 +197,10 @@ pub fn quiet_log_filter() -> tracing_subscriber::EnvFilter {
 /// Radius of obstacle_layer's scan circles in the stack (m): see [`scenario_params`].
 pub const SCAN_CIRCLE_RADIUS_M: f64 = 0.1;
 
+/// The parameters the launcher itself decides (the scenario given on the command line, its
+/// clock and sim time); applied after the parameter files.
+pub const LAUNCH_KEYS: &[&str] = &["scenario", "publish_clock", "real_time_factor", "use_sim_time"];
+
 /// The scenario's values as parameters of `node` (before files and overrides); the scenario's
 /// obstacle circles go to obstacle_layer as `known_obstacles` only when `known_obstacles`.
 pub fn scenario_params(
@@ -340,13 +344,14 @@ impl Stack {
     pub fn node_config(&self, kind: NodeKind) -> Result<NodeConfig, StackError> {
         let mut cfg = NodeConfig::new(kind.node_name(), self.options.domain_id);
         cfg.localhost_only = self.options.localhost_only;
-        cfg.params = scenario_params(
+        let from_scenario = scenario_params(
             kind,
             &self.scenario,
             &self.scenario_path,
             self.options.real_time_factor,
             self.options.known_obstacles,
         );
+        cfg.params = from_scenario.clone();
         if kind == NodeKind::BtNavigator {
             if let Some(t) = &self.options.nav_to_pose_tree {
                 cfg.params
@@ -377,6 +382,14 @@ impl Stack {
                 }
             }
         }
+        // What the command line names wins over the files: the scenario it runs and the sim
+        // time it needs (a params file's `scenario: ""` or `use_sim_time: false` must not stop
+        // `omninav launch --params FILE --scenario S`).
+        cfg.params.extend(
+            from_scenario
+                .into_iter()
+                .filter(|(name, _)| LAUNCH_KEYS.contains(&name.as_str())),
+        );
         for (k, name, value) in &self.options.overrides {
             if *k == kind {
                 cfg.params.push((name.clone(), value.clone()));
